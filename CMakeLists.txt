@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(motiongen VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MOTIONGEN_BUILD_TESTS "Build the test suite" ON)
+option(MOTIONGEN_BUILD_BENCH "Build the benchmarks" ON)
+option(MOTIONGEN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+# Where the shared real data lives (tests, benchmarks and evaluations read it).
+set(MOTIONGEN_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH "Folder with MANIFEST.tsv and the mocap files")
+
+set(MOTIONGEN_WARNINGS -Wall -Wextra)
+
+configure_file(src/motiongen_version.h.in ${CMAKE_BINARY_DIR}/generated/motiongen_version.h @ONLY)
+
+# --- mocap: formats, skeleton, clips, forward kinematics (no other floor) ---
+add_library(motiongen_mocap
+  src/mocap/amc.cpp
+  src/mocap/asf.cpp
+  src/mocap/bvh.cpp
+  src/mocap/clip.cpp
+  src/mocap/convert.cpp
+  src/mocap/error.cpp
+  src/mocap/fk.cpp
+  src/mocap/io.cpp
+  src/mocap/manifest.cpp
+  src/mocap/math.cpp
+  src/mocap/motion_file.cpp
+  src/mocap/skeleton.cpp
+  src/mocap/text.cpp)
+target_include_directories(motiongen_mocap PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(motiongen_mocap PRIVATE ${MOTIONGEN_WARNINGS})
+set_target_properties(motiongen_mocap PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(NOT MOTIONGEN_FUZZ)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+
+  # --- cli: thin front end ---
+  add_executable(motiongen
+    src/cli/main.cpp
+    src/cli/info.cpp
+    src/cli/convert.cpp)
+  target_include_directories(motiongen PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(motiongen PRIVATE motiongen_mocap nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_compile_options(motiongen PRIVATE ${MOTIONGEN_WARNINGS})
+
+  if(MOTIONGEN_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  if(MOTIONGEN_BUILD_BENCH)
+    add_subdirectory(bench)
+  endif()
+else()
+  add_subdirectory(fuzz)
+endif()

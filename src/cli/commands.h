@@ -1,0 +1,22 @@
+// Subcommands register a CLI11 subcommand and the function that runs it.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace motiongen::cli {
+
+struct Registry {
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+};
+
+void add_info(CLI::App& app, Registry& registry);
+void add_convert(CLI::App& app, Registry& registry);
+
+// True when stderr is a terminal (progress output only then).
+bool stderr_is_terminal();
+
+}  // namespace motiongen::cli

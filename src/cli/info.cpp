@@ -1,0 +1,129 @@
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "mocap/io.h"
+#include "mocap/motion_file.h"
+
+namespace motiongen::cli {
+
+bool stderr_is_terminal() { return ::isatty(2) == 1; }
+
+namespace {
+
+struct InfoArgs {
+  std::string file;
+  std::string asf;
+  double fps = 0;
+  bool json = false;
+};
+
+std::string format_name(const std::string& path) {
+  const std::string ext = extension_of(path);
+  if (ext == "amc") return "AMC";
+  if (ext == "bvh") return "BVH";
+  if (ext == "asf") return "ASF";
+  return ext;
+}
+
+int run_info(const InfoArgs& a) {
+  LoadOptions opt;
+  if (!a.asf.empty()) opt.asf = a.asf;
+  if (a.fps > 0) opt.fps = a.fps;
+  std::string asf_used;
+  if (extension_of(a.file) == "amc") {
+    asf_used = opt.asf ? *opt.asf : find_asf_for(a.file);
+    opt.asf = asf_used;
+  }
+  const Clip clip = load_motion(a.file, opt);
+  const Skeleton& sk = *clip.skeleton();
+  const int channels = clip.channels();
+  std::vector<double> lo(static_cast<std::size_t>(channels), std::numeric_limits<double>::infinity());
+  std::vector<double> hi(static_cast<std::size_t>(channels), -std::numeric_limits<double>::infinity());
+  for (int f = 0; f < clip.frames(); ++f) {
+    const float* row = clip.row(f);
+    for (int c = 0; c < channels; ++c) {
+      lo[static_cast<std::size_t>(c)] = std::min<double>(lo[static_cast<std::size_t>(c)], row[c]);
+      hi[static_cast<std::size_t>(c)] = std::max<double>(hi[static_cast<std::size_t>(c)], row[c]);
+    }
+  }
+  const int rotational = static_cast<int>(rotational_channel_names(sk).size());
+  if (a.json) {
+    nlohmann::json j;
+    j["file"] = a.file;
+    j["format"] = format_name(a.file);
+    if (!asf_used.empty()) j["skeleton_file"] = asf_used;
+    j["skeleton"] = sk.name();
+    j["frames"] = clip.frames();
+    j["fps"] = clip.fps();
+    j["duration_s"] = clip.duration_seconds();
+    j["channels"] = channels;
+    j["rotational_dof"] = rotational;
+    j["bones"] = sk.bone_count();
+    j["angle_unit"] = clip.angle_unit() == AngleUnit::degrees ? "deg" : "rad";
+    j["length_unit"] = sk.units().length;
+    nlohmann::json bones = nlohmann::json::array();
+    for (const Bone& b : sk.bones()) {
+      nlohmann::json dofs = nlohmann::json::array();
+      for (Dof d : b.dofs) dofs.push_back(std::string(dof_name(d)));
+      bones.push_back({{"name", b.name},
+                       {"parent", b.parent < 0 ? nlohmann::json(nullptr) : nlohmann::json(sk.bone(b.parent).name)},
+                       {"length", b.length},
+                       {"dof", dofs}});
+    }
+    j["bone_list"] = bones;
+    j["channel_names"] = clip.channel_names();
+    nlohmann::json mn = nlohmann::json::array(), mx = nlohmann::json::array();
+    for (int c = 0; c < channels; ++c) {
+      if (clip.frames() == 0) {
+        mn.push_back(nullptr);
+        mx.push_back(nullptr);
+      } else {
+        mn.push_back(lo[static_cast<std::size_t>(c)]);
+        mx.push_back(hi[static_cast<std::size_t>(c)]);
+      }
+    }
+    j["min"] = mn;
+    j["max"] = mx;
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::printf("file:       %s\n", a.file.c_str());
+  std::printf("format:     %s%s%s\n", format_name(a.file).c_str(), asf_used.empty() ? "" : " with skeleton ",
+              asf_used.c_str());
+  std::printf("skeleton:   %s, %d bones (root included), %d channels (%d rotational DOF)\n",
+              sk.name().empty() ? "(unnamed)" : sk.name().c_str(), sk.bone_count(), channels, rotational);
+  std::printf("units:      length %g, angles in %s\n", sk.units().length,
+              clip.angle_unit() == AngleUnit::degrees ? "degrees" : "radians");
+  std::printf("frames:     %d\n", clip.frames());
+  std::printf("fps:        %g\n", clip.fps());
+  std::printf("duration:   %.3f s\n", clip.duration_seconds());
+  if (clip.frames() > 0) {
+    std::printf("\n%-16s %12s %12s\n", "channel", "min", "max");
+    for (int c = 0; c < channels; ++c)
+      std::printf("%-16s %12.4f %12.4f\n", clip.channel_names()[static_cast<std::size_t>(c)].c_str(),
+                  lo[static_cast<std::size_t>(c)], hi[static_cast<std::size_t>(c)]);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_info(CLI::App& app, Registry& registry) {
+  auto args = std::make_shared<InfoArgs>();
+  CLI::App* sub = app.add_subcommand("info", "Describe a motion file: skeleton, frames, fps, value ranges");
+  sub->add_option("FILE", args->file, "an .amc, .bvh or .asf file")->required();
+  sub->add_option("--asf", args->asf, "skeleton for an AMC (default: found beside it or via MANIFEST.tsv)");
+  sub->add_option("--input-fps", args->fps, "frame rate of an AMC (default: its '# fps' comment, else 120)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--json", args->json, "print one JSON object");
+  registry.commands.emplace_back(sub, [args] { return run_info(*args); });
+}
+
+}  // namespace motiongen::cli

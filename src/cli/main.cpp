@@ -1,0 +1,56 @@
+// motiongen command line: parses arguments and calls the library. Results go
+// to stdout; errors are one line on stderr, "motiongen: error: ...", exit 2.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "cli/commands.h"
+#include "mocap/error.h"
+#include "motiongen_version.h"
+
+namespace {
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"motiongen: recognise, generate and convert human motion capture (ASF/AMC, BVH)", "motiongen"};
+  app.set_version_flag("--version", std::string("motiongen ") + MOTIONGEN_VERSION);
+  app.require_subcommand(1);
+  motiongen::cli::Registry registry;
+  motiongen::cli::add_info(app, registry);
+  motiongen::cli::add_convert(app, registry);
+  for (CLI::App* sub : app.get_subcommands({}))
+    sub->set_version_flag("--version", std::string("motiongen ") + MOTIONGEN_VERSION);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "motiongen: error: " << one_line(e.what()) << " (see motiongen --help)\n";
+    return 2;
+  }
+  try {
+    for (const auto& [sub, run] : registry.commands)
+      if (sub->parsed()) return run();
+  } catch (const motiongen::Error& e) {
+    std::cerr << "motiongen: error: " << one_line(e.what()) << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "motiongen: error: " << one_line(e.what()) << "\n";
+    return 2;
+  }
+  return 2;
+}

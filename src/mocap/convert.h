@@ -1,0 +1,24 @@
+// Conversion between the Acclaim (ASF/AMC) and BVH conventions, exact up to
+// float rounding: forward kinematics of the result gives the same world
+// positions as the input.
+//
+// Acclaim -> BVH: one BVH joint per ASF bone, placed at the bone's start (its
+// parent's end); leaf bones get an End Site at their end. Each joint's
+// rotation is C * R * C^-1 written as `Zrotation Yrotation Xrotation` (the
+// order of a CMU `dof rx ry rz`), decomposed frame by frame without jumps;
+// bones without DOF get no channels. The root keeps its translation.
+//
+// BVH -> Acclaim: one ASF bone per segment from a joint to its children (children
+// at the same offset share one segment), carrying the joint's rotation with
+// axis 0 0 0 and the DOF order that reproduces the BVH channel order. A joint
+// with one segment names it (so a converted CMU clip keeps its bone names).
+#pragma once
+
+#include "mocap/clip.h"
+
+namespace motiongen {
+
+Clip acclaim_to_bvh(const Clip& clip);
+Clip bvh_to_acclaim(const Clip& clip);
+
+}  // namespace motiongen

@@ -1,0 +1,33 @@
+// Forward kinematics: world positions of a skeleton's points for every frame
+// of a clip with the skeleton's full channel layout.
+//
+// Acclaim (ASF/AMC, CMU convention): one point per bone, at the bone's end;
+// point 0 is the root position. G_b = G_parent * C_b * R_b * C_b^-1 and
+// end_b = end_parent + G_b * (direction_b * length_b).
+// BVH: one point per joint (at the joint) followed by one per End Site;
+// W_j = W_parent * R_j and p_j = p_parent + W_parent * (offset_j + t_j).
+// Positions are in the skeleton's length unit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mocap/clip.h"
+
+namespace motiongen {
+
+struct JointPositions {
+  std::vector<std::string> names;  // Acclaim: bone names; BVH: joints, then "<joint>.end"
+  std::vector<int> parents;        // parent point, -1 for the root
+  std::vector<int> bone_of_point;  // skeleton bone index of each point
+  int frames = 0;
+  int points = 0;
+  std::vector<Vec3> xyz;           // frames * points
+  const Vec3& at(int frame, int point) const {
+    return xyz[static_cast<std::size_t>(frame) * static_cast<std::size_t>(points) + static_cast<std::size_t>(point)];
+  }
+};
+
+JointPositions forward_kinematics(const Clip& clip);
+
+}  // namespace motiongen

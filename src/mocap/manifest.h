@@ -1,0 +1,32 @@
+// MANIFEST.tsv: one row per data file (tab-separated, header row naming the
+// columns: path, dataset, subject, trial, style, skeleton, frames, fps, ...).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace motiongen {
+
+struct ManifestRow {
+  std::string path;      // relative to the manifest's folder
+  std::string dataset;
+  std::string subject;
+  std::string trial;
+  std::string style;
+  std::string skeleton;  // ASF to read an AMC with, relative to the manifest's folder
+  std::optional<long long> frames;
+  std::optional<double> fps;   // unset where the column holds a note, not a number
+  std::optional<int> values_per_frame;
+};
+
+struct Manifest {
+  std::string root;  // folder the paths are relative to
+  std::vector<ManifestRow> rows;
+  const ManifestRow* find(const std::string& relative_path) const;
+};
+
+// Throws Error with file and line for a malformed manifest.
+Manifest load_manifest(const std::string& path);
+
+}  // namespace motiongen

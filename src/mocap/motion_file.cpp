@@ -1,0 +1,75 @@
+#include "mocap/motion_file.h"
+
+#include <filesystem>
+
+#include "mocap/amc.h"
+#include "mocap/asf.h"
+#include "mocap/bvh.h"
+#include "mocap/error.h"
+#include "mocap/io.h"
+#include "mocap/manifest.h"
+
+namespace motiongen {
+
+namespace fs = std::filesystem;
+
+std::string find_asf_for(const std::string& amc_path) {
+  const fs::path amc(amc_path);
+  const std::string stem = amc.stem().string();
+  std::vector<std::string> tried;
+  {
+    const fs::path same_name = amc.parent_path() / (stem + ".asf");
+    tried.push_back(same_name.string());
+    std::error_code ec;
+    if (fs::is_regular_file(same_name, ec)) return same_name.string();
+  }
+  std::size_t cut = stem.find('_');
+  for (int k = 0; k < 2 && cut != std::string::npos; ++k) {
+    const fs::path candidate = amc.parent_path() / (stem.substr(0, cut) + ".asf");
+    tried.push_back(candidate.string());
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    cut = stem.find('_', cut + 1);
+  }
+  std::error_code ec;
+  fs::path dir = fs::absolute(amc, ec).parent_path();
+  const fs::path file = fs::absolute(amc, ec);
+  for (int up = 0; up < 5 && !dir.empty(); ++up) {
+    const fs::path manifest = dir / "MANIFEST.tsv";
+    if (fs::is_regular_file(manifest, ec)) {
+      const Manifest m = load_manifest(manifest.string());
+      const std::string rel = fs::relative(file, dir, ec).generic_string();
+      if (const ManifestRow* row = m.find(rel); row && !row->skeleton.empty()) return (dir / row->skeleton).string();
+      tried.push_back(manifest.string() + " (no skeleton listed)");
+      break;
+    }
+    if (dir == dir.parent_path()) break;
+    dir = dir.parent_path();
+  }
+  std::string msg = "no skeleton (ASF) found for this AMC; pass --asf PATH";
+  if (!tried.empty()) {
+    msg += " (looked for ";
+    for (std::size_t i = 0; i < tried.size(); ++i) msg += (i ? ", " : "") + tried[i];
+    msg += ")";
+  }
+  throw Error(msg, amc_path);
+}
+
+Clip load_motion(const std::string& path, const LoadOptions& options) {
+  const std::string ext = extension_of(path);
+  if (ext == "amc") {
+    const std::string asf = options.asf ? *options.asf : find_asf_for(path);
+    auto skeleton = load_asf(asf);
+    return load_amc(path, std::move(skeleton), options.fps);
+  }
+  if (ext == "bvh") {
+    return load_bvh(path);
+  }
+  if (ext == "asf") {
+    auto skeleton = load_asf(path);
+    return Clip(skeleton, skeleton->channel_names(), options.fps.value_or(kDefaultAmcFps), {}, skeleton->units().angle);
+  }
+  throw Error("unknown file type '." + ext + "' (expected .amc, .bvh or .asf)", path);
+}
+
+}  // namespace motiongen

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One gtest binary per source folder; tests mirror src/.
+add_executable(mocap_tests
+  mocap/amc_test.cpp
+  mocap/asf_test.cpp
+  mocap/bvh_test.cpp
+  mocap/clip_test.cpp
+  mocap/convert_test.cpp
+  mocap/math_test.cpp
+  mocap/shared_data_test.cpp
+  mocap/text_test.cpp
+  support/test_data.cpp)
+target_include_directories(mocap_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(mocap_tests PRIVATE motiongen_mocap GTest::gtest GTest::gtest_main)
+target_compile_options(mocap_tests PRIVATE ${MOTIONGEN_WARNINGS})
+target_compile_definitions(mocap_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
+gtest_discover_tests(mocap_tests TEST_PREFIX "mocap." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(cli)
+add_subdirectory(interop)

@@ -1,0 +1,137 @@
+// Forward kinematics and Acclaim <-> BVH conversion on small skeletons whose
+// answers can be worked out by hand; the same checks on real clips are in
+// shared_data_test.cpp.
+#include "mocap/convert.h"
+
+#include <gtest/gtest.h>
+
+#include "mocap/amc.h"
+#include "mocap/asf.h"
+#include "mocap/bvh.h"
+#include "mocap/fk.h"
+
+namespace motiongen {
+namespace {
+
+const char* kAsf = R"(:version 1.10
+:name test
+:units
+  mass 1.0
+  length 1
+  angle deg
+:root
+   order TX TY TZ RX RY RZ
+   axis XYZ
+   position 0 0 0
+   orientation 0 0 0
+:bonedata
+  begin
+     id 1
+     name arm
+     direction 1 0 0
+     length 2
+     axis 0 0 90 XYZ
+     dof rx
+  end
+  begin
+     id 2
+     name hand
+     direction 0 1 0
+     length 1
+     axis 0 0 0 XYZ
+     dof rx ry rz
+  end
+  begin
+     id 3
+     name leg
+     direction 0 -1 0
+     length 3
+     axis 0 0 0 XYZ
+  end
+:hierarchy
+  begin
+    root arm leg
+    arm hand
+  end
+)";
+
+Clip one_frame(const std::string& values) {
+  return parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\n" + values, parse_asf(kAsf));
+}
+
+TEST(Fk, AcclaimAxisFrameAndDofOrder) {
+  // arm: C = Rz(90) maps the local x axis to world y; dof rx = 90 therefore
+  // turns about world y: G = Ry(90), so the arm (1,0,0)*2 ends at (0,0,-2).
+  const Clip c = one_frame("root 1 2 3 0 0 0\narm 90\nhand 0 0 0\n");
+  const JointPositions p = forward_kinematics(c);
+  ASSERT_EQ(p.points, 4);
+  EXPECT_NEAR(p.at(0, 0).x, 1, 1e-12);
+  const Vec3 arm = p.at(0, 1);
+  EXPECT_NEAR(arm.x, 1, 1e-12);
+  EXPECT_NEAR(arm.y, 2, 1e-12);
+  EXPECT_NEAR(arm.z, 1, 1e-12);
+  // hand inherits G = Ry(90); (0,1,0) is on that axis: ends 1 above the arm.
+  EXPECT_NEAR(p.at(0, 2).y, 3, 1e-12);
+  EXPECT_NEAR(p.at(0, 2).z, 1, 1e-12);
+  // leg: no DOF, straight down from the root.
+  EXPECT_NEAR(p.at(0, 3).y, -1, 1e-12);
+}
+
+TEST(Fk, AcclaimRotationAppliesDofsInFileOrder) {
+  // hand dof rx ry rz = (90, 90, 0): R = Rz(0) Ry(90) Rx(90).
+  // (0,1,0) -> Rx(90): (0,0,1) -> Ry(90): (1,0,0).
+  const JointPositions p = forward_kinematics(one_frame("root 0 0 0 0 0 0\narm 0\nhand 90 90 0\n"));
+  const Vec3 d = p.at(0, 2) - p.at(0, 1);
+  EXPECT_NEAR(d.x, 1, 1e-12);
+  EXPECT_NEAR(d.y, 0, 1e-12);
+  EXPECT_NEAR(d.z, 0, 1e-12);
+}
+
+// ASF point b (end of bone b) against the BVH point at the same place: the
+// joint of any child of b, or the End Site of a leaf.
+void expect_same_positions(const JointPositions& asf, const Skeleton& sk, const JointPositions& bvh, double tol) {
+  ASSERT_EQ(asf.frames, bvh.frames);
+  for (int f = 0; f < asf.frames; ++f) {
+    for (int b = 0; b < sk.bone_count(); ++b) {
+      const Bone& bone = sk.bone(b);
+      int q = -1;
+      if (b == 0) q = 0;
+      else if (!bone.children.empty()) q = bone.children[0];
+      else
+        for (int k = 0; k < bvh.points; ++k)
+          if (bvh.names[static_cast<std::size_t>(k)] == bone.name + ".end") q = k;
+      ASSERT_GE(q, 0) << bone.name;
+      const Vec3 d = asf.at(f, b) - bvh.at(f, q);
+      ASSERT_LT(norm(d), tol) << "frame " << f << " bone " << bone.name;
+    }
+  }
+}
+
+TEST(Convert, AcclaimToBvhKeepsPositions) {
+  const Clip amc = one_frame("root 1 2 3 10 -20 30\narm 45\nhand 10 70 -30\n");
+  const Clip bvh = acclaim_to_bvh(amc);
+  EXPECT_EQ(bvh.skeleton()->bone_count(), 4);
+  EXPECT_EQ(bvh.channel_names()[3], "root.rz");
+  expect_same_positions(forward_kinematics(amc), *amc.skeleton(), forward_kinematics(bvh), 1e-4);
+}
+
+TEST(Convert, BvhToAcclaimKeepsPositionsAndLoadsAgain) {
+  const Clip amc = one_frame("root 1 2 3 10 -20 30\narm 45\nhand 10 70 -30\n");
+  const Clip bvh = parse_bvh(write_bvh(acclaim_to_bvh(amc)));
+  const Clip back = bvh_to_acclaim(bvh);
+  // The segments keep the CMU-style names of the joints that rotate them.
+  EXPECT_GE(back.skeleton()->find_bone("arm"), 0);
+  EXPECT_GE(back.skeleton()->find_bone("hand"), 0);
+  // Written and read again as an ASF/AMC pair, FK still agrees with the original.
+  const auto asf = parse_asf(write_asf(*back.skeleton()));
+  const Clip reread = parse_amc(write_amc(back), asf);
+  const JointPositions a = forward_kinematics(amc);
+  const JointPositions r = forward_kinematics(reread);
+  for (const char* name : {"root", "arm", "hand", "leg"}) {
+    const Vec3 d = a.at(0, amc.skeleton()->find_bone(name)) - r.at(0, asf->find_bone(name));
+    EXPECT_LT(norm(d), 1e-4) << name;
+  }
+}
+
+}  // namespace
+}  // namespace motiongen

@@ -1,0 +1,153 @@
+// Every shared real file: parse counts against MANIFEST.tsv, write/read round
+// trips, and conversion checked by forward kinematics on real clips.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "mocap/amc.h"
+#include "mocap/asf.h"
+#include "mocap/bvh.h"
+#include "mocap/convert.h"
+#include "mocap/fk.h"
+#include "mocap/io.h"
+#include "mocap/motion_file.h"
+#include <filesystem>
+#include "support/test_data.h"
+
+namespace motiongen {
+namespace {
+
+using test::data_path;
+
+std::shared_ptr<const Skeleton> skeleton_for(const ManifestRow& row) {
+  static std::map<std::string, std::shared_ptr<const Skeleton>> cache;
+  auto& sk = cache[row.skeleton];
+  if (!sk) sk = load_asf(data_path(row.skeleton));
+  return sk;
+}
+
+TEST(SharedData, ManifestListsThe288AsfAndAmcFiles) {
+  EXPECT_EQ(test::rows_with_extension("asf").size() + test::rows_with_extension("amc").size(), 288u);
+}
+
+TEST(SharedData, EveryAsfHas30BonesAnd62Dof) {
+  const auto rows = test::rows_with_extension("asf");
+  ASSERT_FALSE(rows.empty());
+  for (const ManifestRow* row : rows) {
+    SCOPED_TRACE(row->path);
+    const auto sk = load_asf(data_path(row->path));
+    EXPECT_EQ(sk->bone_count(), 31);  // 30 bonedata entries + root
+    EXPECT_EQ(sk->channel_count(), 62);
+    int with_dof = 0;
+    for (int b = 1; b < sk->bone_count(); ++b) with_dof += sk->bone(b).dofs.empty() ? 0 : 1;
+    EXPECT_EQ(with_dof, 28);
+    EXPECT_DOUBLE_EQ(sk->units().length, 0.45);
+    // Write -> read gives the same skeleton.
+    const auto again = parse_asf(write_asf(*sk));
+    ASSERT_EQ(again->bone_count(), sk->bone_count());
+    for (int b = 0; b < sk->bone_count(); ++b) {
+      EXPECT_EQ(again->bone(b).name, sk->bone(b).name);
+      EXPECT_EQ(again->bone(b).dofs, sk->bone(b).dofs);
+      EXPECT_EQ(again->bone(b).length, sk->bone(b).length);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(again->bone(b).axis_degrees[k], sk->bone(b).axis_degrees[k]);
+    }
+  }
+}
+
+TEST(SharedData, EveryAmcParsesWithManifestFramesAndRoundTrips) {
+  const auto rows = test::rows_with_extension("amc");
+  ASSERT_GE(rows.size(), 270u);
+  for (const ManifestRow* row : rows) {
+    SCOPED_TRACE(row->path);
+    const auto sk = skeleton_for(*row);
+    const Clip clip = load_amc(data_path(row->path), sk);
+    ASSERT_TRUE(row->frames.has_value());
+    EXPECT_EQ(clip.frames(), *row->frames);
+    EXPECT_EQ(clip.channels(), 62);
+    EXPECT_EQ(row->values_per_frame.value_or(0), 62);
+    // 29 bone lines per frame: every bone with DOF, the root included.
+    int lines = 0;
+    for (const Bone& b : sk->bones()) lines += b.dofs.empty() ? 0 : 1;
+    EXPECT_EQ(lines, 29);
+    const Clip back = parse_amc(write_amc(clip), sk);
+    EXPECT_EQ(back.frames(), clip.frames());
+    EXPECT_TRUE(back.data() == clip.data());
+  }
+}
+
+// Ten clips from six subjects of both datasets.
+std::vector<const ManifestRow*> fk_clips() {
+  const std::set<std::string> wanted = {"cmu/02/02_01.amc", "cmu/09/09_01.amc", "cmu/35/35_01.amc", "cmu/35/35_17.amc",
+                                        "cmu/91/91_10.amc", "cmu/13/13_39.amc", "cmu/01/01_01.amc"};
+  std::vector<const ManifestRow*> out;
+  std::set<std::string> hdm_actors;
+  for (const ManifestRow* r : test::rows_with_extension("amc")) {
+    if (wanted.count(r->path)) out.push_back(r);
+    if (r->dataset == "HDM05" && hdm_actors.insert(r->subject).second && hdm_actors.size() <= 3) out.push_back(r);
+  }
+  return out;
+}
+
+TEST(SharedData, AmcToBvhToFkMatchesAmcFk) {
+  const auto clips = fk_clips();
+  ASSERT_GE(clips.size(), 10u);
+  std::set<std::string> subjects;
+  for (const ManifestRow* row : clips) {
+    SCOPED_TRACE(row->path);
+    subjects.insert(row->dataset + row->subject);
+    const Clip amc = load_amc(data_path(row->path), skeleton_for(*row));
+    const JointPositions want = forward_kinematics(amc);
+    // Through BVH text, as `motiongen convert` writes it.
+    const std::string text = write_bvh(acclaim_to_bvh(amc));
+    const Clip bvh = parse_bvh(text);
+    EXPECT_EQ(write_bvh(bvh), text);  // BVH round trip
+    const JointPositions got = forward_kinematics(bvh);
+    const Skeleton& sk = *amc.skeleton();
+    double worst = 0;
+    for (int f = 0; f < amc.frames(); ++f) {
+      for (int b = 0; b < sk.bone_count(); ++b) {
+        const Bone& bone = sk.bone(b);
+        // The BVH point at the end of ASF bone b: a child's joint, or b's End Site.
+        const int q = b == 0 ? 0 : (!bone.children.empty() ? bone.children[0] : -1);
+        Vec3 p;
+        if (q >= 0) {
+          p = got.at(f, q);
+        } else {
+          int k = sk.bone_count();
+          for (int j = 0; j < b; ++j) k += sk.bone(j).children.empty() && j != 0 ? 1 : 0;
+          ASSERT_EQ(got.names[static_cast<std::size_t>(k)], bone.name + ".end");
+          p = got.at(f, k);
+        }
+        worst = std::max(worst, norm(want.at(f, b) - p));
+      }
+    }
+    EXPECT_LT(worst, 1e-3) << "worst joint error in skeleton length units";
+    // And back: BVH -> AMC + ASF loads again with the same positions.
+    const Clip amc2 = bvh_to_acclaim(bvh);
+    const auto asf2 = parse_asf(write_asf(*amc2.skeleton()));
+    const Clip reread = parse_amc(write_amc(amc2), asf2);
+    const JointPositions back = forward_kinematics(reread);
+    double worst_back = 0;
+    for (int f = 0; f < amc.frames(); f += 7)
+      for (int b = 0; b < sk.bone_count(); ++b) {
+        const int b2 = asf2->find_bone(sk.bone(b).name);
+        ASSERT_GE(b2, 0) << sk.bone(b).name;
+        worst_back = std::max(worst_back, norm(want.at(f, b) - back.at(f, b2)));
+      }
+    EXPECT_LT(worst_back, 1e-3);
+  }
+  EXPECT_GE(subjects.size(), 5u);
+}
+
+TEST(SharedData, AmcWithoutItsOwnAsfFindsTheManifestSkeleton) {
+  // Subject 09 has no 09.asf; the manifest names the ASF to use.
+  const ManifestRow* row = test::manifest().find("cmu/09/09_01.amc");
+  ASSERT_NE(row, nullptr);
+  ASSERT_FALSE(row->skeleton.empty());
+  EXPECT_EQ(std::filesystem::path(find_asf_for(data_path(row->path))).lexically_normal(),
+            std::filesystem::path(data_path(row->skeleton)).lexically_normal());
+}
+
+}  // namespace
+}  // namespace motiongen
