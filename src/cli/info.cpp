@@ -37,11 +37,7 @@ int run_info(const InfoArgs& a) {
   if (!a.asf.empty()) opt.asf = a.asf;
   if (a.fps > 0) opt.fps = a.fps;
   std::string asf_used;
-  if (extension_of(a.file) == "amc") {
-    asf_used = opt.asf ? *opt.asf : find_asf_for(a.file);
-    opt.asf = asf_used;
-  }
-  const Clip clip = load_motion(a.file, opt);
+  const Clip clip = load_motion(a.file, opt, &asf_used);
   const Skeleton& sk = *clip.skeleton();
   const int channels = clip.channels();
   std::vector<double> lo(static_cast<std::size_t>(channels), std::numeric_limits<double>::infinity());

@@ -30,6 +30,18 @@ int main(int argc, char** argv) {
   motiongen::cli::add_convert(app, registry);
   for (CLI::App* sub : app.get_subcommands({}))
     sub->set_version_flag("--version", std::string("motiongen ") + MOTIONGEN_VERSION);
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const auto& [sub, run] : registry.commands) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "motiongen: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

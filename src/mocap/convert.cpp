@@ -65,8 +65,8 @@ Clip acclaim_to_bvh(const Clip& clip) {
         else t[dof_axis(bone.dofs[d])] += v;
       }
       int c = joint.first_channel;
-      if (b == 0 && root_translates) {
-        for (int i = 0; i < 3; ++i) out[c++] = static_cast<float>(t[i]);
+      if (b == 0 && root_translates) {  // BVH root channels: the absolute position
+        for (int i = 0; i < 3; ++i) out[c++] = static_cast<float>(bone.offset[i] + t[i]);
       }
       if (!rotates[static_cast<std::size_t>(b)]) continue;
       const Mat3 m = bone.axis_matrix * local * bone.axis_matrix_inv;
@@ -108,7 +108,11 @@ Clip bvh_to_acclaim(const Clip& clip) {
   raw.has_root = true;
   raw.hierarchy_line = 1;
   raw.root.name = "root";
+  // BVH root position channels replace those axes of the OFFSET; the ASF root
+  // position keeps only the axes without a channel.
   raw.root.offset = sk.bone(0).offset;
+  for (Dof d : sk.bone(0).dofs)
+    if (is_translation(d)) (*raw.root.offset)[dof_axis(d)] = 0.0;
 
   // Source BVH channel of each AMC channel, in the order the ASF bones list them.
   std::vector<int> root_source;

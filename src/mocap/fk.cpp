@@ -39,6 +39,7 @@ JointPositions forward_kinematics(const Clip& clip) {
       const Bone& bone = sk.bone(b);
       Mat3 local = Mat3::identity();
       Vec3 translation{};
+      bool translated[3] = {false, false, false};
       double length = bone.length;
       for (std::size_t d = 0; d < bone.dofs.size(); ++d) {
         const double v = row[static_cast<std::size_t>(bone.first_channel) + d];
@@ -48,6 +49,7 @@ JointPositions forward_kinematics(const Clip& clip) {
           local = acclaim ? r * local : local * r;
         } else if (is_translation(dof)) {
           translation[dof_axis(dof)] += v;
+          translated[dof_axis(dof)] = true;
         } else {
           length += v;
         }
@@ -65,8 +67,13 @@ JointPositions forward_kinematics(const Clip& clip) {
           pos[b] = parent_pos + t + g * (length * bone.direction);
         }
       } else {
+        // A position channel replaces that axis of the OFFSET (as Blender and
+        // most BVH tools read it: the root's channels are its absolute position).
+        Vec3 at = bone.offset;
+        for (int k = 0; k < 3; ++k)
+          if (translated[k]) at[k] = translation[k];
         global[static_cast<std::size_t>(b)] = parent_rot * local;
-        pos[b] = parent_pos + parent_rot * (bone.offset + translation);
+        pos[b] = parent_pos + parent_rot * at;
         if (bone.end_site) pos[end_point++] = pos[b] + global[static_cast<std::size_t>(b)] * *bone.end_site;
       }
     }

@@ -5,7 +5,8 @@
 // point 0 is the root position. G_b = G_parent * C_b * R_b * C_b^-1 and
 // end_b = end_parent + G_b * (direction_b * length_b).
 // BVH: one point per joint (at the joint) followed by one per End Site;
-// W_j = W_parent * R_j and p_j = p_parent + W_parent * (offset_j + t_j).
+// W_j = W_parent * R_j and p_j = p_parent + W_parent * o_j, where o_j is the
+// OFFSET with each axis that has a position channel replaced by its value.
 // Positions are in the skeleton's length unit.
 #pragma once
 

@@ -39,7 +39,8 @@ std::string find_asf_for(const std::string& amc_path) {
     if (fs::is_regular_file(manifest, ec)) {
       const Manifest m = load_manifest(manifest.string());
       const std::string rel = fs::relative(file, dir, ec).generic_string();
-      if (const ManifestRow* row = m.find(rel); row && !row->skeleton.empty()) return (dir / row->skeleton).string();
+      if (const ManifestRow* row = m.find(rel); row && !row->skeleton.empty())
+        return (dir / row->skeleton).lexically_normal().string();
       tried.push_back(manifest.string() + " (no skeleton listed)");
       break;
     }
@@ -55,12 +56,18 @@ std::string find_asf_for(const std::string& amc_path) {
   throw Error(msg, amc_path);
 }
 
-Clip load_motion(const std::string& path, const LoadOptions& options) {
+Clip load_motion(const std::string& path, const LoadOptions& options, std::string* asf_used) {
   const std::string ext = extension_of(path);
   if (ext == "amc") {
+    const std::string data = read_file(path);  // a missing AMC is reported before a missing ASF
     const std::string asf = options.asf ? *options.asf : find_asf_for(path);
+    if (asf_used) *asf_used = asf;
     auto skeleton = load_asf(asf);
-    return load_amc(path, std::move(skeleton), options.fps);
+    try {
+      return parse_amc(data, std::move(skeleton), options.fps);
+    } catch (const Error& e) {
+      rethrow_with_file(e, path);
+    }
   }
   if (ext == "bvh") {
     return load_bvh(path);

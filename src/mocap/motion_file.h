@@ -20,6 +20,7 @@ struct LoadOptions {
 // folders that lists it. Throws Error naming what was tried.
 std::string find_asf_for(const std::string& amc_path);
 
-Clip load_motion(const std::string& path, const LoadOptions& options = {});
+// `asf_used`, when given, receives the ASF an AMC was read with.
+Clip load_motion(const std::string& path, const LoadOptions& options = {}, std::string* asf_used = nullptr);
 
 }  // namespace motiongen

@@ -1,1 +1,14 @@
+# Interop with a real client: headless Blender (Debian `blender`), label "interop".
+add_executable(blender_check blender_check.cpp)
+target_link_libraries(blender_check PRIVATE motiongen_mocap nlohmann_json::nlohmann_json)
+target_compile_options(blender_check PRIVATE ${MOTIONGEN_WARNINGS})
 
+find_program(BLENDER_EXECUTABLE blender)
+if(BLENDER_EXECUTABLE)
+  add_test(NAME interop.blender_bvh
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender_interop.sh $<TARGET_FILE:motiongen>
+                   $<TARGET_FILE:blender_check> ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender_work)
+  set_tests_properties(interop.blender_bvh PROPERTIES LABELS "interop" TIMEOUT 300)
+else()
+  message(WARNING "blender not found: the interop test is not registered (run scripts/setup.sh)")
+endif()
