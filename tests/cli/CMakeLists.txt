@@ -1,1 +1,50 @@
-# CLI contract tests: see cli_tests.cmake
+# The CLI contract (exit codes, one-line errors with FILE:LINE, no partial
+# output, JSON fields), tested by running the real binary.
+set(FIX ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(MG $<TARGET_FILE:motiongen>)
+set(CLIP ${MOTIONGEN_DATA_DIR}/cmu/35/35_01.amc)
+
+add_test(NAME cli.fixtures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_fixtures.sh ${MOTIONGEN_DATA_DIR} ${FIX})
+set_tests_properties(cli.fixtures PROPERTIES FIXTURES_SETUP cli_fixtures LABELS "cli")
+
+function(cli_test name)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED cli_fixtures LABELS "cli")
+endfunction()
+
+cli_test(version 0 "^motiongen [0-9]+\\.[0-9]+\\.[0-9]+$" - -- ${MG} --version)
+cli_test(info_version 0 "^motiongen [0-9]" - -- ${MG} info --version)
+cli_test(convert_version 0 "^motiongen [0-9]" - -- ${MG} convert --version)
+cli_test(help 0 "info" - -- ${MG} --help)
+cli_test(info_help 0 "Usage: motiongen info" - -- ${MG} info --help)
+cli_test(convert_help 0 "Usage: motiongen convert" - -- ${MG} convert --help)
+cli_test(no_command 2 - "^motiongen: error: " -- ${MG})
+cli_test(unknown_command 2 - "^motiongen: error: unknown command 'frobnicate'" -- ${MG} frobnicate)
+cli_test(unknown_option 2 - "^motiongen: error: .*--colour" -- ${MG} info ${CLIP} --colour)
+cli_test(info_missing_file 2 - "^motiongen: error: [^ ]*nothing\\.amc: cannot open" -- ${MG} info ${FIX}/nothing.amc)
+cli_test(info_no_skeleton 2 - "^motiongen: error: .*nothing_01\\.amc: no skeleton.*--asf" -- sh -c "cp ${CLIP} /tmp/nothing_01.amc && ${MG} info /tmp/nothing_01.amc")
+cli_test(info_text 0 "frames: +358" EMPTY -- ${MG} info ${CLIP})
+cli_test(info_json 0 "^\\{.*\\}$" EMPTY --json-has frames=358 --json-has bones=31 --json-has channels=62 --json-has fps=120.0
+         -- ${MG} info ${CLIP} --json)
+cli_test(info_json_asf_from_manifest 0 - - --json-has frames=148 --json-has bones=31
+         -- ${MG} info ${MOTIONGEN_DATA_DIR}/cmu/09/09_01.amc --json)
+cli_test(info_bad_number 2 - "^motiongen: error: [^ ]*35_90\\.amc:10: bone 'upperneck' value 1: 'abc' is not a number"
+         -- ${MG} info ${FIX}/35_90.amc)
+cli_test(info_truncated 2 - "^motiongen: error: [^ ]*35_91\\.amc:64: frame 3 is incomplete" -- ${MG} info ${FIX}/35_91.amc)
+cli_test(info_frame_order 2 - "^motiongen: error: [^ ]*35_92\\.amc:34: frame number 5 out of order" -- ${MG} info ${FIX}/35_92.amc)
+cli_test(info_garbage 2 - "^motiongen: error: [^ ]*garbage\\.amc:1: binary data" -- ${MG} info ${FIX}/garbage.amc --asf ${FIX}/35.asf)
+cli_test(info_bad_bvh 2 - "^motiongen: error: [^ ]*bad\\.bvh:15: frame 2 has 2 values.*the hierarchy has 3 channels" -- ${MG} info ${FIX}/bad.bvh)
+cli_test(convert_bad_input_writes_nothing 2 - "^motiongen: error: [^ ]*35_91\\.amc:64:" --absent ${FIX}/out_bad.bvh
+         -- ${MG} convert ${FIX}/35_91.amc ${FIX}/out_bad.bvh)
+cli_test(convert_bad_input_keeps_saved_file 2 - "^motiongen: error: " --keeps ${FIX}/saved.bvh "keep me"
+         -- ${MG} convert ${FIX}/35_90.amc ${FIX}/saved.bvh)
+cli_test(convert_bad_output_type 2 - "^motiongen: error: [^ ]*out\\.txt: output must end in \\.amc or \\.bvh" --absent ${FIX}/out.txt
+         -- ${MG} convert ${CLIP} ${FIX}/out.txt)
+cli_test(convert_unwritable 2 - "^motiongen: error: /nonexistent-dir/x\\.bvh: cannot write" -- ${MG} convert ${CLIP} /nonexistent-dir/x.bvh)
+cli_test(convert_amc_to_bvh 0 "^wrote [^ ]*35_01\\.bvh \\(358 frames at 120 fps\\)$" EMPTY -- ${MG} convert ${CLIP} ${FIX}/35_01.bvh)
+cli_test(convert_resample 0 "90 frames at 30 fps" EMPTY -- ${MG} convert ${CLIP} ${FIX}/35_01_30.amc --fps 30 --asf ${FIX}/35.asf)
+cli_test(convert_bad_fps 2 - "^motiongen: error: .*--fps" -- ${MG} convert ${CLIP} ${FIX}/x.bvh --fps -3)
+# BVH -> AMC writes the ASF beside it, and the pair loads again.
+cli_test(convert_bvh_to_amc_pair 0 - - --json-has frames=358 --json-has bones=31
+         -- sh -c "${MG} convert ${CLIP} ${FIX}/pair.bvh >/dev/null && ${MG} convert ${FIX}/pair.bvh ${FIX}/pair.amc >/dev/null && ${MG} info ${FIX}/pair.amc --json")
