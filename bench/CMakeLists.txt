@@ -1,1 +1,4 @@
-
+add_executable(amc_parse_bench amc_parse_bench.cpp)
+target_link_libraries(amc_parse_bench PRIVATE motiongen_mocap)
+target_compile_options(amc_parse_bench PRIVATE ${MOTIONGEN_WARNINGS})
+target_compile_definitions(amc_parse_bench PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")

@@ -8,6 +8,7 @@ add_executable(mocap_tests
   mocap/bvh_test.cpp
   mocap/clip_test.cpp
   mocap/convert_test.cpp
+  mocap/fk_golden_test.cpp
   mocap/math_test.cpp
   mocap/shared_data_test.cpp
   mocap/text_test.cpp
@@ -15,7 +16,8 @@ add_executable(mocap_tests
 target_include_directories(mocap_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(mocap_tests PRIVATE motiongen_mocap GTest::gtest GTest::gtest_main)
 target_compile_options(mocap_tests PRIVATE ${MOTIONGEN_WARNINGS})
-target_compile_definitions(mocap_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
+target_compile_definitions(mocap_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}"
+                                                MOTIONGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(mocap_tests TEST_PREFIX "mocap." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)

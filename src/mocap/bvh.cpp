@@ -60,7 +60,7 @@ class HierarchyParser {
     raw.root_line = r.line;
     raw.root.line = r.line;
     raw.root.name = name_after(r);
-    joint_body(raw, raw.root, true);
+    joint_body(raw, raw.root, 0);
     if (pos_ < t_.size()) {
       const Token& x = t_[pos_];
       if (x.text == "ROOT") fail(x.line, "a second ROOT: files with several skeletons are not supported");
@@ -103,7 +103,8 @@ class HierarchyParser {
     return v;
   }
 
-  void joint_body(RawSkeleton& raw, RawBone& bone, bool is_root) {
+  void joint_body(RawSkeleton& raw, RawBone& bone, int depth) {
+    if (depth > kMaxDepth) fail(bone.line, "joints nested deeper than " + std::to_string(kMaxDepth) + " levels");
     expect("{");
     bool has_offset = false, has_channels = false;
     const std::string name = bone.name;
@@ -141,7 +142,7 @@ class HierarchyParser {
         child.parent = name;
         raw.bones.push_back(RawBone{});
         const std::size_t slot = raw.bones.size() - 1;
-        joint_body(raw, child, false);
+        joint_body(raw, child, depth + 1);
         raw.bones[slot] = std::move(child);
       } else if (x.text == "End") {
         const Token& s = take("'Site'");
@@ -160,9 +161,9 @@ class HierarchyParser {
       }
     }
     if (!has_offset) fail(bone.line, "joint '" + name + "' has no OFFSET");
-    (void)is_root;
   }
 
+  static constexpr int kMaxDepth = 1000;
   std::vector<Token> t_;
   std::size_t pos_ = 0;
   int end_line_;
@@ -221,7 +222,9 @@ Clip parse_bvh(std::string_view data) {
     fail(reader.line_number(), "Frame Time must be a positive number, found " + text::quote(value));
 
   std::vector<float> values;
-  values.reserve(static_cast<std::size_t>(std::min<long long>(frames, 1 << 22)) * static_cast<std::size_t>(channels));
+  // A frame row takes at least 2 bytes per channel: never reserve beyond what the file can hold.
+  const std::size_t max_rows = reader.remaining_bytes() / (2 * static_cast<std::size_t>(std::max(channels, 1))) + 1;
+  values.reserve(std::min(static_cast<std::size_t>(frames), max_rows) * static_cast<std::size_t>(channels));
   long long row = 0;
   while (reader.next(line)) {
     const int ln = reader.line_number();

@@ -21,6 +21,7 @@ class LineReader {
   // Throws Error (with the line number) on a NUL byte or an overlong line.
   bool next(std::string_view& line);
   int line_number() const { return line_; }  // of the line last returned
+  std::size_t remaining_bytes() const { return data_.size() - pos_; }
 
  private:
   std::string_view data_;

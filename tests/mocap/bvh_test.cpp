@@ -90,6 +90,28 @@ TEST(Bvh, ChannelOrderDefinesRotationOrder) {
   EXPECT_NEAR(q.at(0, 2).y, 5.0, 1e-9);
 }
 
+TEST(Bvh, PositionChannelsReplaceTheirOffsetAxes) {
+  // As Blender writes non-root joints: 6 channels, the position channels give
+  // the joint's location in its parent's frame (the OFFSET is the rest pose).
+  Lines l = with(kBvh, 9, "\t\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
+  l = with(with(l, 17, "Frames: 1"), 19, "1 2 3 0 0 0 0 7 0 0 0 0");
+  l = erased(l, 20, 20);
+  const JointPositions p = forward_kinematics(parse_bvh(join(l)));
+  EXPECT_NEAR(p.at(0, 0).x, 1, 1e-12);  // root channels: absolute position
+  EXPECT_NEAR(p.at(0, 0).z, 3, 1e-12);
+  EXPECT_NEAR(p.at(0, 1).x, 1, 1e-12);  // chest at root + (0, 7, 0), not + (0, 12, 0)
+  EXPECT_NEAR(p.at(0, 1).y, 9, 1e-12);
+}
+
+TEST(Bvh, JointNamesWithSpacesAndBracesOnTheSameLine) {
+  const Clip c = parse_bvh(
+      "HIERARCHY\nROOT Hips {\n OFFSET 0 0 0 CHANNELS 3 Zrotation Xrotation Yrotation\n JOINT Left Arm {\n"
+      "  OFFSET 1 0 0\n  CHANNELS 1 Zrotation End Site { OFFSET 1 0 0 } } }\nMOTION\nFrames: 1\nFrame Time: 0.5\n1 2 3 90\n");
+  EXPECT_EQ(c.skeleton()->bone(1).name, "Left Arm");
+  EXPECT_EQ(c.channel_names()[3], "Left Arm.rz");
+  EXPECT_DOUBLE_EQ(c.fps(), 2.0);
+}
+
 std::vector<BadInput> bad_bvh() {
   const Lines& b = kBvh;
   return {

@@ -2,6 +2,7 @@
 // trips, and conversion checked by forward kinematics on real clips.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -123,6 +124,7 @@ TEST(SharedData, AmcToBvhToFkMatchesAmcFk) {
       }
     }
     EXPECT_LT(worst, 1e-3) << "worst joint error in skeleton length units";
+    std::printf("%-40s AMC->BVH FK worst %.2e units", row->path.c_str(), worst);
     // And back: BVH -> AMC + ASF loads again with the same positions.
     const Clip amc2 = bvh_to_acclaim(bvh);
     const auto asf2 = parse_asf(write_asf(*amc2.skeleton()));
@@ -136,6 +138,7 @@ TEST(SharedData, AmcToBvhToFkMatchesAmcFk) {
         worst_back = std::max(worst_back, norm(want.at(f, b) - back.at(f, b2)));
       }
     EXPECT_LT(worst_back, 1e-3);
+    std::printf(", BVH->AMC %.2e\n", worst_back);
   }
   EXPECT_GE(subjects.size(), 5u);
 }

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Configures and builds motiongen (Release) in build/.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  ${MOTIONGEN_DATA_DIR:+-DMOTIONGEN_DATA_DIR="$MOTIONGEN_DATA_DIR"} >/dev/null
+ninja -C "$root/build"

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that motiongen's build, tests and tools need.
+# Idempotent and non-interactive; run as root (or with sudo available).
+set -euo pipefail
+packages=(
+  # build
+  cmake ninja-build g++ pkg-config
+  # libraries
+  nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libcpp-httplib-dev libtbb-dev libsvm-dev libtorch-dev libopenblas0-openmp
+  # fuzzing (libFuzzer, sanitizers)
+  clang libclang-rt-14-dev
+  # interop test client, plots, browser test, reference values
+  blender gnuplot-nox chromium python3-numpy python3-torch
+  # viewer assets (three.js from npm)
+  nodejs
+)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
