@@ -39,6 +39,12 @@ target_include_directories(motiongen_mocap PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(motiongen_mocap PRIVATE ${MOTIONGEN_WARNINGS})
 set_target_properties(motiongen_mocap PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# --- dtw: dynamic time warping (single pair, paths, SIMD batch) ---
+find_package(OpenMP REQUIRED)
+add_library(motiongen_dtw src/dtw/dtw.cpp src/dtw/batch.cpp)
+target_link_libraries(motiongen_dtw PUBLIC motiongen_mocap OpenMP::OpenMP_CXX)
+target_compile_options(motiongen_dtw PRIVATE ${MOTIONGEN_WARNINGS})
+
 if(NOT MOTIONGEN_FUZZ)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 REQUIRED)

@@ -2,3 +2,8 @@ add_executable(amc_parse_bench amc_parse_bench.cpp)
 target_link_libraries(amc_parse_bench PRIVATE motiongen_mocap)
 target_compile_options(amc_parse_bench PRIVATE ${MOTIONGEN_WARNINGS})
 target_compile_definitions(amc_parse_bench PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
+
+add_executable(dtw_bench dtw_bench.cpp)
+target_include_directories(dtw_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(dtw_bench PRIVATE motiongen_dtw)
+target_compile_options(dtw_bench PRIVATE ${MOTIONGEN_WARNINGS})

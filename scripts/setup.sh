@@ -6,7 +6,7 @@ packages=(
   # build
   cmake ninja-build g++ pkg-config
   # libraries
-  nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   libcpp-httplib-dev libtbb-dev libsvm-dev libtorch-dev libopenblas0-openmp
   # fuzzing (libFuzzer, sanitizers)
   clang libclang-rt-14-dev

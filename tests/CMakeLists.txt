@@ -20,5 +20,11 @@ target_compile_definitions(mocap_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_D
                                                 MOTIONGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(mocap_tests TEST_PREFIX "mocap." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+add_executable(dtw_tests dtw/dtw_test.cpp)
+target_include_directories(dtw_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(dtw_tests PRIVATE motiongen_dtw GTest::gtest GTest::gtest_main)
+target_compile_options(dtw_tests PRIVATE ${MOTIONGEN_WARNINGS})
+gtest_discover_tests(dtw_tests TEST_PREFIX "dtw." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(cli)
 add_subdirectory(interop)

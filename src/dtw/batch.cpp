@@ -1,0 +1,126 @@
+// Batch DTW: pairs of equal lengths run in 16 SIMD lanes (one pair per lane),
+// the band windows are shared, and groups are spread over OpenMP threads.
+// Buffers are allocated once per thread per call, never per pair or cell.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "dtw/dtw.h"
+#include "mocap/error.h"
+
+namespace motiongen::dtw {
+
+namespace {
+
+constexpr int kLanes = 16;
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+struct LaneBuffers {
+  std::vector<float> a, b, prev, cur;
+  std::vector<int> lo, hi;
+};
+
+// Rows are stored with one sentinel column in front (index j + 1), and every
+// cell a row reads outside the previous row's window holds +inf, so the cell
+// update has no branches: c[j] = min(c[j-1], p[j], p[j-1]) + |a_i - b_j|.
+// Windows only move right, so keeping that invariant costs O(1) per row.
+__attribute__((target_clones("avx2", "default")))
+void run_group(const float* A, const float* B, int n, int m, const int* wlo, const int* whi, float* prev, float* cur,
+               float* out) {
+  constexpr std::ptrdiff_t L = kLanes;
+  // Row -1: +inf everywhere up to row 0's end, except the virtual origin p[-1] = 0.
+  for (int j = -1; j <= whi[0]; ++j)
+    for (int l = 0; l < L; ++l) prev[(j + 1) * L + l] = j == -1 ? 0.0f : kInf;
+  for (int i = 0; i < n; ++i) {
+    const int lo = wlo[i], hi = whi[i];
+    const float* ai = A + static_cast<std::ptrdiff_t>(i) * L;
+    float* c = cur + L;  // c[j * L] is column j
+    const float* p = prev + L;
+    for (int l = 0; l < L; ++l) c[(lo - 1) * L + l] = kInf;
+    for (int j = lo; j <= hi; ++j) {
+      const float* bj = B + static_cast<std::ptrdiff_t>(j) * L;
+      float* cj = c + static_cast<std::ptrdiff_t>(j) * L;
+      const float* pj = p + static_cast<std::ptrdiff_t>(j) * L;
+      for (int l = 0; l < L; ++l) {
+        const float best = std::min(std::min(cj[l - L], pj[l]), pj[l - L]);
+        cj[l] = best + std::fabs(ai[l] - bj[l]);
+      }
+    }
+    // Cells the next row may read beyond this row's end must be +inf.
+    const int next_hi = i + 1 < n ? whi[i + 1] : hi;
+    for (int j = hi + 1; j <= next_hi; ++j)
+      for (int l = 0; l < L; ++l) c[static_cast<std::ptrdiff_t>(j) * L + l] = kInf;
+    std::swap(prev, cur);
+  }
+  for (int l = 0; l < L; ++l) out[l] = prev[static_cast<std::ptrdiff_t>(m) * L + l];
+}
+
+}  // namespace
+
+void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* out, int threads) {
+  if (pairs.empty()) return;
+  // Group pairs by (n, m), then into chunks of kLanes.
+  std::vector<int> order(pairs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    const Pair& p = pairs[static_cast<std::size_t>(x)];
+    const Pair& q = pairs[static_cast<std::size_t>(y)];
+    return p.n != q.n ? p.n < q.n : p.m < q.m;
+  });
+  std::vector<std::pair<int, int>> groups;  // [begin, end) in order
+  for (std::size_t s = 0; s < order.size();) {
+    const Pair& first = pairs[static_cast<std::size_t>(order[s])];
+    std::size_t e = s;
+    while (e < order.size() && e - s < static_cast<std::size_t>(kLanes) &&
+           pairs[static_cast<std::size_t>(order[e])].n == first.n && pairs[static_cast<std::size_t>(order[e])].m == first.m)
+      ++e;
+    groups.emplace_back(static_cast<int>(s), static_cast<int>(e));
+    s = e;
+  }
+  int max_n = 0, max_m = 0;
+  for (const Pair& p : pairs) {
+    max_n = std::max(max_n, p.n);
+    max_m = std::max(max_m, p.m);
+  }
+  // Validate lengths and the band outside the parallel region (errors throw here).
+  for (const Pair& p : pairs)
+    if (p.n <= 0 || p.m <= 0 || !p.a || !p.b) throw Error("DTW of an empty sequence");
+  if (band.radius < 0) throw Error("DTW band radius must be >= 0");
+
+  const int nthreads = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel num_threads(nthreads)
+  {
+    LaneBuffers buf;
+    buf.a.resize(static_cast<std::size_t>(max_n) * kLanes);
+    buf.b.resize(static_cast<std::size_t>(max_m) * kLanes);
+    buf.prev.resize(static_cast<std::size_t>(max_m + 1) * kLanes);
+    buf.cur.resize(static_cast<std::size_t>(max_m + 1) * kLanes);
+    buf.lo.reserve(static_cast<std::size_t>(max_n));
+    buf.hi.reserve(static_cast<std::size_t>(max_n));
+    int cached_n = -1, cached_m = -1;
+    float result[kLanes];
+#pragma omp for schedule(dynamic, 4)
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const auto [s, e] = groups[g];
+      const Pair& first = pairs[static_cast<std::size_t>(order[static_cast<std::size_t>(s)])];
+      const int n = first.n, m = first.m;
+      if (n != cached_n || m != cached_m) {
+        band_windows(n, m, band, buf.lo, buf.hi);
+        cached_n = n;
+        cached_m = m;
+      }
+      for (int l = 0; l < kLanes; ++l) {
+        const Pair& p = pairs[static_cast<std::size_t>(order[static_cast<std::size_t>(std::min(s + l, e - 1))])];
+        for (int i = 0; i < n; ++i) buf.a[static_cast<std::size_t>(i) * kLanes + static_cast<std::size_t>(l)] = p.a[i];
+        for (int j = 0; j < m; ++j) buf.b[static_cast<std::size_t>(j) * kLanes + static_cast<std::size_t>(l)] = p.b[j];
+      }
+      run_group(buf.a.data(), buf.b.data(), n, m, buf.lo.data(), buf.hi.data(), buf.prev.data(), buf.cur.data(), result);
+      for (int l = 0; l < e - s; ++l) out[order[static_cast<std::size_t>(s + l)]] = result[l];
+    }
+  }
+}
+
+}  // namespace motiongen::dtw

@@ -1,0 +1,57 @@
+// Dynamic time warping of one-dimensional sequences (one DOF each), the cost
+// of the paper's Eq. 1: |a_t - b_q| per cell, summed along the warping path
+// with the symmetric step pattern (i-1,j), (i,j-1), (i-1,j-1).
+//
+// Band: the Sakoe-Chiba band of `radius` cells around the length-normalised
+// diagonal, c_i = i * (m-1) / (n-1): row i may use columns
+// [ceil(c_i - r), floor(c_i + r)], clamped to [0, m-1] (the column nearest c_i
+// where that is empty), with three additions
+// that keep a path possible whatever the lengths: row 0 starts at column 0,
+// the last row ends at column m-1, and each row starts no later than one
+// column after the previous row ended. `full` lifts the band (classic DTW).
+// The paper's |t - q| <= 3 is radius 3 for equal lengths.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+namespace motiongen::dtw {
+
+struct Band {
+  int radius = 3;
+  bool full = false;
+};
+
+// Column window [lo[i], hi[i]] of each row i (vectors resized to n).
+void band_windows(int n, int m, const Band& band, std::vector<int>& lo, std::vector<int>& hi);
+
+// Scratch space reused across calls (no allocation once it has grown).
+struct Workspace {
+  std::vector<int> lo, hi;
+  std::vector<float> prev, cur;
+  std::vector<float> matrix;      // banded accumulated costs, for paths
+  std::vector<int> row_offset;
+};
+
+// DTW distance of a (n values, stride as) and b (m values, stride bs).
+float distance(const float* a, int n, int as, const float* b, int m, int bs, const Band& band, Workspace& ws);
+inline float distance(const std::vector<float>& a, const std::vector<float>& b, const Band& band, Workspace& ws) {
+  return distance(a.data(), static_cast<int>(a.size()), 1, b.data(), static_cast<int>(b.size()), 1, band, ws);
+}
+
+// Distance and the warping path (pairs (i, j) from (0,0) to (n-1, m-1)).
+float distance_with_path(const float* a, int n, int as, const float* b, int m, int bs, const Band& band,
+                         Workspace& ws, std::vector<std::pair<int, int>>& path);
+
+// Many pairs at once. Pair p compares a[p] (length n[p]) with b[p] (length
+// m[p]), both contiguous. Pairs with equal lengths run 16 at a time in SIMD
+// lanes; groups are spread over `threads` threads (<= 0: all cores).
+struct Pair {
+  const float* a = nullptr;
+  int n = 0;
+  const float* b = nullptr;
+  int m = 0;
+};
+void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* out, int threads = 1);
+
+}  // namespace motiongen::dtw
