@@ -26,7 +26,9 @@ add_library(motiongen_mocap
   src/mocap/asf.cpp
   src/mocap/bvh.cpp
   src/mocap/clip.cpp
+  src/mocap/container.cpp
   src/mocap/convert.cpp
+  src/mocap/dataset.cpp
   src/mocap/error.cpp
   src/mocap/fk.cpp
   src/mocap/io.cpp
@@ -45,17 +47,38 @@ add_library(motiongen_dtw src/dtw/dtw.cpp src/dtw/batch.cpp)
 target_link_libraries(motiongen_dtw PUBLIC motiongen_mocap OpenMP::OpenMP_CXX)
 target_compile_options(motiongen_dtw PRIVATE ${MOTIONGEN_WARNINGS})
 
+find_package(ZLIB REQUIRED)
+target_link_libraries(motiongen_mocap PUBLIC ZLIB::ZLIB)
+
 if(NOT MOTIONGEN_FUZZ)
   find_package(nlohmann_json 3 REQUIRED)
+
+  # --- features: per-frame features and normalisation ---
+  add_library(motiongen_features src/features/features.cpp)
+  target_link_libraries(motiongen_features PUBLIC motiongen_mocap)
+  target_compile_options(motiongen_features PRIVATE ${MOTIONGEN_WARNINGS})
+
+  # --- discriminator: templates, crucial joints, recognition, model files ---
+  add_library(motiongen_discriminator src/discriminator/discriminator.cpp src/discriminator/model_io.cpp)
+  target_link_libraries(motiongen_discriminator PUBLIC motiongen_features motiongen_dtw PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_options(motiongen_discriminator PRIVATE ${MOTIONGEN_WARNINGS})
+
   find_package(CLI11 REQUIRED)
+
+  # --- eval: protocols, baselines, reports ---
+  add_library(motiongen_eval src/eval/discriminator_eval.cpp)
+  target_link_libraries(motiongen_eval PUBLIC motiongen_discriminator PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_options(motiongen_eval PRIVATE ${MOTIONGEN_WARNINGS})
 
   # --- cli: thin front end ---
   add_executable(motiongen
     src/cli/main.cpp
     src/cli/info.cpp
-    src/cli/convert.cpp)
+    src/cli/convert.cpp
+    src/cli/discriminator_cmd.cpp
+    src/cli/eval_cmd.cpp)
   target_include_directories(motiongen PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(motiongen PRIVATE motiongen_mocap nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_link_libraries(motiongen PRIVATE motiongen_eval nlohmann_json::nlohmann_json CLI11::CLI11)
   target_compile_options(motiongen PRIVATE ${MOTIONGEN_WARNINGS})
 
   if(MOTIONGEN_BUILD_TESTS)

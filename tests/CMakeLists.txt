@@ -26,5 +26,12 @@ target_link_libraries(dtw_tests PRIVATE motiongen_dtw GTest::gtest GTest::gtest_
 target_compile_options(dtw_tests PRIVATE ${MOTIONGEN_WARNINGS})
 gtest_discover_tests(dtw_tests TEST_PREFIX "dtw." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+add_executable(discriminator_tests discriminator/discriminator_test.cpp support/test_data.cpp)
+target_include_directories(discriminator_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(discriminator_tests PRIVATE motiongen_discriminator GTest::gtest GTest::gtest_main)
+target_compile_options(discriminator_tests PRIVATE ${MOTIONGEN_WARNINGS})
+target_compile_definitions(discriminator_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
+gtest_discover_tests(discriminator_tests TEST_PREFIX "discriminator." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(cli)
 add_subdirectory(interop)

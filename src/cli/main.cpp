@@ -28,12 +28,14 @@ int main(int argc, char** argv) {
   motiongen::cli::Registry registry;
   motiongen::cli::add_info(app, registry);
   motiongen::cli::add_convert(app, registry);
+  motiongen::cli::add_discriminator(app, registry);
+  motiongen::cli::add_eval(app, registry);
   for (CLI::App* sub : app.get_subcommands({}))
     sub->set_version_flag("--version", std::string("motiongen ") + MOTIONGEN_VERSION);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;
-    for (const auto& [sub, run] : registry.commands) {
+    for (const CLI::App* sub : app.get_subcommands({})) {
       known = known || sub->get_name() == argv[1];
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }

@@ -1,0 +1,222 @@
+// `motiongen discriminator train` and `motiongen recognize`.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "discriminator/discriminator.h"
+#include "mocap/dataset.h"
+#include "mocap/error.h"
+#include "mocap/io.h"
+#include "mocap/manifest.h"
+#include "mocap/motion_file.h"
+
+namespace motiongen::cli {
+namespace {
+
+namespace d = discriminator;
+
+struct TrainArgs {
+  std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler";
+  int window = 120, stride = 60, threads = 0, band = 3;
+  bool full_band = false;
+  double threshold = 0.995;
+};
+
+int run_train(const TrainArgs& a) {
+  const Manifest m = load_manifest(a.manifest);
+  DatasetFilter f;
+  f.styles = split_list(a.styles);
+  if (f.styles.size() < 2) throw Error("--styles needs at least two styles, comma-separated");
+  f.subjects = split_list(a.subjects);
+  f.exclude_subjects = split_list(a.exclude);
+  const std::string root = a.root.empty() ? m.root : a.root;
+  if (stderr_is_terminal()) std::fprintf(stderr, "loading clips ...\n");
+  const auto clips = load_dataset(m, root, f);
+  std::vector<d::TrainingClip> train;
+  for (const auto& c : clips) train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+  d::Settings s;
+  s.window = a.window;
+  s.stride = a.stride;
+  s.band_radius = a.band;
+  s.full_band = a.full_band;
+  s.method = a.method == "dba" ? d::TemplateMethod::dba : d::TemplateMethod::paper;
+  s.features = features::kind_from_name(a.features);
+  s.crucial_threshold = a.threshold;
+  s.threads = a.threads;
+  const d::Model model = d::train(train, f.styles, s, [](const std::string& msg) {
+    if (stderr_is_terminal()) std::fprintf(stderr, "%s\n", msg.c_str());
+  });
+  d::save(model, a.out);
+  std::printf("styles:");
+  for (std::size_t i = 0; i < model.styles.size(); ++i) {
+    int n = 0;
+    for (const auto& t : train) n += t.style == model.styles[i] ? 1 : 0;
+    std::printf(" %s (%d clips)%s", model.styles[i].c_str(), n, i + 1 < model.styles.size() ? "," : "\n");
+  }
+  std::printf("training: %d clips, %d windows of %d frames (stride %d), %zu %s features, templates: %s\n",
+              model.training_clips, model.training_windows, s.window, s.stride, model.channels.size(),
+              features::kind_name(s.features).c_str(), d::method_name(s.method).c_str());
+  std::printf("crucial joints (%zu, %zu DOF): ", model.crucial_joints.size(), model.crucial_channels.size());
+  for (std::size_t i = 0; i < model.crucial_joints.size(); ++i)
+    std::printf("%s%s", model.crucial_joints[i].c_str(), i + 1 < model.crucial_joints.size() ? " " : "\n");
+  std::printf("  rule: %s\n", model.crucial_rule.c_str());
+  if (!model.paper_rule_can_accept())
+    std::printf("  note: the paper's threshold (9/5) h = %.1f votes exceeds the %zu crucial DOF: "
+                "the paper rule can never accept with this model; use --rule calibrated\n",
+                model.paper_threshold_per_window(), model.crucial_channels.size());
+  std::printf("calibrated rule: agreement >= %.3f and per-style distance limits\n", model.agreement_threshold);
+  std::printf("wrote %s\n", a.out.c_str());
+  return 0;
+}
+
+struct RecognizeArgs {
+  std::string model, manifest, asf, rule;
+  std::vector<std::string> files;
+  bool json = false;
+  int threads = 1;
+};
+
+int run_recognize(const RecognizeArgs& a) {
+  const d::Model model = d::load(a.model);
+  const d::Rule rule = a.rule.empty() ? (model.paper_rule_can_accept() ? d::Rule::calibrated : d::Rule::calibrated)
+                                      : (a.rule == "paper" ? d::Rule::paper : d::Rule::calibrated);
+  std::unique_ptr<Manifest> manifest;
+  if (!a.manifest.empty()) manifest = std::make_unique<Manifest>(load_manifest(a.manifest));
+  for (const std::string& file : a.files) {
+    LoadOptions opt;
+    if (!a.asf.empty()) opt.asf = a.asf;
+    if (manifest && !opt.asf) {
+      std::error_code ec;
+      const std::string rel =
+          std::filesystem::relative(std::filesystem::absolute(file, ec), std::filesystem::absolute(manifest->root, ec), ec)
+              .generic_string();
+      if (const ManifestRow* row = manifest->find(rel); row && !row->skeleton.empty()) opt.asf = manifest->root + "/" + row->skeleton;
+    }
+    const Clip clip = load_motion(file, opt);
+    if (clip.skeleton()->convention() != Convention::acclaim)
+      throw Error("recognition reads AMC clips; convert this BVH with `motiongen convert` first is not enough either: "
+                  "BVH input is not supported yet",
+                  file);
+    const d::Recognition r = d::recognize(model, clip, a.threads);
+    const bool accepted = r.accepted(rule);
+    const std::string best = model.styles[static_cast<std::size_t>(r.best)];
+    if (a.json) {
+      nlohmann::json j;
+      j["file"] = file;
+      j["style"] = accepted ? nlohmann::json(best) : nlohmann::json(nullptr);
+      j["accepted"] = accepted;
+      j["nearest_style"] = best;
+      j["rule"] = d::rule_name(rule);
+      nlohmann::json votes = nlohmann::json::object();
+      for (std::size_t i = 0; i < model.styles.size(); ++i) votes[model.styles[i]] = r.votes[i];
+      j["votes"] = votes;
+      j["threshold"] = rule == d::Rule::paper ? r.paper_threshold
+                                              : model.agreement_threshold * static_cast<double>(model.crucial_channels.size()) * r.windows;
+      j["paper"] = {{"accepted", r.accepted_paper}, {"threshold", r.paper_threshold}};
+      j["calibrated"] = {{"accepted", r.accepted_calibrated},
+                         {"agreement", r.agreement},
+                         {"min_agreement", model.agreement_threshold},
+                         {"distance", r.distance},
+                         {"max_distance", model.distance_limit[static_cast<std::size_t>(r.best)]}};
+      nlohmann::json wins = nlohmann::json::array();
+      for (const auto& w : r.window_votes) {
+        nlohmann::json wv = nlohmann::json::object();
+        for (std::size_t i = 0; i < model.styles.size(); ++i) wv[model.styles[i]] = w.votes[i];
+        wins.push_back({{"start", w.start}, {"style", model.styles[static_cast<std::size_t>(w.style)]}, {"votes", wv}});
+      }
+      j["windows"] = wins;
+      std::cout << j.dump() << "\n";
+    } else {
+      std::printf("%s: %s (%s rule; nearest %s with %d of %d votes, %d window%s)\n", file.c_str(),
+                  accepted ? best.c_str() : "not in the database", d::rule_name(rule).c_str(), best.c_str(),
+                  r.votes[static_cast<std::size_t>(r.best)], static_cast<int>(model.crucial_channels.size()) * r.windows,
+                  r.windows, r.windows == 1 ? "" : "s");
+    }
+  }
+  return 0;
+}
+
+struct ShowArgs {
+  std::string model;
+  bool json = false;
+};
+
+int run_show(const ShowArgs& a) {
+  const d::Model m = d::load(a.model);
+  nlohmann::json j;
+  j["styles"] = m.styles;
+  j["features"] = features::kind_name(m.settings.features);
+  j["template"] = d::method_name(m.settings.method);
+  j["window"] = m.settings.window;
+  j["stride"] = m.settings.stride;
+  j["band_radius"] = m.settings.band_radius;
+  j["training_clips"] = m.training_clips;
+  j["training_windows"] = m.training_windows;
+  j["crucial_joints"] = m.crucial_joints;
+  j["crucial_rule"] = m.crucial_rule;
+  j["paper_rule_can_accept"] = m.paper_rule_can_accept();
+  j["agreement_threshold"] = m.agreement_threshold;
+  nlohmann::json acc = nlohmann::json::object();
+  for (std::size_t c = 0; c < m.channels.size(); ++c) acc[m.channels[c]] = m.channel_accuracy[c];
+  j["dof_accuracy"] = acc;
+  if (a.json) {
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::printf("styles: %zu, training: %d clips / %d windows, features %s, templates %s\n", m.styles.size(),
+              m.training_clips, m.training_windows, features::kind_name(m.settings.features).c_str(),
+              d::method_name(m.settings.method).c_str());
+  std::printf("%-16s %8s %s\n", "DOF", "Alg.2 R", "");
+  for (std::size_t c = 0; c < m.channels.size(); ++c) {
+    const bool crucial = std::find(m.crucial_channels.begin(), m.crucial_channels.end(), static_cast<int>(c)) != m.crucial_channels.end();
+    std::printf("%-16s %8.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], crucial ? "crucial" : "");
+  }
+  std::printf("crucial joints: %s\n", m.crucial_rule.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_discriminator(CLI::App& app, Registry& registry) {
+  CLI::App* group = app.add_subcommand("discriminator", "Train the style discriminator");
+  group->require_subcommand(1);
+  auto t = std::make_shared<TrainArgs>();
+  CLI::App* train = group->add_subcommand("train", "Build templates, crucial joints and thresholds from a manifest");
+  train->add_option("--manifest", t->manifest, "MANIFEST.tsv")->required();
+  train->add_option("--styles", t->styles, "styles to learn, comma-separated (exact `style` column values)")->required();
+  train->add_option("-o,--output", t->out, "model file to write")->required();
+  train->add_option("--root", t->root, "folder the manifest paths are relative to (default: the manifest's)");
+  train->add_option("--subjects", t->subjects, "only these subjects (comma-separated)");
+  train->add_option("--exclude-subjects", t->exclude, "leave these subjects out");
+  train->add_option("--template", t->method, "paper (Alg. 1) or dba")->check(CLI::IsMember({"paper", "dba"}));
+  train->add_option("--features", t->features, "euler (the paper's 59 DOF) or expmap")->check(CLI::IsMember({"euler", "expmap"}));
+  train->add_option("--window", t->window, "window length in frames (default 120)")->check(CLI::PositiveNumber);
+  train->add_option("--stride", t->stride, "frames between windows (default 60)")->check(CLI::PositiveNumber);
+  train->add_option("--band", t->band, "DTW band radius in frames (default 3)")->check(CLI::NonNegativeNumber);
+  train->add_flag("--full-band", t->full_band, "classic DTW without a band");
+  train->add_option("--crucial-threshold", t->threshold, "Alg. 2 accuracy threshold (default 0.995)");
+  train->add_option("--threads", t->threads, "threads (default: all cores)");
+  registry.commands.emplace_back(train, [t] { return run_train(*t); });
+  auto sh = std::make_shared<ShowArgs>();
+  CLI::App* show = group->add_subcommand("show", "Print a model's styles, per-DOF accuracy (Alg. 2) and crucial joints");
+  show->add_option("MODEL", sh->model, "discriminator model")->required();
+  show->add_flag("--json", sh->json, "one JSON object");
+  registry.commands.emplace_back(show, [sh] { return run_show(*sh); });
+
+  auto r = std::make_shared<RecognizeArgs>();
+  CLI::App* rec = app.add_subcommand("recognize", "Recognise the style of AMC clips (or say: not in the database)");
+  rec->add_option("MODEL", r->model, "discriminator model")->required();
+  rec->add_option("FILE", r->files, "clips")->required();
+  rec->add_option("--manifest", r->manifest, "resolve skeletons of files listed in this manifest");
+  rec->add_option("--asf", r->asf, "skeleton for the AMC files");
+  rec->add_option("--rule", r->rule, "paper or calibrated (default: calibrated)")->check(CLI::IsMember({"paper", "calibrated"}));
+  rec->add_flag("--json", r->json, "one JSON object per line per file");
+  rec->add_option("--threads", r->threads, "threads (default 1)");
+  registry.commands.emplace_back(rec, [r] { return run_recognize(*r); });
+}
+
+}  // namespace motiongen::cli

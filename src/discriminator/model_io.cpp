@@ -1,0 +1,104 @@
+// Discriminator model files: the container of mocap/container.h holding a
+// CBOR document (settings, styles, normalisation, templates, crucial DOF,
+// thresholds).
+#include <nlohmann/json.hpp>
+
+#include "discriminator/discriminator.h"
+#include "mocap/container.h"
+#include "mocap/error.h"
+
+namespace motiongen::discriminator {
+
+namespace {
+
+const ContainerKind kKind{"MOTIONGEN-DISC\n\0", 1, "discriminator model"};
+
+using nlohmann::json;
+
+json settings_json(const Settings& s) {
+  return {{"window", s.window},
+          {"stride", s.stride},
+          {"band_radius", s.band_radius},
+          {"full_band", s.full_band},
+          {"template", method_name(s.method)},
+          {"features", features::kind_name(s.features)},
+          {"crucial_threshold", s.crucial_threshold},
+          {"min_crucial_joints", s.min_crucial_joints},
+          {"dba_iterations", s.dba_iterations},
+          {"calibration_folds", s.calibration_folds},
+          {"target_false_reject", s.target_false_reject}};
+}
+
+Settings settings_from(const json& j) {
+  Settings s;
+  s.window = j.at("window").get<int>();
+  s.stride = j.at("stride").get<int>();
+  s.band_radius = j.at("band_radius").get<int>();
+  s.full_band = j.at("full_band").get<bool>();
+  s.method = j.at("template").get<std::string>() == "dba" ? TemplateMethod::dba : TemplateMethod::paper;
+  s.features = features::kind_from_name(j.at("features").get<std::string>());
+  s.crucial_threshold = j.at("crucial_threshold").get<double>();
+  s.min_crucial_joints = j.at("min_crucial_joints").get<int>();
+  s.dba_iterations = j.at("dba_iterations").get<int>();
+  s.calibration_folds = j.at("calibration_folds").get<int>();
+  s.target_false_reject = j.at("target_false_reject").get<double>();
+  s.validate();
+  return s;
+}
+
+}  // namespace
+
+void save(const Model& m, const std::string& path) {
+  json j;
+  j["settings"] = settings_json(m.settings);
+  j["fps"] = m.fps;
+  j["styles"] = m.styles;
+  j["channels"] = m.channels;
+  j["norm_min"] = m.normalizer.min;
+  j["norm_max"] = m.normalizer.max;
+  j["templates"] = m.templates;
+  j["channel_accuracy"] = m.channel_accuracy;
+  j["crucial_joints"] = m.crucial_joints;
+  j["crucial_channels"] = m.crucial_channels;
+  j["crucial_rule"] = m.crucial_rule;
+  j["agreement_threshold"] = m.agreement_threshold;
+  j["distance_limit"] = m.distance_limit;
+  j["training_clips"] = m.training_clips;
+  j["training_windows"] = m.training_windows;
+  const std::vector<std::uint8_t> cbor = json::to_cbor(j);
+  write_container(path, kKind, std::string(cbor.begin(), cbor.end()));
+}
+
+Model load(const std::string& path) {
+  const std::string payload = read_container(path, kKind);
+  Model m;
+  try {
+    const json j = json::from_cbor(payload);
+    m.settings = settings_from(j.at("settings"));
+    m.fps = j.at("fps").get<double>();
+    m.styles = j.at("styles").get<std::vector<std::string>>();
+    m.channels = j.at("channels").get<std::vector<std::string>>();
+    m.normalizer.min = j.at("norm_min").get<std::vector<float>>();
+    m.normalizer.max = j.at("norm_max").get<std::vector<float>>();
+    m.templates = j.at("templates").get<std::vector<std::vector<float>>>();
+    m.channel_accuracy = j.at("channel_accuracy").get<std::vector<double>>();
+    m.crucial_joints = j.at("crucial_joints").get<std::vector<std::string>>();
+    m.crucial_channels = j.at("crucial_channels").get<std::vector<int>>();
+    m.crucial_rule = j.at("crucial_rule").get<std::string>();
+    m.agreement_threshold = j.at("agreement_threshold").get<double>();
+    m.distance_limit = j.at("distance_limit").get<std::vector<double>>();
+    m.training_clips = j.at("training_clips").get<int>();
+    m.training_windows = j.at("training_windows").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("corrupt discriminator model: ") + e.what(), path);
+  }
+  const std::size_t S = m.styles.size(), C = m.channels.size();
+  bool ok = S >= 2 && C > 0 && m.templates.size() == S * C && m.normalizer.min.size() == C &&
+            m.normalizer.max.size() == C && m.distance_limit.size() == S && !m.crucial_channels.empty();
+  for (int c : m.crucial_channels) ok = ok && c >= 0 && static_cast<std::size_t>(c) < C;
+  for (const auto& t : m.templates) ok = ok && !t.empty();
+  if (!ok) throw Error("inconsistent discriminator model (sizes do not agree)", path);
+  return m;
+}
+
+}  // namespace motiongen::discriminator

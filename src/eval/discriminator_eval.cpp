@@ -1,0 +1,213 @@
+#include "eval/discriminator_eval.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <random>
+
+#include "dtw/dtw.h"
+#include "mocap/error.h"
+
+namespace motiongen::eval {
+
+namespace d = discriminator;
+
+std::vector<Split> random_splits(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
+                                 int repeats, unsigned seed, double train_fraction) {
+  std::vector<Split> out;
+  for (int r = 0; r < repeats; ++r) {
+    std::mt19937 rng(seed + static_cast<unsigned>(r));
+    Split s;
+    s.name = "random split " + std::to_string(r);
+    for (const std::string& style : styles) {
+      std::vector<int> idx;
+      for (std::size_t i = 0; i < known.size(); ++i)
+        if (known[i].row->style == style) idx.push_back(static_cast<int>(i));
+      std::shuffle(idx.begin(), idx.end(), rng);
+      const std::size_t ntrain = std::max<std::size_t>(1, std::min(idx.size() - 1, static_cast<std::size_t>(std::lround(train_fraction * idx.size()))));
+      for (std::size_t k = 0; k < idx.size(); ++k) (k < ntrain ? s.train : s.test).push_back(idx[k]);
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& subjects) {
+  std::vector<Split> out;
+  for (const std::string& subj : subjects) {
+    Split s;
+    s.name = "hold out subject " + subj;
+    for (std::size_t i = 0; i < known.size(); ++i) (known[i].row->subject == subj ? s.test : s.train).push_back(static_cast<int>(i));
+    if (!s.test.empty() && !s.train.empty()) out.push_back(std::move(s));
+  }
+  return out;
+}
+
+namespace {
+
+// 1-NN-DTW on all feature DOF: every test window takes the label of its
+// nearest training window (sum of per-DOF banded DTW); a clip takes the
+// majority of its windows. It never rejects (closed set).
+int nn_dtw_label(const d::Model& model, const std::vector<Clip>& train_feats, const std::vector<int>& train_style,
+                 const Clip& test_feat, int styles) {
+  const auto test_windows = windows(test_feat, model.settings.window, model.settings.stride);
+  std::vector<int> votes(static_cast<std::size_t>(styles), 0);
+  const int C = test_feat.channels();
+  std::vector<std::vector<float>> tw;  // channel-major per window
+  auto channel_major = [&](const ClipView& v) {
+    std::vector<float> out(static_cast<std::size_t>(v.frames) * static_cast<std::size_t>(C));
+    for (int t = 0; t < v.frames; ++t)
+      for (int c = 0; c < C; ++c) out[static_cast<std::size_t>(c) * static_cast<std::size_t>(v.frames) + static_cast<std::size_t>(t)] = v.at(t, c);
+    return out;
+  };
+  std::vector<std::vector<float>> refs;
+  std::vector<int> ref_style, ref_len;
+  for (std::size_t i = 0; i < train_feats.size(); ++i)
+    for (const ClipView& v : windows(train_feats[i], model.settings.window, model.settings.stride)) {
+      refs.push_back(channel_major(v));
+      ref_style.push_back(train_style[i]);
+      ref_len.push_back(v.frames);
+    }
+  std::vector<dtw::Pair> pairs;
+  std::vector<float> out;
+  for (const ClipView& v : test_windows) {
+    const auto q = channel_major(v);
+    pairs.clear();
+    for (std::size_t r = 0; r < refs.size(); ++r)
+      for (int c = 0; c < C; ++c)
+        pairs.push_back({q.data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(v.frames), v.frames,
+                         refs[r].data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(ref_len[r]), ref_len[r]});
+    out.resize(pairs.size());
+    dtw::batch_distances(pairs, model.settings.band(), out.data(), model.settings.threads);
+    double best = 1e300;
+    int label = 0;
+    for (std::size_t r = 0; r < refs.size(); ++r) {
+      double sum = 0;
+      for (int c = 0; c < C; ++c) sum += out[r * static_cast<std::size_t>(C) + static_cast<std::size_t>(c)];
+      if (sum < best) {
+        best = sum;
+        label = ref_style[r];
+      }
+    }
+    ++votes[static_cast<std::size_t>(label)];
+  }
+  return static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+}
+
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+double sd(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known, const std::vector<DatasetClip>& unknown,
+                                           const std::vector<std::string>& styles, const std::vector<Split>& splits,
+                                           const d::Settings& settings, const Log& log) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DiscriminatorReport rep;
+  rep.styles = styles;
+  const int S = static_cast<int>(styles.size());
+  std::map<std::string, int> sidx;
+  for (int i = 0; i < S; ++i) sidx[styles[static_cast<std::size_t>(i)]] = i;
+  rep.methods = {{"discriminator_paper", {}, {}, {}, {}}, {"discriminator_calibrated", {}, {}, {}, {}},
+                 {"nn_dtw", {}, {}, {}, {}}};
+  for (auto& m : rep.methods) m.confusion.assign(static_cast<std::size_t>(S), std::vector<int>(static_cast<std::size_t>(S) + 1, 0));
+  for (const Split& sp : splits) {
+    rep.splits.push_back(sp.name);
+    std::vector<d::TrainingClip> train;
+    for (int i : sp.train) {
+      const DatasetClip& c = known[static_cast<std::size_t>(i)];
+      train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+    }
+    // Styles present on the training side of this split.
+    std::vector<std::string> present;
+    for (const std::string& s : styles)
+      if (std::any_of(train.begin(), train.end(), [&](const d::TrainingClip& t) { return t.style == s; })) present.push_back(s);
+    if (present.size() < 2) continue;
+    const d::Model model = d::train(train, present, settings);
+    if (rep.crucial_joints.empty()) {
+      rep.crucial_joints = model.crucial_joints;
+      rep.crucial_rule = model.crucial_rule;
+    }
+    std::vector<Clip> train_feats;
+    std::vector<int> train_style;
+    for (const auto& t : train) {
+      train_feats.push_back(d::model_features(model, t.clip));
+      train_style.push_back(sidx[t.style]);
+    }
+    int correct[3] = {0, 0, 0}, rejected[3] = {0, 0, 0};
+    for (int i : sp.test) {
+      const DatasetClip& c = known[static_cast<std::size_t>(i)];
+      const int truth = sidx[c.row->style];
+      const d::Recognition r = d::recognize(model, c.clip, settings.threads);
+      const int pred = sidx[model.styles[static_cast<std::size_t>(r.best)]];
+      const bool acc[2] = {r.accepted_paper, r.accepted_calibrated};
+      for (int k = 0; k < 2; ++k) {
+        if (!acc[k]) ++rejected[k];
+        else if (pred == truth) ++correct[k];
+        ++rep.methods[static_cast<std::size_t>(k)].confusion[static_cast<std::size_t>(truth)][acc[k] ? static_cast<std::size_t>(pred) : static_cast<std::size_t>(S)];
+      }
+      const int nn = sidx[present[static_cast<std::size_t>(nn_dtw_label(model, train_feats, train_style, d::model_features(model, c.clip), static_cast<int>(present.size())))]];
+      if (nn == truth) ++correct[2];
+      ++rep.methods[2].confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(nn)];
+    }
+    int unknown_rej[2] = {0, 0};
+    for (const DatasetClip& u : unknown) {
+      const d::Recognition r = d::recognize(model, u.clip, settings.threads);
+      unknown_rej[0] += r.accepted_paper ? 0 : 1;
+      unknown_rej[1] += r.accepted_calibrated ? 0 : 1;
+    }
+    const double n = static_cast<double>(sp.test.size());
+    for (int k = 0; k < 3; ++k) {
+      rep.methods[static_cast<std::size_t>(k)].accuracy.push_back(correct[k] / n);
+      rep.methods[static_cast<std::size_t>(k)].false_reject.push_back(rejected[k] / n);
+      if (!unknown.empty())
+        rep.methods[static_cast<std::size_t>(k)].unknown_reject.push_back(k < 2 ? unknown_rej[k] / static_cast<double>(unknown.size()) : 0.0);
+    }
+    if (log) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "%s: paper %.3f (reject %.2f), calibrated %.3f (reject %.2f, unknown rejected %.2f), 1-NN-DTW %.3f",
+                    sp.name.c_str(), correct[0] / n, rejected[0] / n, correct[1] / n, rejected[1] / n,
+                    unknown.empty() ? 0.0 : unknown_rej[1] / static_cast<double>(unknown.size()), correct[2] / n);
+      log(buf);
+    }
+  }
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+std::string report_json(const DiscriminatorReport& r) {
+  nlohmann::json j;
+  j["dataset"] = r.dataset;
+  j["styles"] = r.styles;
+  j["splits"] = r.splits;
+  for (const MethodScore& m : r.methods) {
+    nlohmann::json per_style = nlohmann::json::object();
+    for (std::size_t s = 0; s < r.styles.size(); ++s) {
+      int total = 0;
+      for (int v : m.confusion[s]) total += v;
+      per_style[r.styles[s]] = total ? static_cast<double>(m.confusion[s][s]) / total : 0.0;
+    }
+    j[m.name] = {{"accuracy", {{"mean", mean(m.accuracy)}, {"sd", sd(m.accuracy)}, {"per_split", m.accuracy}}},
+                 {"per_style", per_style},
+                 {"confusion", m.confusion},
+                 {"false_reject", mean(m.false_reject)},
+                 {"unknown_reject", m.unknown_reject.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean(m.unknown_reject))}};
+  }
+  j["crucial_joints"] = r.crucial_joints;
+  j["crucial_rule"] = r.crucial_rule;
+  j["seconds"] = r.seconds;
+  return j.dump(2);
+}
+
+}  // namespace motiongen::eval

@@ -1,0 +1,53 @@
+// The discriminator evaluation protocol: repeated seeded splits by trial
+// (CMU), leave-one-subject/actor-out, open-set rejection, with the 1-NN-DTW
+// baseline on the same splits.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "discriminator/discriminator.h"
+#include "mocap/dataset.h"
+
+namespace motiongen::eval {
+
+struct Split {
+  std::string name;                 // "seed 3", "hold out actor bd"
+  std::vector<int> train, test;     // indices into the known clips
+};
+
+struct MethodScore {
+  std::string name;
+  std::vector<double> accuracy;     // per split: correct and accepted / test clips
+  std::vector<double> false_reject; // per split: known test clips rejected
+  std::vector<double> unknown_reject;  // per split: unknown clips rejected (open set)
+  std::vector<std::vector<int>> confusion;  // [true][predicted], last column "rejected"
+};
+
+struct DiscriminatorReport {
+  std::string dataset;
+  std::vector<std::string> styles;
+  std::vector<std::string> splits;
+  std::vector<MethodScore> methods;
+  std::vector<std::string> crucial_joints;  // of the first split's model
+  std::string crucial_rule;
+  double seconds = 0;
+};
+
+using Log = std::function<void(const std::string&)>;
+
+// Known clips (styles of the model) and unknown clips (styles not in it).
+DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known, const std::vector<DatasetClip>& unknown,
+                                           const std::vector<std::string>& styles, const std::vector<Split>& splits,
+                                           const discriminator::Settings& settings, const Log& log);
+
+// 70/30 within each style by trial, `repeats` seeded random splits.
+std::vector<Split> random_splits(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
+                                 int repeats, unsigned seed, double train_fraction = 0.7);
+// One split per subject: that subject's clips are the test side.
+std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& subjects);
+
+std::string report_json(const DiscriminatorReport& r);
+
+}  // namespace motiongen::eval

@@ -1,0 +1,158 @@
+#include "features/features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mocap/error.h"
+
+namespace motiongen::features {
+
+std::string kind_name(Kind k) { return k == Kind::euler ? "euler" : "expmap"; }
+
+Kind kind_from_name(const std::string& s) {
+  if (s == "euler") return Kind::euler;
+  if (s == "expmap") return Kind::expmap;
+  throw Error("unknown feature kind '" + s + "' (euler or expmap)");
+}
+
+namespace {
+
+// Axis-angle vector (radians) of a rotation matrix.
+Vec3 log_map(const Mat3& r) {
+  const double tr = r.m[0][0] + r.m[1][1] + r.m[2][2];
+  const double c = std::max(-1.0, std::min(1.0, (tr - 1) / 2));
+  const double angle = std::acos(c);
+  Vec3 w{r.m[2][1] - r.m[1][2], r.m[0][2] - r.m[2][0], r.m[1][0] - r.m[0][1]};
+  if (angle < 1e-6) return 0.5 * w;
+  if (kPi - angle < 1e-4) {
+    // Near a half turn: axis from the diagonal.
+    Vec3 axis{std::sqrt(std::max(0.0, (r.m[0][0] + 1) / 2)), std::sqrt(std::max(0.0, (r.m[1][1] + 1) / 2)),
+              std::sqrt(std::max(0.0, (r.m[2][2] + 1) / 2))};
+    if (r.m[0][1] + r.m[1][0] < 0) axis.y = -axis.y;
+    if (r.m[0][2] + r.m[2][0] < 0) axis.z = -axis.z;
+    return angle * axis;
+  }
+  return (angle / (2 * std::sin(angle))) * w;
+}
+
+// Of v and its equivalents v + 2 pi k * axis, the one closest to `near`.
+Vec3 closest_equivalent(Vec3 v, Vec3 near) {
+  const double a = norm(v);
+  if (a < 1e-9) return v;
+  const Vec3 axis = (1.0 / a) * v;
+  Vec3 best = v;
+  double best_d = norm(v - near);
+  for (int k = -2; k <= 2; ++k) {
+    if (k == 0) continue;
+    const Vec3 cand = v + (2 * kPi * k) * axis;
+    const double d = norm(cand - near);
+    if (d < best_d) {
+      best_d = d;
+      best = cand;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Clip extract(const Clip& clip, Kind kind) {
+  if (!clip.skeleton()) throw Error("features need a clip with its skeleton");
+  const Skeleton& sk = *clip.skeleton();
+  if (kind == Kind::euler) {
+    Clip f = feature_channels(clip);
+    wrap_median(f);
+    return f;
+  }
+  if (!clip.has_full_layout()) throw Error("expmap features need the clip's full channel layout");
+  const double to_rad = clip.angle_unit() == AngleUnit::degrees ? deg2rad(1.0) : 1.0;
+  std::vector<std::string> names;
+  struct Part {
+    int bone;
+    int single;  // channel of a 1-DOF bone, or -1
+    int out;
+  };
+  std::vector<Part> parts;
+  for (int b = 0; b < sk.bone_count(); ++b) {
+    const Bone& bone = sk.bone(b);
+    int rotations = 0, single = -1;
+    for (std::size_t d = 0; d < bone.dofs.size(); ++d)
+      if (is_rotation(bone.dofs[d])) {
+        ++rotations;
+        single = bone.first_channel + static_cast<int>(d);
+      }
+    if (rotations == 0) continue;
+    parts.push_back({b, rotations == 1 ? single : -1, static_cast<int>(names.size())});
+    if (rotations == 1) {
+      names.push_back(clip.channel_names()[static_cast<std::size_t>(single)]);
+    } else {
+      for (int k = 0; k < 3; ++k) names.push_back(bone.name + ".e" + std::to_string(k));
+    }
+  }
+  const std::size_t width = names.size();
+  std::vector<float> data(static_cast<std::size_t>(clip.frames()) * width);
+  std::vector<Vec3> previous(parts.size());
+  for (int f = 0; f < clip.frames(); ++f) {
+    const float* row = clip.row(f);
+    float* out = data.data() + static_cast<std::size_t>(f) * width;
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      const Part& part = parts[p];
+      if (part.single >= 0) {
+        out[part.out] = row[part.single];
+        continue;
+      }
+      const Bone& bone = sk.bone(part.bone);
+      Mat3 r = Mat3::identity();
+      for (std::size_t d = 0; d < bone.dofs.size(); ++d)
+        if (is_rotation(bone.dofs[d]))
+          r = axis_rotation(dof_axis(bone.dofs[d]), row[static_cast<std::size_t>(bone.first_channel) + d] * to_rad) * r;
+      Vec3 v = log_map(r);
+      if (f > 0) v = closest_equivalent(v, previous[p]);
+      previous[p] = v;
+      for (int k = 0; k < 3; ++k) out[part.out + k] = static_cast<float>(rad2deg(v[k]));
+    }
+  }
+  Clip result(clip.skeleton(), names, clip.fps(), std::move(data), AngleUnit::degrees);
+  // Single-DOF channels are Euler angles: give them the same median shift.
+  wrap_median(result);
+  return result;
+}
+
+void Normalizer::fit(const std::vector<const Clip*>& clips) {
+  if (clips.empty()) throw Error("no training clips to normalise");
+  const int c = clips[0]->channels();
+  min.assign(static_cast<std::size_t>(c), std::numeric_limits<float>::infinity());
+  max.assign(static_cast<std::size_t>(c), -std::numeric_limits<float>::infinity());
+  for (const Clip* clip : clips) {
+    if (clip->channels() != c) throw Error("clips with different feature layouts");
+    for (int f = 0; f < clip->frames(); ++f)
+      for (int k = 0; k < c; ++k) {
+        min[static_cast<std::size_t>(k)] = std::min(min[static_cast<std::size_t>(k)], clip->at(f, k));
+        max[static_cast<std::size_t>(k)] = std::max(max[static_cast<std::size_t>(k)], clip->at(f, k));
+      }
+  }
+}
+
+void Normalizer::apply(Clip& clip) const {
+  if (static_cast<std::size_t>(clip.channels()) != min.size()) throw Error("feature layout does not match the normaliser");
+  for (int f = 0; f < clip.frames(); ++f) {
+    float* row = clip.row(f);
+    for (std::size_t k = 0; k < min.size(); ++k) {
+      const float span = max[k] - min[k];
+      row[k] = span > 1e-6f ? (row[k] - min[k]) / span : 0.5f;
+    }
+  }
+}
+
+void Normalizer::invert(Clip& clip) const {
+  for (int f = 0; f < clip.frames(); ++f) {
+    float* row = clip.row(f);
+    for (std::size_t k = 0; k < min.size(); ++k) {
+      const float span = max[k] - min[k];
+      row[k] = span > 1e-6f ? row[k] * span + min[k] : min[k];
+    }
+  }
+}
+
+}  // namespace motiongen::features

@@ -1,0 +1,53 @@
+#include "mocap/dataset.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <memory>
+
+#include "mocap/amc.h"
+#include "mocap/asf.h"
+#include "mocap/error.h"
+#include "mocap/io.h"
+
+namespace motiongen {
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t c = s.find(',', start);
+    const std::string part = s.substr(start, c == std::string::npos ? std::string::npos : c - start);
+    if (!part.empty()) out.push_back(part);
+    if (c == std::string::npos) break;
+    start = c + 1;
+  }
+  return out;
+}
+
+namespace {
+bool contains(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+}  // namespace
+
+std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::string& root, const DatasetFilter& filter) {
+  std::map<std::string, std::shared_ptr<const Skeleton>> skeletons;
+  std::vector<DatasetClip> out;
+  for (const ManifestRow& row : manifest.rows) {
+    if (extension_of(row.path) != "amc") continue;
+    if (!filter.dataset.empty() && lower(row.dataset) != lower(filter.dataset)) continue;
+    if (!filter.styles.empty() && !contains(filter.styles, row.style)) continue;
+    if (!filter.subjects.empty() && !contains(filter.subjects, row.subject)) continue;
+    if (contains(filter.exclude_subjects, row.subject)) continue;
+    if (row.skeleton.empty()) throw Error("manifest row has no skeleton column", row.path);
+    auto& sk = skeletons[row.skeleton];
+    if (!sk) sk = load_asf(root + "/" + row.skeleton);
+    out.push_back({&row, load_amc(root + "/" + row.path, sk, row.fps)});
+  }
+  return out;
+}
+
+}  // namespace motiongen

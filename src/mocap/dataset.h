@@ -1,0 +1,31 @@
+// Clips of a manifest, filtered by style and subject, loaded with the ASF
+// named in each row's `skeleton` column (paths relative to `root`).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mocap/clip.h"
+#include "mocap/manifest.h"
+
+namespace motiongen {
+
+struct DatasetFilter {
+  std::vector<std::string> styles;            // empty: every style
+  std::vector<std::string> subjects;          // empty: every subject
+  std::vector<std::string> exclude_subjects;
+  std::string dataset;                        // "" or e.g. "CMU", "HDM05" (case-insensitive)
+};
+
+struct DatasetClip {
+  const ManifestRow* row = nullptr;
+  Clip clip;
+};
+
+// Every AMC row matching the filter. Throws Error naming a file that fails.
+std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::string& root, const DatasetFilter& filter);
+
+// Splits "a,b,c" (empty parts dropped).
+std::vector<std::string> split_list(const std::string& s);
+
+}  // namespace motiongen
