@@ -82,8 +82,8 @@ struct RecognizeArgs {
 
 int run_recognize(const RecognizeArgs& a) {
   const d::Model model = d::load(a.model);
-  const d::Rule rule = a.rule.empty() ? (model.paper_rule_can_accept() ? d::Rule::calibrated : d::Rule::calibrated)
-                                      : (a.rule == "paper" ? d::Rule::paper : d::Rule::calibrated);
+  // Default: the calibrated rule, the better-measured one (README).
+  const d::Rule rule = a.rule == "paper" ? d::Rule::paper : d::Rule::calibrated;
   std::unique_ptr<Manifest> manifest;
   if (!a.manifest.empty()) manifest = std::make_unique<Manifest>(load_manifest(a.manifest));
   for (const std::string& file : a.files) {
@@ -98,9 +98,7 @@ int run_recognize(const RecognizeArgs& a) {
     }
     const Clip clip = load_motion(file, opt);
     if (clip.skeleton()->convention() != Convention::acclaim)
-      throw Error("recognition reads AMC clips; convert this BVH with `motiongen convert` first is not enough either: "
-                  "BVH input is not supported yet",
-                  file);
+      throw Error("recognition reads AMC clips with their ASF; BVH input is not supported yet", file);
     const d::Recognition r = d::recognize(model, clip, a.threads);
     const bool accepted = r.accepted(rule);
     const std::string best = model.styles[static_cast<std::size_t>(r.best)];

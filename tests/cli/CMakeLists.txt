@@ -48,3 +48,24 @@ cli_test(convert_bad_fps 2 - "^motiongen: error: .*--fps" -- ${MG} convert ${CLI
 # BVH -> AMC writes the ASF beside it, and the pair loads again.
 cli_test(convert_bvh_to_amc_pair 0 - - --json-has frames=358 --json-has bones=31
          -- sh -c "${MG} convert ${CLIP} ${FIX}/pair.bvh >/dev/null && ${MG} convert ${FIX}/pair.bvh ${FIX}/pair.amc >/dev/null && ${MG} info ${FIX}/pair.amc --json")
+
+# Discriminator: train on HDM05 (actor mm held out), recognise, corrupt model.
+set(HDM ${MOTIONGEN_DATA_DIR}/hdm05/cut_amc)
+add_test(NAME cli.discriminator_train
+         COMMAND ${EXPECT} 0 "^wrote .*hdm\\.disc$" EMPTY --
+                 ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat,hop,rotate
+                 --exclude-subjects mm -o ${FIX}/hdm.disc --threads 2)
+set_tests_properties(cli.discriminator_train PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cli_model LABELS "cli")
+function(cli_model_test name)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_model" LABELS "cli")
+endfunction()
+cli_model_test(recognize_json 0 "^.\"accepted.:(true|false),.*nearest_style.:.squat.*votes.*windows" EMPTY
+               -- ${MG} recognize ${FIX}/hdm.disc ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --json)
+cli_model_test(discriminator_show 0 "crucial joints" EMPTY -- ${MG} discriminator show ${FIX}/hdm.disc)
+cli_model_test(recognize_corrupt_model 2 - "^motiongen: error: [^ ]*corrupt\\.disc: discriminator model checksum mismatch"
+               -- sh -c "cp ${FIX}/hdm.disc ${FIX}/corrupt.disc && printf 'XXXX' | dd of=${FIX}/corrupt.disc bs=1 seek=200 conv=notrunc status=none && ${MG} recognize ${FIX}/corrupt.disc ${CLIP}")
+cli_model_test(recognize_not_a_model 2 - "^motiongen: error: [^ ]*35_01\\.amc: not a motiongen discriminator model" -- ${MG} recognize ${CLIP} ${CLIP})
+cli_test(discriminator_needs_subcommand 2 - "^motiongen: error: " -- ${MG} discriminator)
+cli_test(train_one_style 2 - "^motiongen: error: --styles needs at least two styles"
+         -- ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat -o ${FIX}/x.disc)
