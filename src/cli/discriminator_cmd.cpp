@@ -101,7 +101,7 @@ int run_recognize(const RecognizeArgs& a) {
       throw Error("recognition reads AMC clips with their ASF; BVH input is not supported yet", file);
     const d::Recognition r = d::recognize(model, clip, a.threads);
     const bool accepted = r.accepted(rule);
-    const std::string best = model.styles[static_cast<std::size_t>(r.best)];
+    const std::string best = model.styles[static_cast<std::size_t>(r.style(rule))];
     if (a.json) {
       nlohmann::json j;
       j["file"] = file;
@@ -115,11 +115,13 @@ int run_recognize(const RecognizeArgs& a) {
       j["threshold"] = rule == d::Rule::paper ? r.paper_threshold
                                               : model.agreement_threshold * static_cast<double>(model.crucial_channels.size()) * r.windows;
       j["paper"] = {{"accepted", r.accepted_paper}, {"threshold", r.paper_threshold}};
+      j["paper"]["style"] = model.styles[static_cast<std::size_t>(r.best)];
       j["calibrated"] = {{"accepted", r.accepted_calibrated},
-                         {"agreement", r.agreement},
+                         {"style", model.styles[static_cast<std::size_t>(r.nearest)]},
+                         {"agreement", r.nearest_agreement},
                          {"min_agreement", model.agreement_threshold},
-                         {"distance", r.distance},
-                         {"max_distance", model.distance_limit[static_cast<std::size_t>(r.best)]}};
+                         {"distance", r.nearest_distance},
+                         {"max_distance", model.distance_limit[static_cast<std::size_t>(r.nearest)]}};
       nlohmann::json wins = nlohmann::json::array();
       for (const auto& w : r.window_votes) {
         nlohmann::json wv = nlohmann::json::object();
@@ -131,7 +133,7 @@ int run_recognize(const RecognizeArgs& a) {
     } else {
       std::printf("%s: %s (%s rule; nearest %s with %d of %d votes, %d window%s)\n", file.c_str(),
                   accepted ? best.c_str() : "not in the database", d::rule_name(rule).c_str(), best.c_str(),
-                  r.votes[static_cast<std::size_t>(r.best)], static_cast<int>(model.crucial_channels.size()) * r.windows,
+                  r.votes[static_cast<std::size_t>(r.style(rule))], static_cast<int>(model.crucial_channels.size()) * r.windows,
                   r.windows, r.windows == 1 ? "" : "s");
     }
   }

@@ -105,9 +105,12 @@ void sample_distances(const Sample& smp, const std::vector<std::vector<float>>& 
 struct ClipScore {
   std::vector<int> votes;
   std::vector<WindowVotes> windows;
-  int best = -1;
+  int best = -1;           // most votes (Alg. 3)
+  int nearest = -1;        // smallest mean crucial-DOF distance
   double agreement = 0;
-  double distance = 0;
+  double distance = 0;     // mean per-cell distance to `best`
+  double nearest_distance = 0;
+  double nearest_agreement = 0;  // share of crucial-DOF votes for `nearest`
 };
 
 ClipScore score_samples(const std::vector<const Sample*>& samples, const std::vector<std::vector<float>>& templates,
@@ -143,6 +146,9 @@ ClipScore score_samples(const std::vector<const Sample*>& samples, const std::ve
   const double denom = static_cast<double>(crucial.size()) * static_cast<double>(samples.size());
   cs.agreement = denom > 0 ? cs.votes[static_cast<std::size_t>(cs.best)] / denom : 0;
   cs.distance = denom > 0 ? dist_sum[static_cast<std::size_t>(cs.best)] / denom : 0;
+  cs.nearest = static_cast<int>(std::min_element(dist_sum.begin(), dist_sum.end()) - dist_sum.begin());
+  cs.nearest_distance = denom > 0 ? dist_sum[static_cast<std::size_t>(cs.nearest)] / denom : 0;
+  cs.nearest_agreement = denom > 0 ? cs.votes[static_cast<std::size_t>(cs.nearest)] / denom : 0;
   return cs;
 }
 
@@ -331,19 +337,37 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
       model.crucial_channels.push_back(c);
   say(model.crucial_rule);
 
-  // Calibrated rule: out-of-fold scores (folds by clip, templates rebuilt
-  // without the held-out clips; crucial DOF as chosen above).
-  say("calibration: " + std::to_string(settings.calibration_folds) + " folds");
-  std::vector<int> order(feats.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::mt19937 rng(12345);
-  std::shuffle(order.begin(), order.end(), rng);
+  // Calibrated rule: out-of-fold scores, templates rebuilt without the
+  // held-out clips (crucial DOF as chosen above). Folds hold out whole
+  // subjects when every style has clips of two or more subjects (so the
+  // limits see what a new performer looks like), else clips.
+  std::map<int, std::set<std::string>> style_subjects;
+  for (std::size_t i = 0; i < used.size(); ++i) style_subjects[clip_style[i]].insert(used[i]->subject);
+  bool by_subject = true;
+  for (const auto& [st, subj] : style_subjects) by_subject = by_subject && subj.size() >= 2;
   std::vector<int> fold(feats.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    fold[static_cast<std::size_t>(order[k])] = static_cast<int>(k % static_cast<std::size_t>(settings.calibration_folds));
+  int folds = settings.calibration_folds;
+  if (by_subject) {
+    std::map<std::string, int> subject_fold;
+    for (std::size_t i = 0; i < used.size(); ++i) subject_fold.emplace(used[i]->subject, 0);
+    int k = 0;
+    for (auto& [subj, f] : subject_fold) f = k++;
+    folds = k;
+    for (std::size_t i = 0; i < used.size(); ++i) fold[i] = subject_fold[used[i]->subject];
+  } else {
+    std::vector<int> order(feats.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937 rng(12345);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (std::size_t k = 0; k < order.size(); ++k)
+      fold[static_cast<std::size_t>(order[k])] = static_cast<int>(k % static_cast<std::size_t>(folds));
+  }
+  model.calibration = by_subject ? "folds by subject (" + std::to_string(folds) + ")"
+                                 : "folds by clip (" + std::to_string(folds) + ")";
+  say("calibration: " + model.calibration);
   std::vector<double> agreements;
   std::vector<std::vector<double>> distances(static_cast<std::size_t>(S));
-  for (int k = 0; k < settings.calibration_folds; ++k) {
+  for (int k = 0; k < folds; ++k) {
     std::vector<const Sample*> train_part;
     std::map<int, std::vector<const Sample*>> held;
     for (const Sample& s : samples) {
@@ -354,9 +378,9 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
     const auto tmpl = build_templates(train_part, S, C, settings);
     for (const auto& [clip, smps] : held) {
       const ClipScore cs = score_samples(smps, tmpl, S, C, model.crucial_channels, settings.band(), thread_count(settings.threads));
-      if (cs.best != clip_style[static_cast<std::size_t>(clip)]) continue;
-      agreements.push_back(cs.agreement);
-      distances[static_cast<std::size_t>(cs.best)].push_back(cs.distance);
+      if (cs.nearest != clip_style[static_cast<std::size_t>(clip)]) continue;
+      agreements.push_back(cs.nearest_agreement);
+      distances[static_cast<std::size_t>(cs.nearest)].push_back(cs.nearest_distance);
     }
   }
   // Each test takes half the target false-reject rate.
@@ -401,8 +425,11 @@ Recognition recognize(const Model& model, const Clip& clip, int threads) {
   r.accepted_paper = r.best >= 0 && r.votes[static_cast<std::size_t>(r.best)] >= r.paper_threshold - 1e-9;
   r.agreement = cs.agreement;
   r.distance = cs.distance;
-  r.accepted_calibrated = r.best >= 0 && r.agreement >= model.agreement_threshold - 1e-12 &&
-                          r.distance <= model.distance_limit[static_cast<std::size_t>(r.best)];
+  r.nearest = cs.nearest;
+  r.nearest_distance = cs.nearest_distance;
+  r.nearest_agreement = cs.nearest_agreement;
+  r.accepted_calibrated = r.nearest >= 0 && r.nearest_agreement >= model.agreement_threshold - 1e-12 &&
+                          r.nearest_distance <= model.distance_limit[static_cast<std::size_t>(r.nearest)];
   return r;
 }
 

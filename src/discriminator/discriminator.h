@@ -57,6 +57,7 @@ struct Model {
   std::string crucial_rule;               // "threshold" or how the fallback chose
   double agreement_threshold = 0;         // calibrated: fraction of crucial DOF votes
   std::vector<double> distance_limit;     // calibrated: per style
+  std::string calibration;                // how the out-of-fold data was split
   int training_clips = 0;
   int training_windows = 0;
 
@@ -90,9 +91,15 @@ struct Recognition {
   bool accepted_paper = false;
   double agreement = 0;          // votes[best] / (crucial DOF x windows)
   double distance = 0;           // mean per-cell DTW distance to the best style's crucial templates
+  int nearest = -1;              // style of the smallest mean crucial-DOF distance (calibrated rule)
+  double nearest_distance = 0;
+  double nearest_agreement = 0;  // share of crucial-DOF votes for `nearest`
   bool accepted_calibrated = false;
   std::vector<WindowVotes> window_votes;
   bool accepted(Rule r) const { return r == Rule::paper ? accepted_paper : accepted_calibrated; }
+  // The style each rule names: Alg. 3's most votes, or the calibrated rule's
+  // nearest templates (sum of crucial-DOF distances).
+  int style(Rule r) const { return r == Rule::paper ? best : nearest; }
 };
 
 // Features of `clip` (AMC, full layout) against the model; resampled to the

@@ -63,6 +63,7 @@ void save(const Model& m, const std::string& path) {
   j["crucial_rule"] = m.crucial_rule;
   j["agreement_threshold"] = m.agreement_threshold;
   j["distance_limit"] = m.distance_limit;
+  j["calibration"] = m.calibration;
   j["training_clips"] = m.training_clips;
   j["training_windows"] = m.training_windows;
   const std::vector<std::uint8_t> cbor = json::to_cbor(j);
@@ -87,6 +88,7 @@ Model load(const std::string& path) {
     m.crucial_rule = j.at("crucial_rule").get<std::string>();
     m.agreement_threshold = j.at("agreement_threshold").get<double>();
     m.distance_limit = j.at("distance_limit").get<std::vector<double>>();
+    m.calibration = j.at("calibration").get<std::string>();
     m.training_clips = j.at("training_clips").get<int>();
     m.training_windows = j.at("training_windows").get<int>();
   } catch (const nlohmann::json::exception& e) {

@@ -120,7 +120,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
   std::map<std::string, int> sidx;
   for (int i = 0; i < S; ++i) sidx[styles[static_cast<std::size_t>(i)]] = i;
   rep.methods = {{"discriminator_paper", {}, {}, {}, {}}, {"discriminator_calibrated", {}, {}, {}, {}},
-                 {"nn_dtw", {}, {}, {}, {}}};
+                 {"nn_dtw", {}, {}, {}, {}}, {"discriminator_closed_set", {}, {}, {}, {}}};
   for (auto& m : rep.methods) m.confusion.assign(static_cast<std::size_t>(S), std::vector<int>(static_cast<std::size_t>(S) + 1, 0));
   for (const Split& sp : splits) {
     rep.splits.push_back(sp.name);
@@ -145,18 +145,21 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
       train_feats.push_back(d::model_features(model, t.clip));
       train_style.push_back(sidx[t.style]);
     }
-    int correct[3] = {0, 0, 0}, rejected[3] = {0, 0, 0};
+    int correct[4] = {0, 0, 0, 0}, rejected[4] = {0, 0, 0, 0};
     for (int i : sp.test) {
       const DatasetClip& c = known[static_cast<std::size_t>(i)];
       const int truth = sidx[c.row->style];
       const d::Recognition r = d::recognize(model, c.clip, settings.threads);
-      const int pred = sidx[model.styles[static_cast<std::size_t>(r.best)]];
       const bool acc[2] = {r.accepted_paper, r.accepted_calibrated};
+      const int pred[2] = {sidx[model.styles[static_cast<std::size_t>(r.best)]],
+                           sidx[model.styles[static_cast<std::size_t>(r.nearest)]]};
       for (int k = 0; k < 2; ++k) {
         if (!acc[k]) ++rejected[k];
-        else if (pred == truth) ++correct[k];
-        ++rep.methods[static_cast<std::size_t>(k)].confusion[static_cast<std::size_t>(truth)][acc[k] ? static_cast<std::size_t>(pred) : static_cast<std::size_t>(S)];
+        else if (pred[k] == truth) ++correct[k];
+        ++rep.methods[static_cast<std::size_t>(k)].confusion[static_cast<std::size_t>(truth)][acc[k] ? static_cast<std::size_t>(pred[k]) : static_cast<std::size_t>(S)];
       }
+      correct[3] += pred[1] == truth ? 1 : 0;
+      ++rep.methods[3].confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(pred[1])];
       const int nn = sidx[present[static_cast<std::size_t>(nn_dtw_label(model, train_feats, train_style, d::model_features(model, c.clip), static_cast<int>(present.size())))]];
       if (nn == truth) ++correct[2];
       ++rep.methods[2].confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(nn)];
@@ -168,7 +171,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
       unknown_rej[1] += r.accepted_calibrated ? 0 : 1;
     }
     const double n = static_cast<double>(sp.test.size());
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 4; ++k) {
       rep.methods[static_cast<std::size_t>(k)].accuracy.push_back(correct[k] / n);
       rep.methods[static_cast<std::size_t>(k)].false_reject.push_back(rejected[k] / n);
       if (!unknown.empty())
@@ -176,8 +179,8 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
     }
     if (log) {
       char buf[256];
-      std::snprintf(buf, sizeof buf, "%s: paper %.3f (reject %.2f), calibrated %.3f (reject %.2f, unknown rejected %.2f), 1-NN-DTW %.3f",
-                    sp.name.c_str(), correct[0] / n, rejected[0] / n, correct[1] / n, rejected[1] / n,
+      std::snprintf(buf, sizeof buf, "%s: closed-set %.3f, paper %.3f (reject %.2f), calibrated %.3f (reject %.2f, unknown rejected %.2f), 1-NN-DTW %.3f",
+                    sp.name.c_str(), correct[3] / n, correct[0] / n, rejected[0] / n, correct[1] / n, rejected[1] / n,
                     unknown.empty() ? 0.0 : unknown_rej[1] / static_cast<double>(unknown.size()), correct[2] / n);
       log(buf);
     }
