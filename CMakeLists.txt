@@ -66,8 +66,11 @@ if(NOT MOTIONGEN_FUZZ)
   find_package(CLI11 REQUIRED)
 
   # --- eval: protocols, baselines, reports ---
-  add_library(motiongen_eval src/eval/discriminator_eval.cpp)
-  target_link_libraries(motiongen_eval PUBLIC motiongen_discriminator PRIVATE nlohmann_json::nlohmann_json)
+  find_library(LIBSVM_LIBRARY svm REQUIRED)
+  find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
+  add_library(motiongen_eval src/eval/discriminator_eval.cpp src/eval/svm_baseline.cpp)
+  target_include_directories(motiongen_eval PRIVATE ${LIBSVM_INCLUDE})
+  target_link_libraries(motiongen_eval PUBLIC motiongen_discriminator PRIVATE nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
   target_compile_options(motiongen_eval PRIVATE ${MOTIONGEN_WARNINGS})
 
   # --- cli: thin front end ---

@@ -15,7 +15,8 @@ namespace {
 struct EvalArgs {
   std::string manifest, dataset, out, method = "paper", features = "euler";
   unsigned seed = 1;
-  int repeats = 10, threads = 0, window = 120, stride = 60, band = 3;
+  int repeats = 10, threads = 0, window = 120, stride = 60, band = 3, min_crucial = 17;
+  double crucial_threshold = 0.995;
 };
 
 int run_eval(const EvalArgs& a) {
@@ -43,6 +44,8 @@ int run_eval(const EvalArgs& a) {
   s.window = a.window;
   s.stride = a.stride;
   s.band_radius = a.band;
+  s.crucial_threshold = a.crucial_threshold;
+  s.min_crucial_joints = a.min_crucial;
   std::vector<eval::Split> splits;
   if (a.dataset == "cmu") {
     splits = eval::random_splits(known, styles, a.repeats, a.seed);
@@ -52,6 +55,7 @@ int run_eval(const EvalArgs& a) {
   auto log = [](const std::string& msg) { std::fprintf(stderr, "%s\n", msg.c_str()); };
   eval::DiscriminatorReport rep = eval::evaluate_discriminator(known, unknown, styles, splits, s, log);
   rep.dataset = a.dataset;
+  if (a.dataset == "hdm05") rep.open_set = eval::leave_one_style_out(known, styles, {"bd", "bk", "dg", "mm"}, s, log);
   std::filesystem::create_directories(a.out);
   const std::string summary = a.out + "/summary.json";
   write_file_atomic(summary, eval::report_json(rep) + "\n");
@@ -76,6 +80,8 @@ void add_eval(CLI::App& app, Registry& registry) {
   ed->add_option("--window", a->window, "window frames");
   ed->add_option("--stride", a->stride, "stride frames");
   ed->add_option("--band", a->band, "DTW band radius (default 3)");
+  ed->add_option("--crucial-threshold", a->crucial_threshold, "Alg. 2 threshold (default 0.995)");
+  ed->add_option("--min-crucial", a->min_crucial, "joints taken when too few reach the threshold (default 17)");
   ed->add_option("--threads", a->threads, "threads (default: all cores)");
   registry.commands.emplace_back(ed, [a] { return run_eval(*a); });
 }

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "dtw/dtw.h"
+#include "eval/svm_baseline.h"
 #include "mocap/error.h"
 
 namespace motiongen::eval {
@@ -120,7 +121,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
   std::map<std::string, int> sidx;
   for (int i = 0; i < S; ++i) sidx[styles[static_cast<std::size_t>(i)]] = i;
   rep.methods = {{"discriminator_paper", {}, {}, {}, {}}, {"discriminator_calibrated", {}, {}, {}, {}},
-                 {"nn_dtw", {}, {}, {}, {}}, {"discriminator_closed_set", {}, {}, {}, {}}};
+                 {"nn_dtw", {}, {}, {}, {}}, {"discriminator_closed_set", {}, {}, {}, {}}, {"svm", {}, {}, {}, {}}};
   for (auto& m : rep.methods) m.confusion.assign(static_cast<std::size_t>(S), std::vector<int>(static_cast<std::size_t>(S) + 1, 0));
   for (const Split& sp : splits) {
     rep.splits.push_back(sp.name);
@@ -145,7 +146,15 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
       train_feats.push_back(d::model_features(model, t.clip));
       train_style.push_back(sidx[t.style]);
     }
-    int correct[4] = {0, 0, 0, 0}, rejected[4] = {0, 0, 0, 0};
+    int correct[5] = {0, 0, 0, 0, 0}, rejected[5] = {0, 0, 0, 0, 0};
+    // RBF-SVM on the same split (closed set), features as the model sees them.
+    std::vector<Clip> test_feats;
+    for (int i : sp.test) test_feats.push_back(d::model_features(model, known[static_cast<std::size_t>(i)].clip));
+    std::vector<const Clip*> svm_train, svm_test;
+    for (const Clip& c : train_feats) svm_train.push_back(&c);
+    for (const Clip& c : test_feats) svm_test.push_back(&c);
+    const std::vector<int> svm_pred = SvmBaseline{}.fit_predict(svm_train, train_style, svm_test);
+    std::size_t test_k = 0;
     for (int i : sp.test) {
       const DatasetClip& c = known[static_cast<std::size_t>(i)];
       const int truth = sidx[c.row->style];
@@ -160,7 +169,10 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
       }
       correct[3] += pred[1] == truth ? 1 : 0;
       ++rep.methods[3].confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(pred[1])];
-      const int nn = sidx[present[static_cast<std::size_t>(nn_dtw_label(model, train_feats, train_style, d::model_features(model, c.clip), static_cast<int>(present.size())))]];
+      const int sv = svm_pred[test_k++];
+      correct[4] += sv == truth ? 1 : 0;
+      ++rep.methods[4].confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(sv)];
+      const int nn = nn_dtw_label(model, train_feats, train_style, test_feats[test_k - 1], S);
       if (nn == truth) ++correct[2];
       ++rep.methods[2].confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(nn)];
     }
@@ -171,7 +183,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
       unknown_rej[1] += r.accepted_calibrated ? 0 : 1;
     }
     const double n = static_cast<double>(sp.test.size());
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 5; ++k) {
       rep.methods[static_cast<std::size_t>(k)].accuracy.push_back(correct[k] / n);
       rep.methods[static_cast<std::size_t>(k)].false_reject.push_back(rejected[k] / n);
       if (!unknown.empty())
@@ -179,14 +191,63 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
     }
     if (log) {
       char buf[256];
-      std::snprintf(buf, sizeof buf, "%s: closed-set %.3f, paper %.3f (reject %.2f), calibrated %.3f (reject %.2f, unknown rejected %.2f), 1-NN-DTW %.3f",
+      std::snprintf(buf, sizeof buf, "%s: closed-set %.3f, paper %.3f (reject %.2f), calibrated %.3f (reject %.2f, unknown rejected %.2f), 1-NN-DTW %.3f, RBF-SVM %.3f",
                     sp.name.c_str(), correct[3] / n, correct[0] / n, rejected[0] / n, correct[1] / n, rejected[1] / n,
-                    unknown.empty() ? 0.0 : unknown_rej[1] / static_cast<double>(unknown.size()), correct[2] / n);
+                    unknown.empty() ? 0.0 : unknown_rej[1] / static_cast<double>(unknown.size()), correct[2] / n,
+                    correct[4] / n);
       log(buf);
     }
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
+}
+
+std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
+                                            const std::vector<std::string>& subjects, const d::Settings& settings,
+                                            const Log& log) {
+  std::vector<OpenSetRun> out;
+  for (std::size_t k = 0; k < styles.size(); ++k) {
+    OpenSetRun run;
+    run.left_out = styles[k];
+    run.held_out_subject = subjects[k % subjects.size()];
+    std::vector<std::string> trained;
+    for (const std::string& s : styles)
+      if (s != run.left_out) trained.push_back(s);
+    std::vector<d::TrainingClip> train;
+    std::vector<const DatasetClip*> test, unknown;
+    for (const DatasetClip& c : known) {
+      if (c.row->style == run.left_out) unknown.push_back(&c);
+      else if (c.row->subject == run.held_out_subject) test.push_back(&c);
+      else train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+    }
+    if (unknown.empty() || test.empty()) continue;
+    const d::Model model = d::train(train, trained, settings);
+    int rej[2] = {0, 0}, fr[2] = {0, 0};
+    for (const DatasetClip* c : unknown) {
+      const d::Recognition r = d::recognize(model, c->clip, settings.threads);
+      rej[0] += r.accepted_paper ? 0 : 1;
+      rej[1] += r.accepted_calibrated ? 0 : 1;
+    }
+    for (const DatasetClip* c : test) {
+      const d::Recognition r = d::recognize(model, c->clip, settings.threads);
+      fr[0] += r.accepted_paper ? 0 : 1;
+      fr[1] += r.accepted_calibrated ? 0 : 1;
+    }
+    run.unknown_clips = static_cast<int>(unknown.size());
+    run.unknown_reject_paper = rej[0] / static_cast<double>(unknown.size());
+    run.unknown_reject_calibrated = rej[1] / static_cast<double>(unknown.size());
+    run.false_reject_paper = fr[0] / static_cast<double>(test.size());
+    run.false_reject_calibrated = fr[1] / static_cast<double>(test.size());
+    if (log) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "open set, %s left out (subject %s held out): unknown rejected %.2f, known rejected %.2f (calibrated)",
+                    run.left_out.c_str(), run.held_out_subject.c_str(), run.unknown_reject_calibrated,
+                    run.false_reject_calibrated);
+      log(buf);
+    }
+    out.push_back(run);
+  }
+  return out;
 }
 
 std::string report_json(const DiscriminatorReport& r) {
@@ -206,6 +267,24 @@ std::string report_json(const DiscriminatorReport& r) {
                  {"confusion", m.confusion},
                  {"false_reject", mean(m.false_reject)},
                  {"unknown_reject", m.unknown_reject.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean(m.unknown_reject))}};
+  }
+  if (!r.open_set.empty()) {
+    nlohmann::json runs = nlohmann::json::array();
+    std::vector<double> ur, fr;
+    for (const OpenSetRun& o : r.open_set) {
+      runs.push_back({{"left_out", o.left_out},
+                      {"held_out_subject", o.held_out_subject},
+                      {"unknown_clips", o.unknown_clips},
+                      {"unknown_reject_paper", o.unknown_reject_paper},
+                      {"unknown_reject_calibrated", o.unknown_reject_calibrated},
+                      {"false_reject_paper", o.false_reject_paper},
+                      {"false_reject_calibrated", o.false_reject_calibrated}});
+      ur.push_back(o.unknown_reject_calibrated);
+      fr.push_back(o.false_reject_calibrated);
+    }
+    j["open_set"] = {{"runs", runs}, {"unknown_reject_calibrated", mean(ur)}, {"false_reject_calibrated", mean(fr)}};
+    // The headline open-set figure for HDM05 is the leave-one-style-out one.
+    j["discriminator_calibrated"]["unknown_reject"] = mean(ur);
   }
   j["crucial_joints"] = r.crucial_joints;
   j["crucial_rule"] = r.crucial_rule;

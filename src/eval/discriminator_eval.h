@@ -25,6 +25,18 @@ struct MethodScore {
   std::vector<std::vector<int>> confusion;  // [true][predicted], last column "rejected"
 };
 
+using Log = std::function<void(const std::string&)>;
+
+// One style left out of training: how often its clips come back "not in the
+// database", and how often the known test clips are rejected.
+struct OpenSetRun {
+  std::string left_out;
+  std::string held_out_subject;
+  int unknown_clips = 0;
+  double unknown_reject_paper = 0, unknown_reject_calibrated = 0;
+  double false_reject_paper = 0, false_reject_calibrated = 0;
+};
+
 struct DiscriminatorReport {
   std::string dataset;
   std::vector<std::string> styles;
@@ -32,10 +44,15 @@ struct DiscriminatorReport {
   std::vector<MethodScore> methods;
   std::vector<std::string> crucial_joints;  // of the first split's model
   std::string crucial_rule;
+  std::vector<OpenSetRun> open_set;  // leave-one-style-out runs (HDM05)
   double seconds = 0;
 };
 
-using Log = std::function<void(const std::string&)>;
+// For each style in turn: train on the other styles without `subjects[k]`
+// (k cycles), test that subject's known clips and every clip of the left-out style.
+std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
+                                            const std::vector<std::string>& subjects,
+                                            const discriminator::Settings& settings, const Log& log);
 
 // Known clips (styles of the model) and unknown clips (styles not in it).
 DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known, const std::vector<DatasetClip>& unknown,
