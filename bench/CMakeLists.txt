@@ -7,3 +7,8 @@ add_executable(dtw_bench dtw_bench.cpp)
 target_include_directories(dtw_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(dtw_bench PRIVATE motiongen_dtw)
 target_compile_options(dtw_bench PRIVATE ${MOTIONGEN_WARNINGS})
+
+add_executable(recognize_bench recognize_bench.cpp)
+target_link_libraries(recognize_bench PRIVATE motiongen_discriminator)
+target_compile_options(recognize_bench PRIVATE ${MOTIONGEN_WARNINGS})
+target_compile_definitions(recognize_bench PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")

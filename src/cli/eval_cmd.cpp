@@ -1,10 +1,15 @@
 // `motiongen eval discriminator`: the evaluation protocol in one run.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
 
 #include "cli/commands.h"
 #include "eval/discriminator_eval.h"
+#include "eval/plots.h"
 #include "mocap/error.h"
 #include "mocap/io.h"
 #include "mocap/manifest.h"
@@ -18,6 +23,69 @@ struct EvalArgs {
   int repeats = 10, threads = 0, window = 120, stride = 60, band = 3, min_crucial = 17;
   double crucial_threshold = 0.995;
 };
+
+std::string csv_cell(const std::string& s) { return s.find(',') == std::string::npos ? s : "\"" + s + "\""; }
+
+// Confusion matrices (CSV + PNG), per-style accuracy, the crucial-joint table
+// (like the paper's Table 2) and, on CMU, the rhumerus templates of run/jog
+// and walk (like Fig. 5).
+void write_tables_and_figures(const eval::DiscriminatorReport& rep, const std::string& dir) {
+  std::vector<std::string> cols = rep.styles;
+  cols.push_back("rejected");
+  std::string per_style = "style";
+  for (const auto& m : rep.methods) per_style += "," + m.name;
+  per_style += "\n";
+  for (std::size_t s = 0; s < rep.styles.size(); ++s) {
+    per_style += csv_cell(rep.styles[s]);
+    for (const auto& m : rep.methods) {
+      int total = 0;
+      for (int v : m.confusion[s]) total += v;
+      per_style += "," + std::to_string(total ? static_cast<double>(m.confusion[s][s]) / total : 0.0);
+    }
+    per_style += "\n";
+  }
+  write_file_atomic(dir + "/per_style.csv", per_style);
+  bool figures = true;
+  for (const auto& m : rep.methods) {
+    std::string csv = "true\\recognised";
+    for (const std::string& c : cols) csv += "," + csv_cell(c);
+    csv += "\n";
+    for (std::size_t s = 0; s < rep.styles.size(); ++s) {
+      csv += csv_cell(rep.styles[s]);
+      for (int v : m.confusion[s]) csv += "," + std::to_string(v);
+      csv += "\n";
+    }
+    write_file_atomic(dir + "/confusion_" + m.name + ".csv", csv);
+    figures = eval::plot_confusion(dir + "/confusion_" + m.name + ".png", rep.styles, cols, m.confusion,
+                                   rep.dataset + ": " + m.name + " (rows sum to 1)") && figures;
+  }
+  const discriminator::Model& model = rep.first_model;
+  std::string table = "joint,dof,alg2_accuracy,crucial\n";
+  for (std::size_t c = 0; c < model.channels.size(); ++c) {
+    const std::string& ch = model.channels[c];
+    const std::string joint = ch.substr(0, ch.find('.'));
+    const bool crucial = std::find(model.crucial_joints.begin(), model.crucial_joints.end(), joint) != model.crucial_joints.end();
+    table += joint + "," + ch.substr(ch.find('.') + 1) + "," + std::to_string(model.channel_accuracy[c]) + "," +
+             (crucial ? "yes" : "no") + "\n";
+  }
+  write_file_atomic(dir + "/crucial_joints.csv", table);
+  if (rep.dataset == "cmu") {
+    std::vector<std::string> labels;
+    std::vector<std::vector<float>> curves;
+    for (const char* style : {"run/jog", "walk"}) {
+      const auto st = std::find(model.styles.begin(), model.styles.end(), style);
+      if (st == model.styles.end()) continue;
+      for (std::size_t c = 0; c < model.channels.size(); ++c)
+        if (model.channels[c].rfind("rhumerus.", 0) == 0) {
+          labels.push_back(std::string(style) + " " + model.channels[c]);
+          curves.push_back(model.template_of(static_cast<int>(st - model.styles.begin()), static_cast<int>(c)));
+        }
+    }
+    figures = eval::plot_curves(dir + "/templates_rhumerus.png", labels, curves,
+                                "mean templates of rhumerus, run/jog vs walk (normalised)", "normalised angle") && figures;
+  }
+  if (!figures) std::fprintf(stderr, "motiongen: warning: gnuplot missing or failed; figure data and scripts are in %s\n", dir.c_str());
+}
 
 int run_eval(const EvalArgs& a) {
   const Manifest m = load_manifest(a.manifest);
@@ -57,9 +125,38 @@ int run_eval(const EvalArgs& a) {
   rep.dataset = a.dataset;
   if (a.dataset == "hdm05") rep.open_set = eval::leave_one_style_out(known, styles, {"bd", "bk", "dg", "mm"}, s, log);
   std::filesystem::create_directories(a.out);
+  nlohmann::json summary_json = nlohmann::json::parse(eval::report_json(rep));
+  summary_json["what_the_splits_measure"] =
+      a.dataset == "cmu"
+          ? "random 70/30 splits by trial within each style; CMU styles are tied to subjects (11 of 13 walks are "
+            "subject 35, run only 09, forward jump only 91), so these mostly measure new trials of known performers; "
+            "leave_one_subject_out measures new performers on the styles that have two or more subjects"
+          : "leave-one-actor-out over bd, bk, dg, mm: new performers; open_set leaves each class out of training in turn";
+  if (a.dataset == "cmu") {
+    // Leave-one-subject-out on the styles performed by two or more subjects.
+    std::map<std::string, std::set<std::string>> subjects_of;
+    for (const auto& c : known) subjects_of[c.row->style].insert(c.row->subject);
+    std::vector<std::string> multi;
+    for (const std::string& st : styles)
+      if (subjects_of[st].size() >= 2) multi.push_back(st);
+    std::vector<DatasetClip> subset;
+    std::set<std::string> subjects;
+    for (const auto& c : known)
+      if (std::find(multi.begin(), multi.end(), c.row->style) != multi.end()) {
+        subset.push_back(c);
+        subjects.insert(c.row->subject);
+      }
+    if (multi.size() >= 2) {
+      const auto loso_splits = eval::leave_one_subject_out(subset, {subjects.begin(), subjects.end()});
+      eval::DiscriminatorReport loso = eval::evaluate_discriminator(subset, {}, multi, loso_splits, s, log);
+      loso.dataset = "cmu";
+      summary_json["leave_one_subject_out"] = nlohmann::json::parse(eval::report_json(loso));
+    }
+  }
   const std::string summary = a.out + "/summary.json";
-  write_file_atomic(summary, eval::report_json(rep) + "\n");
+  write_file_atomic(summary, summary_json.dump(2) + "\n");
   std::printf("wrote %s\n", summary.c_str());
+  write_tables_and_figures(rep, a.out);
   return 0;
 }
 

@@ -139,6 +139,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
     if (rep.crucial_joints.empty()) {
       rep.crucial_joints = model.crucial_joints;
       rep.crucial_rule = model.crucial_rule;
+      rep.first_model = model;
     }
     std::vector<Clip> train_feats;
     std::vector<int> train_style;

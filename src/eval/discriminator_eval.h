@@ -44,6 +44,7 @@ struct DiscriminatorReport {
   std::vector<MethodScore> methods;
   std::vector<std::string> crucial_joints;  // of the first split's model
   std::string crucial_rule;
+  discriminator::Model first_model;         // the first split's model (templates, Alg. 2 table)
   std::vector<OpenSetRun> open_set;  // leave-one-style-out runs (HDM05)
   double seconds = 0;
 };

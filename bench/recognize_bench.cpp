@@ -1,0 +1,54 @@
+// Time to recognise one 480-frame clip against all templates of a CMU model
+// (6 styles), one thread: feature extraction, normalisation, windows and the
+// DTW votes. Goal: <= 1 ms.
+//
+// usage: recognize_bench [DATA_DIR] [--reps N]
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+#include "discriminator/discriminator.h"
+#include "mocap/dataset.h"
+#include "mocap/manifest.h"
+
+using namespace motiongen;
+
+int main(int argc, char** argv) {
+  std::string data = MOTIONGEN_DATA_DIR;
+  int reps = 200;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) reps = std::atoi(argv[++i]);
+    else data = argv[i];
+  }
+  const Manifest m = load_manifest(data + "/MANIFEST.tsv");
+  DatasetFilter f;
+  f.dataset = "CMU";
+  f.styles = {"walk", "slow walk", "run", "run/jog", "jump", "forward jump"};
+  const auto clips = load_dataset(m, m.root, f);
+  std::vector<discriminator::TrainingClip> train;
+  for (const auto& c : clips) train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+  for (const char* features : {"euler", "expmap"}) {
+    discriminator::Settings s;
+    s.features = features::kind_from_name(features);
+    s.threads = 1;
+    const discriminator::Model model = discriminator::train(train, f.styles, s);
+    // A 480-frame clip: the first 480 frames of the longest slow walk.
+    const Clip* longest = &clips[0].clip;
+    for (const auto& c : clips)
+      if (c.clip.frames() > longest->frames()) longest = &c.clip;
+    std::vector<float> d(longest->row(0), longest->row(480));
+    const Clip clip(longest->skeleton(), longest->channel_names(), longest->fps(), d, longest->angle_unit());
+    double best = 1e30;
+    int votes = 0;
+    for (int r = 0; r < reps; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto res = discriminator::recognize(model, clip, 1);
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      votes += res.votes[0];
+    }
+    std::printf("%-7s features: 480-frame clip, %zu styles x %zu crucial DOF, %d windows: %.3f ms (best of %d, one thread); goal <= 1 ms: %s\n",
+                features, model.styles.size(), model.crucial_channels.size(), (480 - s.window) / s.stride + 1, best * 1e3,
+                reps, best <= 1e-3 ? "met" : "NOT met");
+  }
+  return 0;
+}

@@ -1,0 +1,82 @@
+#include "eval/plots.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "mocap/io.h"
+
+namespace motiongen::eval {
+
+namespace {
+
+std::string stem(const std::string& png) { return png.size() > 4 ? png.substr(0, png.size() - 4) : png; }
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+bool run_gnuplot(const std::string& script_path) {
+  const std::string cmd = "gnuplot " + quoted(script_path) + " 2>/dev/null";
+  return std::system(cmd.c_str()) == 0;
+}
+
+}  // namespace
+
+bool plot_confusion(const std::string& png, const std::vector<std::string>& rows, const std::vector<std::string>& cols,
+                    const std::vector<std::vector<int>>& counts, const std::string& title) {
+  const std::string base = stem(png);
+  std::string data;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    int total = 0;
+    for (int v : counts[r]) total += v;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%zu\t%zu\t%.3f\n", c, r, total ? static_cast<double>(counts[r][c]) / total : 0.0);
+      data += buf;
+    }
+    data += "\n";
+  }
+  write_file_atomic(base + ".tsv", data);
+  std::string xt, yt;
+  for (std::size_t c = 0; c < cols.size(); ++c) xt += (c ? ", " : "") + quoted(cols[c]) + " " + std::to_string(c);
+  for (std::size_t r = 0; r < rows.size(); ++r) yt += (r ? ", " : "") + quoted(rows[r]) + " " + std::to_string(r);
+  const std::string script =
+      "set terminal pngcairo noenhanced size 900,760 font 'sans,10'\nset output " + quoted(png) + "\nset title " + quoted(title) +
+      "\nset xlabel 'recognised as'\nset ylabel 'true style'\nset xtics (" + xt + ") rotate by 35 right\nset ytics (" + yt +
+      ")\nset yrange [" + std::to_string(rows.size()) + "-0.5:-0.5]\nset xrange [-0.5:" + std::to_string(cols.size()) +
+      "-0.5]\nset cbrange [0:1]\nset palette defined (0 'white', 1 '#08519c')\nunset key\n"
+      "plot " + quoted(base + ".tsv") + " using 1:2:3 with image, '' using 1:2:(sprintf('%.2f',$3)) with labels font 'sans,9'\n";
+  write_file_atomic(base + ".gp", script);
+  return run_gnuplot(base + ".gp");
+}
+
+bool plot_curves(const std::string& png, const std::vector<std::string>& labels,
+                 const std::vector<std::vector<float>>& curves, const std::string& title, const std::string& ylabel) {
+  const std::string base = stem(png);
+  std::string data = "frame";
+  for (const std::string& l : labels) data += "\t" + l;
+  data += "\n";
+  std::size_t n = 0;
+  for (const auto& c : curves) n = std::max(n, c.size());
+  for (std::size_t t = 0; t < n; ++t) {
+    data += std::to_string(t);
+    for (const auto& c : curves) data += "\t" + (t < c.size() ? std::to_string(c[t]) : std::string("NaN"));
+    data += "\n";
+  }
+  write_file_atomic(base + ".tsv", data);
+  std::string plot = "plot ";
+  for (std::size_t k = 0; k < labels.size(); ++k)
+    plot += (k ? ", " : "") + quoted(base + ".tsv") + " using 1:" + std::to_string(k + 2) + " with lines lw 2 title " + quoted(labels[k]);
+  const std::string script = "set terminal pngcairo noenhanced size 900,500 font 'sans,10'\nset output " + quoted(png) + "\nset title " +
+                             quoted(title) + "\nset xlabel 'frame (120 fps)'\nset ylabel " + quoted(ylabel) +
+                             "\nset key top right\nset grid\n" + plot + "\n";
+  write_file_atomic(base + ".gp", script);
+  return run_gnuplot(base + ".gp");
+}
+
+}  // namespace motiongen::eval
