@@ -8,6 +8,8 @@
 
 #include "cli/commands.h"
 #include "discriminator/discriminator.h"
+#include "mocap/asf.h"
+#include "mocap/convert.h"
 #include "mocap/dataset.h"
 #include "mocap/error.h"
 #include "mocap/io.h"
@@ -96,9 +98,18 @@ int run_recognize(const RecognizeArgs& a) {
               .generic_string();
       if (const ManifestRow* row = manifest->find(rel); row && !row->skeleton.empty()) opt.asf = manifest->root + "/" + row->skeleton;
     }
-    const Clip clip = load_motion(file, opt);
-    if (clip.skeleton()->convention() != Convention::acclaim)
-      throw Error("recognition reads AMC clips with their ASF; BVH input is not supported yet", file);
+    Clip clip = load_motion(file, opt);
+    if (clip.skeleton()->convention() == Convention::bvh) {
+      // A BVH with the CMU skeleton maps onto an ASF by joint name.
+      if (a.asf.empty())
+        throw Error("a BVH needs --asf PATH: the ASF skeleton (e.g. a CMU ASF) whose bone names its joints carry", file);
+      try {
+        clip = bvh_onto_acclaim(clip, load_asf(a.asf));
+      } catch (const Error& e) {
+        if (!e.file().empty()) throw;
+        throw Error(e.reason() + " (this BVH does not have the skeleton the model was trained on)", file);
+      }
+    }
     const d::Recognition r = d::recognize(model, clip, a.threads);
     const bool accepted = r.accepted(rule);
     const std::string best = model.styles[static_cast<std::size_t>(r.style(rule))];

@@ -1,5 +1,6 @@
 #include "mocap/convert.h"
 
+#include <algorithm>
 #include <unordered_set>
 
 #include "mocap/error.h"
@@ -205,6 +206,73 @@ Clip bvh_to_acclaim(const Clip& clip) {
     for (std::size_t c = 0; c < source.size(); ++c) out[c] = in[source[c]];
   }
   return Clip(asf, asf->channel_names(), clip.fps(), std::move(values), clip.angle_unit());
+}
+
+Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr) {
+  if (!bvh.skeleton() || !bvh.has_full_layout() || bvh.skeleton()->convention() != Convention::bvh)
+    throw Error("bvh_onto_acclaim needs a BVH clip with its full layout");
+  const Skeleton& src = *bvh.skeleton();
+  const Skeleton& asf = *asf_ptr;
+  if (asf.convention() != Convention::acclaim) throw Error("bvh_onto_acclaim needs an ASF skeleton");
+  struct Map {
+    int joint = -1;               // BVH joint of the same name
+    std::array<int, 3> axes{};    // decomposition order (leftmost first)
+    std::vector<int> slot;        // for each DOF: index into the 3 angles, or -1 (translation)
+  };
+  std::vector<Map> maps(static_cast<std::size_t>(asf.bone_count()));
+  for (int b = 0; b < asf.bone_count(); ++b) {
+    const Bone& bone = asf.bone(b);
+    if (bone.dofs.empty()) continue;
+    Map& mp = maps[static_cast<std::size_t>(b)];
+    mp.joint = b == 0 ? 0 : src.find_bone(bone.name);
+    if (mp.joint < 0) throw Error("the BVH has no joint '" + bone.name + "' of the ASF skeleton");
+    // R = R_dk ... R_d1: the rotation DOF reversed, then the missing axes.
+    std::vector<int> order;
+    for (auto it = bone.dofs.rbegin(); it != bone.dofs.rend(); ++it)
+      if (is_rotation(*it)) order.push_back(dof_axis(*it));
+    for (int a = 0; a < 3; ++a)
+      if (std::find(order.begin(), order.end(), a) == order.end()) order.push_back(a);
+    for (int k = 0; k < 3; ++k) mp.axes[static_cast<std::size_t>(k)] = order[static_cast<std::size_t>(k)];
+    for (Dof d : bone.dofs) {
+      int slot = -1;
+      if (is_rotation(d))
+        for (int k = 0; k < 3; ++k)
+          if (order[static_cast<std::size_t>(k)] == dof_axis(d)) slot = k;
+      mp.slot.push_back(slot);
+    }
+  }
+  const double to_rad = deg2rad(1.0);
+  const double unit = asf.units().angle == AngleUnit::degrees ? 1.0 : deg2rad(1.0);
+  std::vector<float> values(static_cast<std::size_t>(bvh.frames()) * static_cast<std::size_t>(asf.channel_count()));
+  std::vector<std::array<double, 3>> previous(static_cast<std::size_t>(asf.bone_count()), {0, 0, 0});
+  for (int f = 0; f < bvh.frames(); ++f) {
+    const float* in = bvh.row(f);
+    float* out = values.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(asf.channel_count());
+    for (int b = 0; b < asf.bone_count(); ++b) {
+      const Bone& bone = asf.bone(b);
+      const Map& mp = maps[static_cast<std::size_t>(b)];
+      if (mp.joint < 0) continue;
+      const Bone& joint = src.bone(mp.joint);
+      Mat3 m = Mat3::identity();
+      Vec3 position = joint.offset;
+      for (std::size_t d = 0; d < joint.dofs.size(); ++d) {
+        const double v = in[static_cast<std::size_t>(joint.first_channel) + d];
+        if (is_rotation(joint.dofs[d])) m = m * axis_rotation(dof_axis(joint.dofs[d]), v * to_rad);
+        else if (is_translation(joint.dofs[d])) position[dof_axis(joint.dofs[d])] = v;
+      }
+      const Mat3 r = bone.axis_matrix_inv * m * bone.axis_matrix;
+      auto& prev = previous[static_cast<std::size_t>(b)];
+      prev = euler_from_matrix(r, mp.axes, prev);
+      for (std::size_t d = 0; d < bone.dofs.size(); ++d) {
+        const int slot = mp.slot[d];
+        float v = 0;
+        if (slot >= 0) v = static_cast<float>(prev[static_cast<std::size_t>(slot)] * unit);
+        else if (is_translation(bone.dofs[d])) v = static_cast<float>(position[dof_axis(bone.dofs[d])] - bone.offset[dof_axis(bone.dofs[d])]);
+        out[static_cast<std::size_t>(bone.first_channel) + d] = v;
+      }
+    }
+  }
+  return Clip(asf_ptr, asf.channel_names(), bvh.fps(), std::move(values), asf.units().angle);
 }
 
 }  // namespace motiongen

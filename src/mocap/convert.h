@@ -21,4 +21,11 @@ namespace motiongen {
 Clip acclaim_to_bvh(const Clip& clip);
 Clip bvh_to_acclaim(const Clip& clip);
 
+// A BVH clip onto a given ASF skeleton by joint name (the inverse of
+// acclaim_to_bvh, e.g. a CMU clip converted to BVH, read back as the CMU
+// ASF's 62 AMC channels): each bone's rotation is C^-1 * M * C of the BVH
+// joint of the same name, decomposed in the bone's DOF order frame by frame
+// without jumps. Throws Error naming a bone with DOF that has no joint.
+Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf);
+
 }  // namespace motiongen

@@ -69,3 +69,8 @@ cli_model_test(recognize_not_a_model 2 - "^motiongen: error: [^ ]*35_01\\.amc: n
 cli_test(discriminator_needs_subcommand 2 - "^motiongen: error: " -- ${MG} discriminator)
 cli_test(train_one_style 2 - "^motiongen: error: --styles needs at least two styles"
          -- ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat -o ${FIX}/x.disc)
+# A BVH of the same clip, mapped onto the ASF by joint name, is recognised too.
+cli_model_test(recognize_bvh 0 "nearest_style.:.squat" EMPTY
+               -- sh -c "${MG} convert ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf >/dev/null && ${MG} recognize ${FIX}/hdm.disc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf --json")
+cli_model_test(recognize_bvh_needs_asf 2 - "^motiongen: error: [^ ]*squat\\.bvh: a BVH needs --asf PATH"
+               -- sh -c "${MG} convert ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf >/dev/null && ${MG} recognize ${FIX}/hdm.disc ${FIX}/squat.bvh")

@@ -143,6 +143,27 @@ TEST(SharedData, AmcToBvhToFkMatchesAmcFk) {
   EXPECT_GE(subjects.size(), 5u);
 }
 
+TEST(SharedData, BvhOntoTheAsfGivesTheAmcPositionsBack) {
+  for (const char* path : {"cmu/35/35_01.amc", "cmu/09/09_01.amc"}) {
+    SCOPED_TRACE(path);
+    const ManifestRow* row = test::manifest().find(path);
+    ASSERT_NE(row, nullptr);
+    const auto sk = skeleton_for(*row);
+    const Clip amc = load_amc(data_path(path), sk);
+    const Clip back = bvh_onto_acclaim(parse_bvh(write_bvh(acclaim_to_bvh(amc))), sk);
+    ASSERT_EQ(back.channel_names(), amc.channel_names());
+    const JointPositions a = forward_kinematics(amc), b = forward_kinematics(back);
+    double worst = 0;
+    for (std::size_t k = 0; k < a.xyz.size(); ++k) worst = std::max(worst, norm(a.xyz[k] - b.xyz[k]));
+    EXPECT_LT(worst, 1e-3);
+    // Single-DOF bones come back as the same angle.
+    const int c = sk->find_channel("ltibia.rx");
+    double angle = 0;
+    for (int f = 0; f < amc.frames(); ++f) angle = std::max(angle, std::abs(static_cast<double>(amc.at(f, c)) - back.at(f, c)));
+    EXPECT_LT(angle, 1e-2);
+  }
+}
+
 TEST(SharedData, AmcWithoutItsOwnAsfFindsTheManifestSkeleton) {
   // Subject 09 has no 09.asf; the manifest names the ASF to use.
   const ManifestRow* row = test::manifest().find("cmu/09/09_01.amc");
