@@ -65,6 +65,12 @@ if(NOT MOTIONGEN_FUZZ)
 
   find_package(CLI11 REQUIRED)
 
+  # --- generator: the BOGRU on libtorch (the only place torch lives) ---
+  find_package(Torch REQUIRED)
+  add_library(motiongen_generator src/generator/generator.cpp)
+  target_link_libraries(motiongen_generator PUBLIC motiongen_features PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+  target_compile_options(motiongen_generator PRIVATE ${MOTIONGEN_WARNINGS})
+
   # --- eval: protocols, baselines, reports ---
   find_library(LIBSVM_LIBRARY svm REQUIRED)
   find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)

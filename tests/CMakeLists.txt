@@ -33,5 +33,13 @@ target_compile_options(discriminator_tests PRIVATE ${MOTIONGEN_WARNINGS})
 target_compile_definitions(discriminator_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
 gtest_discover_tests(discriminator_tests TEST_PREFIX "discriminator." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+add_executable(generator_tests generator/generator_test.cpp support/test_data.cpp)
+target_include_directories(generator_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(generator_tests PRIVATE motiongen_generator nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_options(generator_tests PRIVATE ${MOTIONGEN_WARNINGS})
+target_compile_definitions(generator_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}"
+                                                   MOTIONGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(generator_tests TEST_PREFIX "generator." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 120)
+
 add_subdirectory(cli)
 add_subdirectory(interop)

@@ -1,0 +1,458 @@
+#include "generator/generator.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <random>
+
+#include "features/features.h"
+#include "mocap/container.h"
+#include "mocap/error.h"
+
+namespace motiongen::generator {
+
+std::string arch_name(Arch a) { return a == Arch::paper ? "paper" : "residual"; }
+Arch arch_from_name(const std::string& s) {
+  if (s == "paper") return Arch::paper;
+  if (s == "residual") return Arch::residual;
+  throw Error("unknown architecture '" + s + "' (paper or residual)");
+}
+
+void Settings::validate() const {
+  if (layers < 1 || hidden < 1) throw Error("layers and hidden units must be positive");
+  if (!(dropout >= 0 && dropout < 1)) throw Error("dropout must be in [0, 1)");
+  if (window < 1 || rate_step < 1 || rollout < 1) throw Error("window, rate step and rollout must be positive");
+  if (epochs < 1 || batch < 1) throw Error("epochs and batch must be positive");
+  if (!(lr > 0) || weight_decay < 0) throw Error("learning rate must be positive and weight decay >= 0");
+  if (threads < 1) throw Error("threads must be >= 1");
+  if (window_stride < 1) throw Error("window stride must be >= 1");
+}
+
+Settings Settings::paper() {
+  Settings s;
+  s.arch = Arch::paper;
+  s.window = 240;
+  s.rate_step = 1;
+  s.rollout = 1;
+  s.relative_to_seed_mean = false;
+  s.relu_output = true;
+  s.clip_grad = 0;
+  s.window_stride = 4;
+  return s;
+}
+
+namespace {
+
+const ContainerKind kKind{"MOTIONGEN-GEN\n\0\0", 1, "generator model"};
+
+struct NetImpl : torch::nn::Module {
+  NetImpl(int features, const Settings& s) : residual(s.arch == Arch::residual), relu(s.relu_output) {
+    gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(features, s.hidden)
+                                                    .num_layers(s.layers)
+                                                    .batch_first(true)
+                                                    .dropout(s.layers > 1 ? s.dropout : 0.0)));
+    drop = register_module("drop", torch::nn::Dropout(s.dropout));
+    dense = register_module("dense", torch::nn::Linear(s.hidden, features));
+  }
+  // x: [B, T, F]; h: [L, B, H] or undefined. Returns the next frame [B, F] and the state.
+  std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& x, const torch::Tensor& h) {
+    auto res = h.defined() ? gru->forward(x, h) : gru->forward(x);
+    const torch::Tensor out = std::get<0>(res);
+    torch::Tensor y = dense->forward(drop->forward(out.select(1, out.size(1) - 1)));
+    if (residual) y = x.select(1, x.size(1) - 1) + y;
+    if (relu) y = torch::relu(y);
+    return {y, std::get<1>(res)};
+  }
+  bool residual, relu;
+  torch::nn::GRU gru{nullptr};
+  torch::nn::Dropout drop{nullptr};
+  torch::nn::Linear dense{nullptr};
+};
+TORCH_MODULE(Net);
+
+// Every `step`-th frame from `phase`, as a clip at fps / step.
+Clip subsample(const Clip& clip, int step, int phase) {
+  std::vector<float> d;
+  int n = 0;
+  for (int f = phase; f < clip.frames(); f += step, ++n) d.insert(d.end(), clip.row(f), clip.row(f) + clip.channels());
+  return Clip(clip.skeleton(), clip.channel_names(), clip.fps() / step, std::move(d), clip.angle_unit());
+}
+
+}  // namespace
+
+Clip generator_features(const Clip& clip) {
+  const Clip rot = features::extract(clip, features::Kind::euler);
+  const int tx = clip.find_channel("root.tx"), ty = clip.find_channel("root.ty"), tz = clip.find_channel("root.tz");
+  if (tx < 0 || ty < 0 || tz < 0) throw Error("generator features need the root's tx ty tz channels");
+  std::vector<std::string> names = rot.channel_names();
+  names.push_back("root.vx");
+  names.push_back("root.vz");
+  names.push_back("root.height");
+  const std::size_t F = names.size();
+  std::vector<float> d(static_cast<std::size_t>(clip.frames()) * F);
+  for (int f = 0; f < clip.frames(); ++f) {
+    float* out = d.data() + static_cast<std::size_t>(f) * F;
+    std::copy(rot.row(f), rot.row(f) + rot.channels(), out);
+    // Backward differences (frame 0 repeats frame 1's velocity).
+    const int a = f == 0 ? 0 : f - 1, b = f == 0 ? std::min(1, clip.frames() - 1) : f;
+    out[F - 3] = clip.at(b, tx) - clip.at(a, tx);
+    out[F - 2] = clip.at(b, tz) - clip.at(a, tz);
+    out[F - 1] = clip.at(f, ty);
+  }
+  return Clip(clip.skeleton(), names, clip.fps(), std::move(d), clip.angle_unit());
+}
+
+struct Model::Impl {
+  Settings settings;
+  std::string style;
+  double fps = 120;
+  std::vector<std::string> names;
+  features::Normalizer norm;
+  mutable Net net{nullptr};  // forward() is not const in libtorch
+};
+
+Model::Model() : impl_(std::make_unique<Impl>()) {}
+Model::~Model() = default;
+Model::Model(Model&&) noexcept = default;
+Model& Model::operator=(Model&&) noexcept = default;
+const Settings& Model::settings() const { return impl_->settings; }
+const std::string& Model::style() const { return impl_->style; }
+double Model::fps() const { return impl_->fps; }
+const std::vector<std::string>& Model::feature_names() const { return impl_->names; }
+
+namespace {
+
+struct Windows {
+  std::vector<std::vector<float>> series;  // normalised features, frames x F
+  std::vector<int> frames;
+  std::vector<std::pair<int, int>> starts;  // (series, start)
+};
+
+Windows cut_windows(const std::vector<Clip>& feats, const features::Normalizer& norm, const Settings& s) {
+  Windows w;
+  const int need = s.model_window() + s.rollout;
+  for (const Clip& f : feats) {
+    Clip n = f;
+    norm.apply(n);
+    if (n.frames() < need) continue;
+    const int idx = static_cast<int>(w.series.size());
+    w.series.push_back(n.data());
+    w.frames.push_back(n.frames());
+    for (int st = 0; st + need <= n.frames(); st += s.window_stride) w.starts.emplace_back(idx, st);
+  }
+  return w;
+}
+
+// Batch [B, T + R, F] of the given windows.
+torch::Tensor batch_tensor(const Windows& w, const std::vector<int>& pick, int len, int F) {
+  torch::Tensor t = torch::empty({static_cast<long>(pick.size()), len, F});
+  float* p = t.data_ptr<float>();
+  for (std::size_t b = 0; b < pick.size(); ++b) {
+    const auto [series, start] = w.starts[static_cast<std::size_t>(pick[b])];
+    const float* src = w.series[static_cast<std::size_t>(series)].data() + static_cast<std::size_t>(start) * static_cast<std::size_t>(F);
+    std::copy(src, src + static_cast<std::size_t>(len) * static_cast<std::size_t>(F), p + b * static_cast<std::size_t>(len) * static_cast<std::size_t>(F));
+  }
+  return t;
+}
+
+// Loss of one batch: one-step (paper) or rollout of R steps fed back.
+torch::Tensor batch_loss(Net& net, const torch::Tensor& seq, const Settings& s) {
+  const int T = s.model_window();
+  torch::Tensor x = seq.slice(1, 0, T);
+  torch::Tensor y = seq.slice(1, T, T + s.rollout);
+  if (s.relative_to_seed_mean) {
+    const torch::Tensor mean = x.mean(1, true);
+    x = x - mean;
+    y = y - mean;
+  }
+  auto [pred, h] = net->forward(x, torch::Tensor());
+  std::vector<torch::Tensor> preds{pred};
+  for (int r = 1; r < s.rollout; ++r) {
+    auto next = net->forward(pred.unsqueeze(1), h);
+    pred = next.first;
+    h = next.second;
+    preds.push_back(pred);
+  }
+  return torch::mse_loss(torch::stack(preds, 1), y);
+}
+
+}  // namespace
+
+Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& s, TrainReport* report,
+            const Progress& progress) {
+  s.validate();
+  if (clips.empty()) throw Error("no training clips for style '" + style + "'");
+  torch::manual_seed(s.seed);
+  torch::set_num_threads(s.threads);
+  Model model;
+  Model::Impl& m = *model.impl();
+  m.settings = s;
+  m.style = style;
+  m.fps = clips[0].clip.fps();
+  // Validation split by trial (about 20 %, at least one clip, when there are 3+).
+  std::vector<int> order(clips.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937 rng(s.seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  const std::size_t nval = clips.size() >= 3 ? std::max<std::size_t>(1, clips.size() / 5) : 0;
+  std::vector<char> is_val(clips.size(), 0);
+  for (std::size_t k = 0; k < nval; ++k) is_val[static_cast<std::size_t>(order[k])] = 1;
+  std::vector<Clip> train_feats, val_feats;
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    const Clip& c = clips[i].clip;
+    if (std::abs(c.fps() - m.fps) > 1e-6) throw Error("training clips at different frame rates");
+    for (int phase = 0; phase < s.rate_step; ++phase)
+      (is_val[i] ? val_feats : train_feats).push_back(generator_features(subsample(c, s.rate_step, phase)));
+    if (is_val[i] && report) report->val_clips.push_back(clips[i].id);
+  }
+  m.names = train_feats[0].channel_names();
+  std::vector<const Clip*> ptrs;
+  for (const Clip& c : train_feats) ptrs.push_back(&c);
+  m.norm.fit(ptrs);
+  const Windows tw = cut_windows(train_feats, m.norm, s), vw = cut_windows(val_feats, m.norm, s);
+  if (tw.starts.empty())
+    throw Error("no training clip of style '" + style + "' is long enough for a window of " + std::to_string(s.window) +
+                " frames plus " + std::to_string(s.rollout * s.rate_step) + " to predict");
+  const int F = static_cast<int>(m.names.size());
+  const int len = s.model_window() + s.rollout;
+  m.net = Net(F, s);
+  torch::optim::Adam opt(m.net->parameters(), torch::optim::AdamOptions(s.lr).weight_decay(s.weight_decay));
+  std::vector<torch::Tensor> best;
+  double best_loss = std::numeric_limits<double>::infinity();
+  const auto t0 = std::chrono::steady_clock::now();
+  TrainReport rep;
+  rep.train_windows = static_cast<int>(tw.starts.size());
+  rep.val_windows = static_cast<int>(vw.starts.size());
+  std::vector<int> idx(tw.starts.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  for (int epoch = 1; epoch <= s.epochs; ++epoch) {
+    m.net->train();
+    std::shuffle(idx.begin(), idx.end(), rng);
+    double sum = 0;
+    int batches = 0;
+    for (std::size_t b = 0; b < idx.size(); b += static_cast<std::size_t>(s.batch)) {
+      const std::vector<int> pick(idx.begin() + static_cast<std::ptrdiff_t>(b),
+                                  idx.begin() + static_cast<std::ptrdiff_t>(std::min(idx.size(), b + static_cast<std::size_t>(s.batch))));
+      opt.zero_grad();
+      torch::Tensor loss = batch_loss(m.net, batch_tensor(tw, pick, len, F), s);
+      loss.backward();
+      if (s.clip_grad > 0) torch::nn::utils::clip_grad_norm_(m.net->parameters(), s.clip_grad);
+      opt.step();
+      sum += loss.item<double>();
+      ++batches;
+    }
+    EpochReport er;
+    er.epoch = epoch;
+    er.train_loss = sum / std::max(1, batches);
+    {
+      torch::NoGradGuard ng;
+      m.net->eval();
+      double vs = 0;
+      int vb = 0;
+      std::vector<int> all(vw.starts.size());
+      std::iota(all.begin(), all.end(), 0);
+      for (std::size_t b = 0; b < all.size(); b += 256) {
+        const std::vector<int> pick(all.begin() + static_cast<std::ptrdiff_t>(b),
+                                    all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), b + 256)));
+        vs += batch_loss(m.net, batch_tensor(vw, pick, len, F), s).item<double>();
+        ++vb;
+      }
+      er.val_loss = vb ? vs / vb : er.train_loss;
+    }
+    er.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rep.epochs.push_back(er);
+    if (er.val_loss < best_loss) {
+      best_loss = er.val_loss;
+      rep.best_epoch = epoch;
+      best.clear();
+      for (const auto& p : m.net->parameters()) best.push_back(p.detach().clone());
+    }
+    if (progress) progress(er, s.epochs);
+    if (s.max_minutes > 0 && er.seconds > s.max_minutes * 60) {
+      rep.stopped_by_budget = true;
+      break;
+    }
+  }
+  {
+    torch::NoGradGuard ng;
+    auto params = m.net->parameters();
+    for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(best[i]);
+  }
+  m.net->eval();
+  if (report) {
+    rep.val_clips = report->val_clips;
+    *report = rep;
+  }
+  return model;
+}
+
+Clip Model::generate(const Clip& seed, int frames) const {
+  const Impl& m = *impl_;
+  const Settings& s = m.settings;
+  if (frames < 1) throw Error("number of frames to generate must be positive");
+  if (seed.frames() < 1) throw Error("the seed clip has no frames");
+  if (std::abs(seed.fps() - m.fps) > 1e-6)
+    throw Error("the seed clip runs at " + std::to_string(seed.fps()) + " fps, the model at " + std::to_string(m.fps) +
+                " fps; resample it with `motiongen convert --fps`");
+  const int step = s.rate_step;
+  // Context: model-rate frames ending at the seed's last frame.
+  const int last = seed.frames() - 1;
+  const int T = std::min(s.model_window(), last / step + 1);
+  Clip ctx = subsample(seed, step, last - (T - 1) * step);
+  Clip feats = generator_features(ctx);
+  if (feats.channel_names() != m.names) throw Error("the seed clip's channels do not match the model's features");
+  m.norm.apply(feats);
+  const int F = feats.channels();
+  torch::NoGradGuard ng;
+  torch::Tensor x = torch::from_blob(feats.data().data(), {1, T, F}, torch::kFloat).clone();
+  torch::Tensor mean = s.relative_to_seed_mean ? x.mean(1, true) : torch::zeros({1, 1, F});
+  const int steps = (frames + step - 1) / step;
+  std::vector<float> out(static_cast<std::size_t>(steps + 1) * static_cast<std::size_t>(F));
+  std::copy(feats.row(T - 1), feats.row(T - 1) + F, out.begin());
+  auto [y, h] = m.net->forward(x - mean, torch::Tensor());
+  for (int k = 0; k < steps; ++k) {
+    // Back to absolute normalised values, kept inside the training range.
+    torch::Tensor abs = (y + mean.squeeze(1)).clamp(0.0, 1.0);
+    std::copy(abs.data_ptr<float>(), abs.data_ptr<float>() + F, out.begin() + static_cast<std::ptrdiff_t>(k + 1) * F);
+    if (k + 1 == steps) break;
+    auto next = m.net->forward((abs - mean.squeeze(1)).unsqueeze(1), h);
+    y = next.first;
+    h = next.second;
+  }
+  Clip gen(seed.skeleton(), m.names, seed.fps() / step, std::move(out), seed.angle_unit());
+  m.norm.invert(gen);
+  if (step > 1) gen = resample(gen, seed.fps());
+  // Features back to the seed's channels: rotations by name, the root
+  // integrated from the seed's last position (velocities per model frame).
+  Clip result = Clip::zeros(seed.skeleton(), seed.fps(), frames);
+  const int tx = seed.find_channel("root.tx"), ty = seed.find_channel("root.ty"), tz = seed.find_channel("root.tz");
+  const int vx = gen.find_channel("root.vx"), vz = gen.find_channel("root.vz"), hy = gen.find_channel("root.height");
+  std::vector<int> map(static_cast<std::size_t>(result.channels()), -1);
+  for (int c = 0; c < result.channels(); ++c) map[static_cast<std::size_t>(c)] = gen.find_channel(result.channel_names()[static_cast<std::size_t>(c)]);
+  double px = seed.at(last, tx), pz = seed.at(last, tz);
+  for (int f = 0; f < frames; ++f) {
+    const int g = std::min(gen.frames() - 1, f + 1);
+    for (int c = 0; c < result.channels(); ++c)
+      if (map[static_cast<std::size_t>(c)] >= 0) result.at(f, c) = gen.at(g, map[static_cast<std::size_t>(c)]);
+    px += gen.at(g, vx) / step;
+    pz += gen.at(g, vz) / step;
+    result.at(f, tx) = static_cast<float>(px);
+    result.at(f, tz) = static_cast<float>(pz);
+    result.at(f, ty) = gen.at(g, hy);
+  }
+  return result;
+}
+
+void Model::save(const std::string& path) const {
+  const Impl& m = *impl_;
+  const Settings& s = m.settings;
+  nlohmann::json j;
+  j["settings"] = {{"arch", arch_name(s.arch)}, {"layers", s.layers}, {"hidden", s.hidden}, {"dropout", s.dropout},
+                   {"window", s.window}, {"rate_step", s.rate_step}, {"rollout", s.rollout},
+                   {"relative_to_seed_mean", s.relative_to_seed_mean}, {"relu_output", s.relu_output},
+                   {"clip_grad", s.clip_grad}, {"epochs", s.epochs}, {"batch", s.batch}, {"lr", s.lr},
+                   {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride}};
+  j["style"] = m.style;
+  j["fps"] = m.fps;
+  j["features"] = m.names;
+  j["norm_min"] = m.norm.min;
+  j["norm_max"] = m.norm.max;
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& p : m.net->named_parameters()) {
+    const torch::Tensor t = p.value().detach().contiguous();
+    params.push_back({{"name", p.key()},
+                      {"shape", t.sizes().vec()},
+                      {"data", std::vector<float>(t.data_ptr<float>(), t.data_ptr<float>() + t.numel())}});
+  }
+  j["parameters"] = params;
+  const auto cbor = nlohmann::json::to_cbor(j);
+  write_container(path, kKind, std::string(cbor.begin(), cbor.end()));
+}
+
+Model Model::load(const std::string& path) {
+  const std::string payload = read_container(path, kKind);
+  Model model;
+  Impl& m = *model.impl();
+  try {
+    const nlohmann::json j = nlohmann::json::from_cbor(payload);
+    const auto& js = j.at("settings");
+    Settings& s = m.settings;
+    s.arch = arch_from_name(js.at("arch").get<std::string>());
+    s.layers = js.at("layers").get<int>();
+    s.hidden = js.at("hidden").get<int>();
+    s.dropout = js.at("dropout").get<double>();
+    s.window = js.at("window").get<int>();
+    s.rate_step = js.at("rate_step").get<int>();
+    s.rollout = js.at("rollout").get<int>();
+    s.relative_to_seed_mean = js.at("relative_to_seed_mean").get<bool>();
+    s.relu_output = js.at("relu_output").get<bool>();
+    s.clip_grad = js.at("clip_grad").get<double>();
+    s.epochs = js.at("epochs").get<int>();
+    s.batch = js.at("batch").get<int>();
+    s.lr = js.at("lr").get<double>();
+    s.weight_decay = js.at("weight_decay").get<double>();
+    s.seed = js.at("seed").get<unsigned>();
+    s.window_stride = js.at("window_stride").get<int>();
+    s.validate();
+    m.style = j.at("style").get<std::string>();
+    m.fps = j.at("fps").get<double>();
+    m.names = j.at("features").get<std::vector<std::string>>();
+    m.norm.min = j.at("norm_min").get<std::vector<float>>();
+    m.norm.max = j.at("norm_max").get<std::vector<float>>();
+    m.net = Net(static_cast<int>(m.names.size()), s);
+    auto named = m.net->named_parameters();
+    const auto& params = j.at("parameters");
+    if (params.size() != named.size()) throw Error("generator model has " + std::to_string(params.size()) + " tensors, expected " +
+                                                   std::to_string(named.size()), path);
+    torch::NoGradGuard ng;
+    for (const auto& p : params) {
+      const std::string name = p.at("name").get<std::string>();
+      torch::Tensor* t = named.find(name);
+      if (!t) throw Error("generator model has an unknown tensor '" + name + "'", path);
+      const auto data = p.at("data").get<std::vector<float>>();
+      if (static_cast<long>(data.size()) != t->numel()) throw Error("generator model tensor '" + name + "' has the wrong size", path);
+      t->copy_(torch::from_blob(const_cast<float*>(data.data()), t->sizes(), torch::kFloat));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("corrupt generator model: ") + e.what(), path);
+  }
+  m.net->eval();
+  return model;
+}
+
+std::vector<float> Model::next_frame(const std::vector<float>& window, int frames) const {
+  const int F = static_cast<int>(impl_->names.size());
+  if (static_cast<int>(window.size()) != frames * F) throw Error("next_frame: input size does not match the features");
+  torch::NoGradGuard ng;
+  torch::Tensor x = torch::from_blob(const_cast<float*>(window.data()), {1, frames, F}, torch::kFloat).clone();
+  const torch::Tensor y = impl_->net->forward(x, torch::Tensor()).first.contiguous();
+  return std::vector<float>(y.data_ptr<float>(), y.data_ptr<float>() + F);
+}
+
+Model Model::from_parameters(const Settings& settings, const std::vector<std::string>& feature_names,
+                             const std::vector<std::pair<std::string, std::vector<float>>>& tensors) {
+  settings.validate();
+  Model model;
+  Impl& m = *model.impl();
+  m.settings = settings;
+  m.names = feature_names;
+  m.norm.min.assign(feature_names.size(), 0.0f);
+  m.norm.max.assign(feature_names.size(), 1.0f);
+  m.net = Net(static_cast<int>(feature_names.size()), settings);
+  auto named = m.net->named_parameters();
+  torch::NoGradGuard ng;
+  for (const auto& [name, data] : tensors) {
+    torch::Tensor* t = named.find(name);
+    if (!t) throw Error("unknown tensor '" + name + "'");
+    if (static_cast<long>(data.size()) != t->numel()) throw Error("tensor '" + name + "' has the wrong size");
+    t->copy_(torch::from_blob(const_cast<float*>(data.data()), t->sizes(), torch::kFloat));
+  }
+  m.net->eval();
+  return model;
+}
+
+}  // namespace motiongen::generator

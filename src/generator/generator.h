@@ -1,0 +1,121 @@
+// The BOGRU generator (Section 3): GRU layers, dropout on their outputs, a
+// dense layer; trained per style; generates any number of frames by feeding
+// each output back in. This header is free of torch: everything that touches
+// libtorch lives in src/generator/*.cpp.
+//
+// Architectures:
+//  - paper:    GRU(F -> H) x L, dropout 0.5 on the GRU outputs, Dense(H -> F) +
+//              ReLU on min-max [0, 1] features, one-step MSE loss + weight
+//              decay, Adam, input window T = 240 frames at the clip's rate.
+//  - residual: the recipe measured best (issue 4): output = last frame + Dense
+//              (no ReLU), inputs and targets relative to the mean pose of the
+//              input window, a multi-step rollout loss (predictions fed back,
+//              backpropagated through), training at a quarter of the clip's rate
+//              (every 4th frame, all 4 phase offsets as data) and linear
+//              upsampling on output, gradient-norm clipping.
+//
+// Features: the 59 rotational DOF (median-shifted Euler angles) plus the
+// root's horizontal velocity (x, z per model frame) and height, so that a
+// generated walk moves forward in the written file.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mocap/clip.h"
+
+namespace motiongen::generator {
+
+enum class Arch { paper, residual };
+std::string arch_name(Arch a);
+Arch arch_from_name(const std::string& s);  // throws Error
+
+struct Settings {
+  Arch arch = Arch::residual;
+  int layers = 2;
+  int hidden = 240;
+  double dropout = 0.5;
+  int window = 60;            // input frames at the clip's rate (paper: 240)
+  int rate_step = 4;          // model runs at clip fps / rate_step (paper: 1)
+  int rollout = 16;           // model frames of rollout loss (paper: 1)
+  bool relative_to_seed_mean = true;
+  bool relu_output = false;   // paper: true
+  double clip_grad = 1.0;     // <= 0: off
+  int epochs = 30;
+  int batch = 32;
+  double lr = 1e-3;
+  double weight_decay = 1e-5;
+  unsigned seed = 1;
+  int threads = 2;
+  double max_minutes = 0;     // <= 0: no time budget
+  int window_stride = 2;      // model frames between training windows
+  void validate() const;      // throws Error
+  static Settings paper();    // the paper's architecture and settings
+  int model_window() const { return std::max(1, window / rate_step); }
+};
+
+struct TrainingClip {
+  std::string id;       // trial id; the validation split never splits one
+  Clip clip;            // AMC clip, full skeleton layout
+};
+
+struct EpochReport {
+  int epoch = 0;
+  double train_loss = 0, val_loss = 0;
+  double seconds = 0;
+};
+
+struct TrainReport {
+  std::vector<EpochReport> epochs;
+  int best_epoch = 0;
+  int train_windows = 0, val_windows = 0;
+  std::vector<std::string> val_clips;
+  bool stopped_by_budget = false;
+};
+
+class Model {
+ public:
+  Model();
+  ~Model();
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
+
+  const Settings& settings() const;
+  const std::string& style() const;
+  double fps() const;  // the clip rate it was trained on
+  const std::vector<std::string>& feature_names() const;
+
+  // Continues `seed` (AMC, full layout; its last frames are the context) for
+  // `frames` new frames at the seed's rate. Returns the new frames only, in the
+  // seed's channel layout (root translation continues from the seed's end).
+  Clip generate(const Clip& seed, int frames) const;
+
+  void save(const std::string& path) const;
+  static Model load(const std::string& path);
+
+  // The network's raw next-frame output for `frames` x F normalised input
+  // values (eval mode; no mean shift, no clamping): for golden tests.
+  std::vector<float> next_frame(const std::vector<float>& window, int frames) const;
+  // A model from given tensors (PyTorch names: gru.weight_ih_l0, ...,
+  // dense.weight, dense.bias); feature names and ranges as given.
+  static Model from_parameters(const Settings& settings, const std::vector<std::string>& feature_names,
+                               const std::vector<std::pair<std::string, std::vector<float>>>& tensors);
+
+  struct Impl;
+  Impl* impl() const { return impl_.get(); }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+using Progress = std::function<void(const EpochReport&, int total_epochs)>;
+
+Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings,
+            TrainReport* report = nullptr, const Progress& progress = {});
+
+// Generator features of an AMC clip (frames x (rotational DOF + 3)) and back.
+Clip generator_features(const Clip& clip);
+
+}  // namespace motiongen::generator

@@ -1,0 +1,155 @@
+#include "generator/generator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "mocap/amc.h"
+#include "mocap/asf.h"
+#include "mocap/bvh.h"
+#include "mocap/convert.h"
+#include "mocap/error.h"
+#include "mocap/io.h"
+#include "support/test_data.h"
+
+namespace motiongen::generator {
+namespace {
+
+TEST(GeneratorGolden, GruForwardEqualsPyTorch) {
+  std::ifstream in(std::string(MOTIONGEN_SOURCE_DIR) + "/tests/golden/gru_tiny.json");
+  ASSERT_TRUE(in);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["cases"].size(), 2u);
+  for (const auto& c : j["cases"]) {
+    Settings s;
+    s.arch = c["residual"].get<bool>() ? Arch::residual : Arch::paper;
+    s.relu_output = c["relu"].get<bool>();
+    s.layers = c["layers"].get<int>();
+    s.hidden = c["hidden"].get<int>();
+    s.dropout = 0;
+    std::vector<std::string> names;
+    for (int k = 0; k < c["features"].get<int>(); ++k) names.push_back("f" + std::to_string(k));
+    std::vector<std::pair<std::string, std::vector<float>>> tensors;
+    for (const auto& [name, data] : c["tensors"].items()) tensors.emplace_back(name, data.get<std::vector<float>>());
+    const Model m = Model::from_parameters(s, names, tensors);
+    const auto got = m.next_frame(c["input"].get<std::vector<float>>(), c["frames"].get<int>());
+    const auto want = c["output"].get<std::vector<float>>();
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], want[k], 1e-5) << "output " << k;
+  }
+}
+
+class TinyWalk : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sk_ = new std::shared_ptr<const Skeleton>(load_asf(test::data_path("cmu/35/35.asf")));
+    clips_ = new std::vector<TrainingClip>;
+    for (const char* t : {"35_01", "35_02", "35_03", "35_04"})
+      clips_->push_back({t, load_amc(test::data_path(std::string("cmu/35/") + t + ".amc"), *sk_)});
+  }
+  static void TearDownTestSuite() {
+    delete clips_;
+    delete sk_;
+  }
+  static Settings tiny() {
+    Settings s;
+    s.hidden = 8;
+    s.layers = 1;
+    s.epochs = 2;
+    s.window = 60;
+    s.rollout = 4;
+    s.threads = 1;
+    s.seed = 7;
+    return s;
+  }
+  static std::vector<TrainingClip>* clips_;
+  static std::shared_ptr<const Skeleton>* sk_;
+};
+std::vector<TrainingClip>* TinyWalk::clips_ = nullptr;
+std::shared_ptr<const Skeleton>* TinyWalk::sk_ = nullptr;
+
+TEST_F(TinyWalk, TenThousandFramesStayFiniteInRangeAndLoadAsAmcAndBvh) {
+  TrainReport rep;
+  const Model m = train(*clips_, "walk", tiny(), &rep);
+  EXPECT_EQ(rep.epochs.size(), 2u);
+  EXPECT_EQ(rep.val_clips.size(), 1u);
+  EXPECT_GT(rep.train_windows, 0);
+  const Clip& seed = (*clips_)[0].clip;
+  const Clip gen = m.generate(seed, 10000);
+  ASSERT_EQ(gen.frames(), 10000);
+  // Every rotational channel stays within the training range (up to the
+  // whole-turn median shift of the features).
+  std::vector<float> lo, hi;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < clips_->size(); ++i) {
+    if (std::find(rep.val_clips.begin(), rep.val_clips.end(), (*clips_)[i].id) != rep.val_clips.end()) continue;
+    const Clip f = generator_features((*clips_)[i].clip);
+    if (names.empty()) {
+      names = f.channel_names();
+      lo.assign(names.size(), 1e30f);
+      hi.assign(names.size(), -1e30f);
+    }
+    for (int t = 0; t < f.frames(); ++t)
+      for (int c = 0; c < f.channels(); ++c) {
+        lo[static_cast<std::size_t>(c)] = std::min(lo[static_cast<std::size_t>(c)], f.at(t, c));
+        hi[static_cast<std::size_t>(c)] = std::max(hi[static_cast<std::size_t>(c)], f.at(t, c));
+      }
+  }
+  int checked = 0;
+  for (int c = 0; c < gen.channels(); ++c) {
+    const std::string& name = gen.channel_names()[static_cast<std::size_t>(c)];
+    const auto it = std::find(names.begin(), names.end(), name == "root.ty" ? std::string("root.height") : name);
+    for (int f = 0; f < gen.frames(); ++f) {
+      ASSERT_TRUE(std::isfinite(gen.at(f, c))) << name << " frame " << f;
+      if (it == names.end()) continue;
+      const std::size_t k = static_cast<std::size_t>(it - names.begin());
+      ASSERT_GE(gen.at(f, c), lo[k] - 1e-3f) << name << " frame " << f;
+      ASSERT_LE(gen.at(f, c), hi[k] + 1e-3f) << name << " frame " << f;
+    }
+    checked += it == names.end() ? 0 : 1;
+  }
+  EXPECT_EQ(checked, 60);  // 59 rotational DOF + root height (root.ty)
+  // The root moves forward: a walk covers ground.
+  const int tz = gen.find_channel("root.tz"), tx = gen.find_channel("root.tx");
+  const double travelled = std::hypot(gen.at(9999, tx) - gen.at(0, tx), gen.at(9999, tz) - gen.at(0, tz));
+  EXPECT_GT(travelled, 1.0);
+  // Written and read back by the foundation's readers.
+  const Clip amc = parse_amc(write_amc(gen), *sk_);
+  EXPECT_EQ(amc.frames(), 10000);
+  const Clip bvh = parse_bvh(write_bvh(acclaim_to_bvh(gen)));
+  EXPECT_EQ(bvh.frames(), 10000);
+}
+
+TEST_F(TinyWalk, SameSeedSameWeightsAndSaveLoadRoundTrip) {
+  const Model a = train(*clips_, "walk", tiny());
+  const Model b = train(*clips_, "walk", tiny());
+  const Clip& seed = (*clips_)[1].clip;
+  const Clip ga = a.generate(seed, 200), gb = b.generate(seed, 200);
+  EXPECT_EQ(ga.data(), gb.data());
+  const std::string path = ::testing::TempDir() + "/walk.gen";
+  a.save(path);
+  const Model c = Model::load(path);
+  EXPECT_EQ(c.style(), "walk");
+  EXPECT_EQ(c.generate(seed, 200).data(), ga.data());
+  std::string bytes = read_file(path);
+  bytes[bytes.size() / 2] ^= 1;
+  write_file_atomic(path + ".bad", bytes);
+  EXPECT_THROW(Model::load(path + ".bad"), Error);
+  write_file_atomic(path + ".bad", bytes.substr(0, 40));
+  EXPECT_THROW(Model::load(path + ".bad"), Error);
+}
+
+TEST(GeneratorSettings, Validate) {
+  Settings s;
+  s.hidden = 0;
+  EXPECT_THROW(s.validate(), Error);
+  EXPECT_NO_THROW(Settings::paper().validate());
+  EXPECT_EQ(Settings::paper().window, 240);
+  EXPECT_THROW(arch_from_name("lstm"), Error);
+}
+
+}  // namespace
+}  // namespace motiongen::generator
