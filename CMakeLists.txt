@@ -85,9 +85,10 @@ if(NOT MOTIONGEN_FUZZ)
     src/cli/info.cpp
     src/cli/convert.cpp
     src/cli/discriminator_cmd.cpp
-    src/cli/eval_cmd.cpp)
+    src/cli/eval_cmd.cpp
+    src/cli/generator_cmd.cpp)
   target_include_directories(motiongen PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(motiongen PRIVATE motiongen_eval nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_link_libraries(motiongen PRIVATE motiongen_eval motiongen_generator nlohmann_json::nlohmann_json CLI11::CLI11)
   target_compile_options(motiongen PRIVATE ${MOTIONGEN_WARNINGS})
 
   if(MOTIONGEN_BUILD_TESTS)

@@ -74,3 +74,22 @@ cli_model_test(recognize_bvh 0 "nearest_style.:.squat" EMPTY
                -- sh -c "${MG} convert ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf >/dev/null && ${MG} recognize ${FIX}/hdm.disc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf --json")
 cli_model_test(recognize_bvh_needs_asf 2 - "^motiongen: error: [^ ]*squat\\.bvh: a BVH needs --asf PATH"
                -- sh -c "${MG} convert ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf >/dev/null && ${MG} recognize ${FIX}/hdm.disc ${FIX}/squat.bvh")
+
+# Generator: a tiny model (one epoch), then a continuation that loads again.
+add_test(NAME cli.generator_train
+         COMMAND ${EXPECT} 0 "^wrote .*walk\\.gen$" EMPTY --
+                 ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35
+                 -o ${FIX}/walk.gen --hidden 8 --layers 1 --epochs 1 --threads 1)
+set_tests_properties(cli.generator_train PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cli_gen LABELS "cli")
+function(cli_gen_test name)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen" LABELS "cli")
+endfunction()
+cli_gen_test(generate_amc_pair_loads 0 - EMPTY --json-has frames=598 --json-has bones=31
+             -- sh -c "${MG} generate ${FIX}/walk.gen --seed-clip ${CLIP} --seed-frames 358 --frames 240 -o ${FIX}/cont.amc >/dev/null && ${MG} info ${FIX}/cont.amc --json")
+cli_gen_test(generate_bvh 0 "^wrote [^ ]*cont\\.bvh \\(200 seed frames \\+ 100 generated, walk, 120 fps\\)$" EMPTY
+             -- ${MG} generate ${FIX}/walk.gen --seed-clip ${CLIP} --seed-frames 200 --frames 100 -o ${FIX}/cont.bvh)
+cli_gen_test(generate_bad_model 2 - "^motiongen: error: [^ ]*35_01\\.amc: not a motiongen generator model"
+             -- ${MG} generate ${CLIP} --seed-clip ${CLIP} --frames 10 -o ${FIX}/never.amc)
+cli_gen_test(generate_too_many_seed_frames 2 - "^motiongen: error: .*--seed-frames 999 exceeds" --absent ${FIX}/never2.amc
+             -- ${MG} generate ${FIX}/walk.gen --seed-clip ${CLIP} --seed-frames 999 --frames 10 -o ${FIX}/never2.amc)
