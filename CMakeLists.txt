@@ -74,9 +74,9 @@ if(NOT MOTIONGEN_FUZZ)
   # --- eval: protocols, baselines, reports ---
   find_library(LIBSVM_LIBRARY svm REQUIRED)
   find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
-  add_library(motiongen_eval src/eval/discriminator_eval.cpp src/eval/svm_baseline.cpp src/eval/plots.cpp)
+  add_library(motiongen_eval src/eval/discriminator_eval.cpp src/eval/generator_eval.cpp src/eval/svm_baseline.cpp src/eval/plots.cpp)
   target_include_directories(motiongen_eval PRIVATE ${LIBSVM_INCLUDE})
-  target_link_libraries(motiongen_eval PUBLIC motiongen_discriminator PRIVATE nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
+  target_link_libraries(motiongen_eval PUBLIC motiongen_discriminator motiongen_generator PRIVATE nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
   target_compile_options(motiongen_eval PRIVATE ${MOTIONGEN_WARNINGS})
 
   # --- cli: thin front end ---

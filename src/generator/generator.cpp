@@ -123,6 +123,8 @@ const Settings& Model::settings() const { return impl_->settings; }
 const std::string& Model::style() const { return impl_->style; }
 double Model::fps() const { return impl_->fps; }
 const std::vector<std::string>& Model::feature_names() const { return impl_->names; }
+const std::vector<float>& Model::feature_min() const { return impl_->norm.min; }
+const std::vector<float>& Model::feature_max() const { return impl_->norm.max; }
 
 namespace {
 
@@ -343,6 +345,14 @@ Clip Model::generate(const Clip& seed, int frames) const {
     result.at(f, tx) = static_cast<float>(px);
     result.at(f, tz) = static_cast<float>(pz);
     result.at(f, ty) = gen.at(g, hy);
+  }
+  // Whole-turn shifts so each rotation continues the seed's last value.
+  const double turn = seed.angle_unit() == AngleUnit::degrees ? 360.0 : 2 * kPi;
+  for (int c = 0; c < result.channels(); ++c) {
+    if (!is_rotation_channel(result.channel_names()[static_cast<std::size_t>(c)])) continue;
+    const double k = std::round((seed.at(last, c) - result.at(0, c)) / turn);
+    if (k == 0) continue;
+    for (int f = 0; f < frames; ++f) result.at(f, c) += static_cast<float>(k * turn);
   }
   return result;
 }

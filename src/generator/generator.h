@@ -86,10 +86,15 @@ class Model {
   const std::string& style() const;
   double fps() const;  // the clip rate it was trained on
   const std::vector<std::string>& feature_names() const;
+  // Training ranges of the features (min-max normalisation).
+  const std::vector<float>& feature_min() const;
+  const std::vector<float>& feature_max() const;
 
   // Continues `seed` (AMC, full layout; its last frames are the context) for
   // `frames` new frames at the seed's rate. Returns the new frames only, in the
-  // seed's channel layout (root translation continues from the seed's end).
+  // seed's channel layout (root translation continues from the seed's end;
+  // each rotation channel is shifted by whole turns to continue the seed's
+  // last value without a jump).
   Clip generate(const Clip& seed, int frames) const;
 
   void save(const std::string& path) const;

@@ -93,3 +93,8 @@ cli_gen_test(generate_bad_model 2 - "^motiongen: error: [^ ]*35_01\\.amc: not a 
              -- ${MG} generate ${CLIP} --seed-clip ${CLIP} --frames 10 -o ${FIX}/never.amc)
 cli_gen_test(generate_too_many_seed_frames 2 - "^motiongen: error: .*--seed-frames 999 exceeds" --absent ${FIX}/never2.amc
              -- ${MG} generate ${FIX}/walk.gen --seed-clip ${CLIP} --seed-frames 999 --frames 10 -o ${FIX}/never2.amc)
+cli_gen_test(eval_generator_json 0 "^.\"clips_used.:\\[[0-9]+,[0-9]+\\].*nearest_neighbour.*zero_velocity" EMPTY
+             -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk
+                --trials 35_01,35_02 --seed-frames 120 --horizons 30,60 --json)
+cli_gen_test(eval_generator_bad_horizon 2 - "^motiongen: error: --horizons takes positive frame counts"
+             -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10,x)
