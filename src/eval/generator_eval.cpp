@@ -107,8 +107,12 @@ GeneratorReport evaluate_generator(const generator::Model& model, const std::vec
       const auto it = std::find(names.begin(), names.end(), n);
       if (it == names.end()) continue;
       const std::size_t k = static_cast<std::size_t>(it - names.begin());
+      // Non-constant channels only: a rotation must span at least 1 degree in
+      // training (CMU fingers and clavicles are nearly constant, and a tiny
+      // range would let a fraction of a degree dominate the normalised error).
       const double span = model.feature_max()[k] - model.feature_min()[k];
-      if (span > 1e-6) scale[static_cast<std::size_t>(c)] = 1.0 / span;
+      const double floor = is_rotation_channel(clip.channel_names()[static_cast<std::size_t>(c)]) ? 1.0 : 0.01;
+      if (span >= floor) scale[static_cast<std::size_t>(c)] = 1.0 / span;
     }
     // Predictions of every method, h_avail frames each.
     std::vector<Clip> pred;
