@@ -1,6 +1,7 @@
 // `motiongen generator train` and `motiongen generate`.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "cli/commands.h"
@@ -76,39 +77,97 @@ int run_train(const TrainArgs& a) {
 }
 
 struct GenerateArgs {
-  std::string model, seed, asf, out;
+  std::string model, seed, asf, out, bank, styles;
   int seed_frames = 0, frames = 0;
 };
+
+// Writes a clip as AMC (with its ASF beside it unless `asf_given`) or BVH.
+std::vector<std::string> write_motion(const Clip& out, const std::string& path, bool asf_given) {
+  std::vector<std::pair<std::string, std::string>> files;
+  if (extension_of(path) == "bvh") {
+    files.emplace_back(path, write_bvh(acclaim_to_bvh(out)));
+  } else {
+    files.emplace_back(path, write_amc(out));
+    if (!asf_given) files.emplace_back(replace_extension(path, "asf"), write_asf(*out.skeleton()));
+  }
+  write_files_atomic(files);
+  std::vector<std::string> written;
+  for (const auto& f : files) written.push_back(f.first);
+  return written;
+}
+
+Clip load_seed(const std::string& path, const std::string& asf, int seed_frames) {
+  LoadOptions opt;
+  if (!asf.empty()) opt.asf = asf;
+  Clip seed = load_motion(path, opt);
+  if (seed.skeleton()->convention() != Convention::acclaim) throw Error("the seed clip must be an AMC", path);
+  if (seed_frames > 0) {
+    if (seed_frames > seed.frames())
+      throw Error("--seed-frames " + std::to_string(seed_frames) + " exceeds the clip's " + std::to_string(seed.frames()) + " frames", path);
+    std::vector<float> d(seed.row(0), seed.row(seed_frames));
+    seed = Clip(seed.skeleton(), seed.channel_names(), seed.fps(), std::move(d), seed.angle_unit());
+  }
+  return seed;
+}
 
 int run_generate(const GenerateArgs& a) {
   const std::string ext = extension_of(a.out);
   if (ext != "amc" && ext != "bvh") throw Error("output must end in .amc or .bvh", a.out);
-  const g::Model model = g::Model::load(a.model);
-  LoadOptions opt;
-  if (!a.asf.empty()) opt.asf = a.asf;
-  Clip seed = load_motion(a.seed, opt);
-  if (seed.skeleton()->convention() != Convention::acclaim) throw Error("the seed clip must be an AMC", a.seed);
-  if (a.seed_frames > 0) {
-    if (a.seed_frames > seed.frames())
-      throw Error("--seed-frames " + std::to_string(a.seed_frames) + " exceeds the clip's " + std::to_string(seed.frames()) + " frames", a.seed);
-    std::vector<float> d(seed.row(0), seed.row(a.seed_frames));
-    seed = Clip(seed.skeleton(), seed.channel_names(), seed.fps(), std::move(d), seed.angle_unit());
-  }
-  const Clip gen = model.generate(seed, a.frames);
-  std::vector<float> all = seed.data();
-  all.insert(all.end(), gen.data().begin(), gen.data().end());
-  const Clip out(seed.skeleton(), seed.channel_names(), seed.fps(), std::move(all), seed.angle_unit());
-  std::vector<std::pair<std::string, std::string>> files;
-  if (ext == "bvh") {
-    files.emplace_back(a.out, write_bvh(acclaim_to_bvh(out)));
+  if (a.model.empty() == a.bank.empty()) throw Error("give either MODEL or --bank DIR with --styles");
+  const Clip seed = load_seed(a.seed, a.asf, a.seed_frames);
+  Clip out;
+  std::string what;
+  if (!a.model.empty()) {
+    if (a.frames <= 0) throw Error("--frames N is required with MODEL");
+    const g::Model model = g::Model::load(a.model);
+    out = g::generate_sequence(seed, {{&model, a.frames}});
+    what = model.style();
   } else {
-    files.emplace_back(a.out, write_amc(out));
-    if (a.asf.empty()) files.emplace_back(replace_extension(a.out, "asf"), write_asf(*out.skeleton()));
+    if (a.styles.empty()) throw Error("--bank needs --styles STYLE:N,...");
+    const g::Bank bank = g::load_bank(a.bank);
+    std::vector<std::pair<const g::Model*, int>> parts;
+    for (const std::string& item : split_list(a.styles)) {
+      const std::size_t colon = item.rfind(':');
+      const int n = colon == std::string::npos ? 0 : std::atoi(item.c_str() + colon + 1);
+      if (colon == std::string::npos || n <= 0) throw Error("--styles takes STYLE:N items, not '" + item + "'");
+      const std::string style = item.substr(0, colon);
+      const g::Model* m = bank.find(style);
+      if (!m) {
+        std::string have;
+        for (const auto& b : bank.models) have += (have.empty() ? "" : ", ") + b.style();
+        throw Error("no model of style '" + style + "' in the bank (it has: " + have + ")", a.bank);
+      }
+      parts.emplace_back(m, n);
+      what += (what.empty() ? "" : " -> ") + style + " " + std::to_string(n);
+    }
+    out = g::generate_sequence(seed, parts);
   }
-  write_files_atomic(files);
-  std::printf("wrote %s (%d seed frames + %d generated, %s, %g fps)\n", a.out.c_str(), seed.frames(), gen.frames(),
-              model.style().c_str(), out.fps());
-  if (files.size() > 1) std::printf("wrote %s (skeleton)\n", files[1].first.c_str());
+  const auto written = write_motion(out, a.out, !a.asf.empty());
+  std::printf("wrote %s (%d seed frames + %d generated, %s, %g fps)\n", a.out.c_str(), seed.frames(),
+              out.frames() - seed.frames(), what.c_str(), out.fps());
+  if (written.size() > 1) std::printf("wrote %s (skeleton)\n", written[1].c_str());
+  return 0;
+}
+
+struct RepairArgs {
+  std::string model, in, out, asf, missing, frames, method = "model";
+};
+
+int run_repair(const RepairArgs& a) {
+  if (extension_of(a.out) != "amc" && extension_of(a.out) != "bvh") throw Error("output must end in .amc or .bvh", a.out);
+  const Clip clip = load_seed(a.in, a.asf, 0);
+  const std::size_t dash = a.frames.find('-');
+  const int first = std::atoi(a.frames.c_str()), last = dash == std::string::npos ? 0 : std::atoi(a.frames.c_str() + dash + 1);
+  if (dash == std::string::npos || first < 1 || last < first)
+    throw Error("--frames takes A-B (AMC frame numbers, 1-based, inclusive), not '" + a.frames + "'");
+  const auto bones = split_list(a.missing);
+  if (bones.empty()) throw Error("--missing needs bone names, comma-separated");
+  Clip out;
+  if (a.method == "linear") out = g::repair_linear(clip, bones, first - 1, last - 1);
+  else if (a.method == "cubic") out = g::repair_cubic(clip, bones, first - 1, last - 1);
+  else out = g::repair(g::Model::load(a.model), clip, bones, first - 1, last - 1);
+  write_motion(out, a.out, true);
+  std::printf("wrote %s (%zu bones repaired over frames %d-%d, %s)\n", a.out.c_str(), bones.size(), first, last, a.method.c_str());
   return 0;
 }
 
@@ -141,14 +200,28 @@ void add_generator(CLI::App& app, Registry& registry) {
   registry.commands.emplace_back(train, [t] { return run_train(*t); });
 
   auto gen = std::make_shared<GenerateArgs>();
-  CLI::App* g = app.add_subcommand("generate", "Continue a clip in a model's style for any number of frames");
-  g->add_option("MODEL", gen->model, "generator model")->required();
+  CLI::App* g = app.add_subcommand("generate", "Continue a clip in a style for any length, or splice styles from a bank");
+  g->add_option("MODEL", gen->model, "generator model (or --bank)");
+  g->add_option("--bank", gen->bank, "folder of generator models (each file's style is read from it)");
+  g->add_option("--styles", gen->styles, "with --bank: STYLE:N,... new frames per style, in order");
   g->add_option("--seed-clip", gen->seed, "AMC clip to continue")->required();
   g->add_option("--asf", gen->asf, "skeleton of the seed clip (then no ASF is written beside an AMC output)");
   g->add_option("--seed-frames", gen->seed_frames, "use the first N frames of the seed clip (default: all)");
-  g->add_option("--frames", gen->frames, "frames to generate, at the clip's rate")->required()->check(CLI::PositiveNumber);
+  g->add_option("--frames", gen->frames, "frames to generate, at the clip's rate (with MODEL)")->check(CLI::PositiveNumber);
   g->add_option("-o,--output", gen->out, "OUT.amc or OUT.bvh: the seed frames followed by the new ones")->required();
   registry.commands.emplace_back(g, [gen] { return run_generate(*gen); });
+
+  auto r = std::make_shared<RepairArgs>();
+  CLI::App* rp = app.add_subcommand("repair", "Fill missing joint data in an AMC clip");
+  rp->add_option("MODEL", r->model, "generator model of the clip's style")->required();
+  rp->add_option("IN", r->in, "the AMC clip")->required();
+  rp->add_option("--asf", r->asf, "skeleton of the clip");
+  rp->add_option("--missing", r->missing, "bones whose data is missing, comma-separated")->required();
+  rp->add_option("--frames", r->frames, "A-B: AMC frame numbers (1-based, inclusive) of the gap")->required();
+  rp->add_option("--method", r->method, "model (default), or the linear / cubic interpolation baselines")
+      ->check(CLI::IsMember({"model", "linear", "cubic"}));
+  rp->add_option("-o,--output", r->out, "OUT.amc or OUT.bvh")->required();
+  registry.commands.emplace_back(rp, [r] { return run_repair(*r); });
 }
 
 }  // namespace motiongen::cli

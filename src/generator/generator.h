@@ -115,6 +115,31 @@ class Model {
   std::unique_ptr<Impl> impl_;
 };
 
+// A folder of model files: each file's style is read from the file (no
+// naming rule). Files that are not generator models are skipped; two models
+// of one style, or a corrupt model file, are errors naming the files.
+struct Bank {
+  std::vector<Model> models;
+  std::vector<std::string> files;
+  const Model* find(const std::string& style) const;  // nullptr when absent
+};
+Bank load_bank(const std::string& dir);
+
+// Continues `seed` with each (model, frames) in turn: every model starts from
+// what came before (its context includes the previous style's last frames),
+// so the seams need no cut. Returns the seed followed by all new frames.
+Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model*, int>>& parts);
+
+// Fills the channels of `bones` in frames [first, last] (0-based, inclusive)
+// from the model's continuation of the frames before `first`, with a linear
+// correction that meets the true value after the gap. Other channels keep
+// their values. Needs at least one frame before the gap.
+Clip repair(const Model& model, const Clip& clip, const std::vector<std::string>& bones, int first, int last);
+// The same gap filled by linear and by cubic (Catmull-Rom) interpolation
+// between the frames around it: the baselines of the repair experiment.
+Clip repair_linear(const Clip& clip, const std::vector<std::string>& bones, int first, int last);
+Clip repair_cubic(const Clip& clip, const std::vector<std::string>& bones, int first, int last);
+
 using Progress = std::function<void(const EpochReport&, int total_epochs)>;
 
 Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings,

@@ -98,3 +98,10 @@ cli_gen_test(eval_generator_json 0 "^.\"clips_used.:\\[[0-9]+,[0-9]+\\].*nearest
                 --trials 35_01,35_02 --seed-frames 120 --horizons 30,60 --json)
 cli_gen_test(eval_generator_bad_horizon 2 - "^motiongen: error: --horizons takes positive frame counts"
              -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10,x)
+cli_gen_test(generate_bank_sequence 0 "^wrote [^ ]*seq\\.amc \\(200 seed frames \\+ 150 generated, walk 100 -> walk 50, 120 fps\\)" EMPTY
+             -- sh -c "rm -rf ${FIX}/bank && mkdir -p ${FIX}/bank && cp ${FIX}/walk.gen ${FIX}/bank/ && ${MG} generate --bank ${FIX}/bank --styles walk:100,walk:50 --seed-clip ${CLIP} --seed-frames 200 -o ${FIX}/seq.amc")
+cli_gen_test(generate_bank_missing_style 2 - "^motiongen: error: [^ ]*bank2: no model of style 'run' in the bank"
+             -- sh -c "rm -rf ${FIX}/bank2 && mkdir -p ${FIX}/bank2 && cp ${FIX}/walk.gen ${FIX}/bank2/ && ${MG} generate --bank ${FIX}/bank2 --styles run:10 --seed-clip ${CLIP} -o ${FIX}/never3.amc")
+cli_gen_test(repair 0 "^wrote [^ ]*repaired\\.amc \\(2 bones repaired over frames 150-200, model\\)" EMPTY
+             -- ${MG} repair ${FIX}/walk.gen ${CLIP} --missing lfemur,ltibia --frames 150-200 -o ${FIX}/repaired.amc)
+cli_gen_test(repair_bad_frames 2 - "^motiongen: error: --frames takes A-B" -- ${MG} repair ${FIX}/walk.gen ${CLIP} --missing lfemur --frames 20 -o ${FIX}/never4.amc)

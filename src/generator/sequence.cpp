@@ -1,0 +1,135 @@
+// Model banks, style sequences and joint repair (no torch here: only the
+// Model API).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "generator/generator.h"
+#include "mocap/error.h"
+
+namespace motiongen::generator {
+
+const Model* Bank::find(const std::string& style) const {
+  for (const Model& m : models)
+    if (m.style() == style) return &m;
+  return nullptr;
+}
+
+Bank load_bank(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw Error("not a folder of generator models", dir);
+  std::vector<std::string> paths;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_regular_file()) paths.push_back(e.path().string());
+  std::sort(paths.begin(), paths.end());
+  Bank bank;
+  for (const std::string& p : paths) {
+    Model m;
+    try {
+      m = Model::load(p);
+    } catch (const Error& e) {
+      // Not a generator model at all: skip it; a damaged one is an error.
+      if (e.reason().find("not a motiongen generator model") != std::string::npos) continue;
+      throw;
+    }
+    for (std::size_t i = 0; i < bank.models.size(); ++i)
+      if (bank.models[i].style() == m.style())
+        throw Error("two models of style '" + m.style() + "' in the bank: " + bank.files[i] + " and " + p, dir);
+    bank.models.push_back(std::move(m));
+    bank.files.push_back(p);
+  }
+  if (bank.models.empty()) throw Error("no generator model in the folder", dir);
+  return bank;
+}
+
+namespace {
+
+Clip concat(const Clip& a, const Clip& b) {
+  std::vector<float> d = a.data();
+  d.insert(d.end(), b.data().begin(), b.data().end());
+  return Clip(a.skeleton(), a.channel_names(), a.fps(), std::move(d), a.angle_unit());
+}
+
+std::vector<int> channels_of(const Clip& clip, const std::vector<std::string>& bones) {
+  std::vector<int> out;
+  for (const std::string& b : bones) {
+    const int bone = clip.skeleton()->find_bone(b);
+    if (bone < 0) throw Error("no bone '" + b + "' in the skeleton");
+    const Bone& bn = clip.skeleton()->bone(bone);
+    if (bn.dofs.empty()) throw Error("bone '" + b + "' has no DOF to repair");
+    for (std::size_t d = 0; d < bn.dofs.size(); ++d) out.push_back(bn.first_channel + static_cast<int>(d));
+  }
+  return out;
+}
+
+void check_gap(const Clip& clip, int first, int last) {
+  if (first < 0 || last < first || last >= clip.frames())
+    throw Error("gap frames " + std::to_string(first + 1) + "-" + std::to_string(last + 1) + " are outside the clip's " +
+                std::to_string(clip.frames()) + " frames");
+}
+
+}  // namespace
+
+Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model*, int>>& parts) {
+  Clip out = seed;
+  for (const auto& [model, frames] : parts) out = concat(out, model->generate(out, frames));
+  return out;
+}
+
+Clip repair(const Model& model, const Clip& clip, const std::vector<std::string>& bones, int first, int last) {
+  check_gap(clip, first, last);
+  if (first < 1) throw Error("repair needs at least one frame before the gap");
+  const std::vector<int> ch = channels_of(clip, bones);
+  std::vector<float> d(clip.row(0), clip.row(first));
+  const Clip before(clip.skeleton(), clip.channel_names(), clip.fps(), std::move(d), clip.angle_unit());
+  const int n = last - first + 1;
+  const bool has_after = last + 1 < clip.frames();
+  const Clip pred = model.generate(before, n + (has_after ? 1 : 0));
+  Clip out = clip;
+  for (int c : ch) {
+    // Linear correction so the filled curve meets the true value after the gap.
+    const double err = has_after ? static_cast<double>(clip.at(last + 1, c)) - pred.at(n, c) : 0.0;
+    for (int k = 0; k < n; ++k) out.at(first + k, c) = static_cast<float>(pred.at(k, c) + err * (k + 1) / (n + 1));
+  }
+  return out;
+}
+
+Clip repair_linear(const Clip& clip, const std::vector<std::string>& bones, int first, int last) {
+  check_gap(clip, first, last);
+  const std::vector<int> ch = channels_of(clip, bones);
+  Clip out = clip;
+  const int a = std::max(0, first - 1), b = std::min(clip.frames() - 1, last + 1);
+  for (int c : ch)
+    for (int f = first; f <= last; ++f) {
+      const double w = b == a ? 0.0 : static_cast<double>(f - a) / (b - a);
+      const double va = first > 0 ? clip.at(a, c) : clip.at(b, c);
+      const double vb = last + 1 < clip.frames() ? clip.at(b, c) : va;
+      out.at(f, c) = static_cast<float>(va + w * (vb - va));
+    }
+  return out;
+}
+
+Clip repair_cubic(const Clip& clip, const std::vector<std::string>& bones, int first, int last) {
+  check_gap(clip, first, last);
+  if (first < 1 || last + 1 >= clip.frames()) return repair_linear(clip, bones, first, last);
+  const std::vector<int> ch = channels_of(clip, bones);
+  Clip out = clip;
+  const int a = first - 1, b = last + 1;
+  const int a0 = std::max(0, a - 1), b1 = std::min(clip.frames() - 1, b + 1);
+  const double span = b - a;
+  for (int c : ch) {
+    const double p0 = clip.at(a, c), p1 = clip.at(b, c);
+    // Tangents from the neighbours (per frame), scaled to the gap.
+    const double m0 = (a > a0 ? p0 - clip.at(a0, c) : 0.0) * span;
+    const double m1 = (b1 > b ? clip.at(b1, c) - p1 : 0.0) * span;
+    for (int f = first; f <= last; ++f) {
+      const double t = (f - a) / span, t2 = t * t, t3 = t2 * t;
+      out.at(f, c) = static_cast<float>((2 * t3 - 3 * t2 + 1) * p0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * p1 +
+                                        (t3 - t2) * m1);
+    }
+  }
+  return out;
+}
+
+}  // namespace motiongen::generator
