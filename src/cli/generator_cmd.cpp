@@ -22,7 +22,7 @@ namespace {
 namespace g = generator;
 
 struct TrainArgs {
-  std::string manifest, style, out, root, subjects, exclude, trials, arch = "residual";
+  std::string manifest, style, out, root, subjects, exclude, trials, arch = "residual", resume;
   int layers = 2, hidden = 240, window = 0, epochs = 30, batch = 32, threads = 2;
   double dropout = 0.5, lr = 1e-3, weight_decay = 1e-5, max_minutes = 0;
   unsigned seed = 1;
@@ -55,6 +55,7 @@ int run_train(const TrainArgs& a) {
   s.seed = a.seed;
   s.threads = a.threads;
   s.max_minutes = a.max_minutes;
+  s.checkpoint = a.out + ".ckpt";
   g::TrainReport rep;
   const bool tty = stderr_is_terminal();
   const g::Model model = g::train(clips, a.style, s, &rep, [tty](const g::EpochReport& e, int total) {
@@ -64,7 +65,7 @@ int run_train(const TrainArgs& a) {
     std::fprintf(stderr, "\r[%.*s%*s] epoch %d/%d  loss %.5f  val %.5f  ETA %.0f s   ", done,
                  "##############################", width - done, "", e.epoch, total, e.train_loss, e.val_loss, eta);
     if (e.epoch == total) std::fprintf(stderr, "\n");
-  });
+  }, a.resume);
   model.save(a.out);
   std::printf("style %s: %zu clips (%zu for validation), %d training windows, %s arch %dx%d, window %d frames\n",
               a.style.c_str(), clips.size(), rep.val_clips.size(), rep.train_windows, g::arch_name(s.arch).c_str(),
@@ -72,7 +73,7 @@ int run_train(const TrainArgs& a) {
   const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
   std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
               best.train_loss, best.val_loss, rep.stopped_by_budget ? " (stopped by --max-minutes)" : "");
-  std::printf("wrote %s\n", a.out.c_str());
+  std::printf("wrote %s (checkpoint of the last epoch: %s)\n", a.out.c_str(), s.checkpoint.c_str());
   return 0;
 }
 
@@ -197,6 +198,7 @@ void add_generator(CLI::App& app, Registry& registry) {
   train->add_option("--seed", t->seed, "random seed (default 1)");
   train->add_option("--threads", t->threads, "torch threads (default 2)")->check(CLI::PositiveNumber);
   train->add_option("--max-minutes", t->max_minutes, "time budget; stops after the epoch that passes it");
+  train->add_option("--resume", t->resume, "continue from a checkpoint (OUT.ckpt is written after every epoch)");
   registry.commands.emplace_back(train, [t] { return run_train(*t); });
 
   auto gen = std::make_shared<GenerateArgs>();

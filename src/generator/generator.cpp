@@ -8,6 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
+#include <sstream>
+
+#include <ATen/CPUGeneratorImpl.h>
 
 #include "features/features.h"
 #include "mocap/container.h"
@@ -184,8 +187,30 @@ torch::Tensor batch_loss(Net& net, const torch::Tensor& seq, const Settings& s) 
 
 }  // namespace
 
+namespace {
+
+const ContainerKind kCheckpoint{"MOTIONGEN-GCKP\n\0", 1, "generator checkpoint"};
+
+std::string module_bytes(Net& net) {
+  std::ostringstream os;
+  torch::save(net, os);
+  return os.str();
+}
+
+std::string optimizer_bytes(torch::optim::Adam& opt) {
+  torch::serialize::OutputArchive ar;
+  opt.save(ar);
+  std::ostringstream os;
+  ar.save_to(os);
+  return os.str();
+}
+
+std::vector<std::uint8_t> as_bytes(const std::string& s) { return std::vector<std::uint8_t>(s.begin(), s.end()); }
+
+}  // namespace
+
 Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& s, TrainReport* report,
-            const Progress& progress) {
+            const Progress& progress, const std::string& resume) {
   s.validate();
   if (clips.empty()) throw Error("no training clips for style '" + style + "'");
   torch::manual_seed(s.seed);
@@ -231,7 +256,61 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   rep.val_windows = static_cast<int>(vw.starts.size());
   std::vector<int> idx(tw.starts.size());
   std::iota(idx.begin(), idx.end(), 0);
-  for (int epoch = 1; epoch <= s.epochs; ++epoch) {
+  int first_epoch = 1;
+  if (!resume.empty()) {
+    // Everything an uninterrupted run would have in memory after that epoch.
+    const std::string payload = read_container(resume, kCheckpoint);
+    try {
+      const nlohmann::json j = nlohmann::json::from_cbor(payload);
+      if (j.at("style").get<std::string>() != style || j.at("windows").get<int>() != static_cast<int>(tw.starts.size()))
+        throw Error("checkpoint was made with other clips or settings", resume);
+      first_epoch = j.at("epoch").get<int>() + 1;
+      best_loss = j.at("best_loss").get<double>();
+      rep.best_epoch = j.at("best_epoch").get<int>();
+      for (const auto& e : j.at("epochs")) {
+        EpochReport er;
+        er.epoch = e.at(0).get<int>();
+        er.train_loss = e.at(1).get<double>();
+        er.val_loss = e.at(2).get<double>();
+        er.seconds = e.at(3).get<double>();
+        rep.epochs.push_back(er);
+      }
+      {
+        const auto b = j.at("model").get_binary();
+        std::istringstream is(std::string(b.begin(), b.end()));
+        torch::load(m.net, is);
+      }
+      {
+        const auto b = j.at("optimizer").get_binary();
+        std::istringstream is(std::string(b.begin(), b.end()));
+        torch::serialize::InputArchive ar;
+        ar.load_from(is);
+        opt.load(ar);
+      }
+      {
+        std::istringstream is(j.at("rng").get<std::string>());
+        is >> rng;
+        const auto b = j.at("torch_rng").get_binary();
+        torch::Tensor st = torch::empty({static_cast<long>(b.size())}, torch::kUInt8);
+        std::copy(b.begin(), b.end(), st.data_ptr<std::uint8_t>());
+        at::Generator gen = at::detail::getDefaultCPUGenerator();  // a handle on the default generator
+        gen.set_state(st);
+      }
+      std::iota(idx.begin(), idx.end(), 0);
+      const auto order_saved = j.at("order").get<std::vector<int>>();
+      if (order_saved.size() == idx.size()) idx = order_saved;
+      best.clear();
+      for (const auto& t : j.at("best")) {
+        const auto v = t.get<std::vector<float>>();
+        best.push_back(torch::from_blob(const_cast<float*>(v.data()), {static_cast<long>(v.size())}, torch::kFloat).clone());
+      }
+      auto params = m.net->parameters();
+      for (std::size_t i = 0; i < best.size() && i < params.size(); ++i) best[i] = best[i].view(params[i].sizes());
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(std::string("corrupt generator checkpoint: ") + e.what(), resume);
+    }
+  }
+  for (int epoch = first_epoch; epoch <= s.epochs; ++epoch) {
     m.net->train();
     std::shuffle(idx.begin(), idx.end(), rng);
     double sum = 0;
@@ -272,6 +351,33 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
       rep.best_epoch = epoch;
       best.clear();
       for (const auto& p : m.net->parameters()) best.push_back(p.detach().clone());
+    }
+    if (!s.checkpoint.empty()) {
+      nlohmann::json j;
+      j["style"] = style;
+      j["windows"] = static_cast<int>(tw.starts.size());
+      j["epoch"] = epoch;
+      j["best_loss"] = best_loss;
+      j["best_epoch"] = rep.best_epoch;
+      nlohmann::json eps = nlohmann::json::array();
+      for (const auto& e : rep.epochs) eps.push_back({e.epoch, e.train_loss, e.val_loss, e.seconds});
+      j["epochs"] = eps;
+      j["model"] = nlohmann::json::binary(as_bytes(module_bytes(m.net)));
+      j["optimizer"] = nlohmann::json::binary(as_bytes(optimizer_bytes(opt)));
+      std::ostringstream rs;
+      rs << rng;
+      j["rng"] = rs.str();
+      const torch::Tensor st = at::detail::getDefaultCPUGenerator().get_state();
+      j["torch_rng"] = nlohmann::json::binary(std::vector<std::uint8_t>(st.data_ptr<std::uint8_t>(), st.data_ptr<std::uint8_t>() + st.numel()));
+      j["order"] = idx;
+      nlohmann::json bj = nlohmann::json::array();
+      for (const auto& t : best) {
+        const torch::Tensor c = t.contiguous();
+        bj.push_back(std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel()));
+      }
+      j["best"] = bj;
+      const auto cbor = nlohmann::json::to_cbor(j);
+      write_container(s.checkpoint, kCheckpoint, std::string(cbor.begin(), cbor.end()));
     }
     if (progress) progress(er, s.epochs);
     if (s.max_minutes > 0 && er.seconds > s.max_minutes * 60) {

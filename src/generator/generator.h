@@ -51,6 +51,7 @@ struct Settings {
   int threads = 2;
   double max_minutes = 0;     // <= 0: no time budget
   int window_stride = 2;      // model frames between training windows
+  std::string checkpoint;     // written (atomically) after every epoch; "" for none
   void validate() const;      // throws Error
   static Settings paper();    // the paper's architecture and settings
   int model_window() const { return std::max(1, window / rate_step); }
@@ -142,8 +143,11 @@ Clip repair_cubic(const Clip& clip, const std::vector<std::string>& bones, int f
 
 using Progress = std::function<void(const EpochReport&, int total_epochs)>;
 
+// `resume`: a checkpoint written by an earlier run with the same clips and
+// settings; training continues after its epoch and ends with the same weights
+// as an uninterrupted run.
 Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings,
-            TrainReport* report = nullptr, const Progress& progress = {});
+            TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
 
 // Generator features of an AMC clip (frames x (rotational DOF + 3)) and back.
 Clip generator_features(const Clip& clip);

@@ -77,7 +77,7 @@ cli_model_test(recognize_bvh_needs_asf 2 - "^motiongen: error: [^ ]*squat\\.bvh:
 
 # Generator: a tiny model (one epoch), then a continuation that loads again.
 add_test(NAME cli.generator_train
-         COMMAND ${EXPECT} 0 "^wrote .*walk\\.gen$" EMPTY --
+         COMMAND ${EXPECT} 0 "^wrote .*walk\\.gen \\(checkpoint of the last epoch: .*walk\\.gen\\.ckpt\\)$" EMPTY --
                  ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35
                  -o ${FIX}/walk.gen --hidden 8 --layers 1 --epochs 1 --threads 1)
 set_tests_properties(cli.generator_train PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cli_gen LABELS "cli")

@@ -189,6 +189,27 @@ TEST_F(TinyWalk, BankSequenceAndRepair) {
   EXPECT_NEAR(repair_cubic(line, {"lfemur"}, 10, 20).at(15, c0), 15.0f, 1e-3);
 }
 
+TEST_F(TinyWalk, ResumeFromACheckpointGivesTheUninterruptedResult) {
+  Settings s = tiny();
+  s.epochs = 4;
+  s.dropout = 0.3;  // dropout draws from torch's generator: its state must be resumed too
+  s.layers = 2;
+  const Model full = train(*clips_, "walk", s);
+  Settings first = s;
+  first.epochs = 2;
+  first.checkpoint = ::testing::TempDir() + "/walk.ckpt";
+  train(*clips_, "walk", first);  // "killed" after epoch 2
+  TrainReport rep;
+  const Model resumed = train(*clips_, "walk", s, &rep, {}, first.checkpoint);
+  EXPECT_EQ(rep.epochs.size(), 4u);
+  const Clip& seed = (*clips_)[2].clip;
+  EXPECT_EQ(resumed.generate(seed, 100).data(), full.generate(seed, 100).data());
+  // A checkpoint of other settings is refused.
+  Settings other = s;
+  other.window = 40;
+  EXPECT_THROW(train(*clips_, "walk", other, nullptr, {}, first.checkpoint), Error);
+}
+
 TEST(GeneratorSettings, Validate) {
   Settings s;
   s.hidden = 0;
