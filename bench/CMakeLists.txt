@@ -12,3 +12,8 @@ add_executable(recognize_bench recognize_bench.cpp)
 target_link_libraries(recognize_bench PRIVATE motiongen_discriminator)
 target_compile_options(recognize_bench PRIVATE ${MOTIONGEN_WARNINGS})
 target_compile_definitions(recognize_bench PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
+
+add_executable(generator_bench generator_bench.cpp)
+target_link_libraries(generator_bench PRIVATE motiongen_generator)
+target_compile_options(generator_bench PRIVATE ${MOTIONGEN_WARNINGS})
+target_compile_definitions(generator_bench PRIVATE MOTIONGEN_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

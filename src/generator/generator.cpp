@@ -571,4 +571,42 @@ Model Model::from_parameters(const Settings& settings, const std::vector<std::st
   return model;
 }
 
+double time_training_step(const Settings& settings, int features, int batch, int frames, int reps) {
+  torch::manual_seed(1);
+  torch::set_num_threads(settings.threads);
+  Net net(features, settings);
+  net->train();
+  torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(settings.lr).weight_decay(settings.weight_decay));
+  const torch::Tensor x = torch::rand({batch, frames, features});
+  const torch::Tensor y = torch::rand({batch, features});
+  double best = 1e30;
+  for (int r = 0; r < reps + 1; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    opt.zero_grad();
+    torch::Tensor loss = torch::mse_loss(net->forward(x, torch::Tensor()).first, y);
+    loss.backward();
+    opt.step();
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r > 0) best = std::min(best, t);  // the first step warms up
+  }
+  return best;
+}
+
+double generation_frames_per_second(const Settings& settings, int features, int frames) {
+  torch::manual_seed(1);
+  torch::set_num_threads(settings.threads);
+  Net net(features, settings);
+  net->eval();
+  torch::NoGradGuard ng;
+  torch::Tensor x = torch::rand({1, 1, features});
+  auto [y, h] = net->forward(x, torch::Tensor());
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < frames; ++k) {
+    auto next = net->forward(y.unsqueeze(1), h);
+    y = next.first;
+    h = next.second;
+  }
+  return frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace motiongen::generator

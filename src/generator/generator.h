@@ -149,6 +149,13 @@ using Progress = std::function<void(const EpochReport&, int total_epochs)>;
 Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings,
             TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
 
+// Timing helpers for bench/generator_bench (random data, `threads` torch
+// threads): seconds per training step (forward, backward, Adam) of a batch of
+// `batch` x `frames` x `features` with a one-step loss, and generated frames
+// per second at batch 1 (one GRU step per frame, state carried).
+double time_training_step(const Settings& settings, int features, int batch, int frames, int reps);
+double generation_frames_per_second(const Settings& settings, int features, int frames);
+
 // Generator features of an AMC clip (frames x (rotational DOF + 3)) and back.
 Clip generator_features(const Clip& clip);
 
