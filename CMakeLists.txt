@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # static libraries also go into the torch module
 
 option(MOTIONGEN_BUILD_TESTS "Build the test suite" ON)
 option(MOTIONGEN_BUILD_BENCH "Build the benchmarks" ON)
@@ -74,10 +75,20 @@ if(NOT MOTIONGEN_FUZZ)
   # --- eval: protocols, baselines, reports ---
   find_library(LIBSVM_LIBRARY svm REQUIRED)
   find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
-  add_library(motiongen_eval src/eval/discriminator_eval.cpp src/eval/generator_eval.cpp src/eval/svm_baseline.cpp src/eval/plots.cpp)
+  add_library(motiongen_eval src/eval/discriminator_eval.cpp src/eval/svm_baseline.cpp src/eval/plots.cpp)
   target_include_directories(motiongen_eval PRIVATE ${LIBSVM_INCLUDE})
-  target_link_libraries(motiongen_eval PUBLIC motiongen_discriminator motiongen_generator PRIVATE nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
+  target_link_libraries(motiongen_eval PUBLIC motiongen_discriminator PRIVATE nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
   target_compile_options(motiongen_eval PRIVATE ${MOTIONGEN_WARNINGS})
+  add_library(motiongen_eval_generator src/eval/generator_eval.cpp)
+  target_link_libraries(motiongen_eval_generator PUBLIC motiongen_generator PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_options(motiongen_eval_generator PRIVATE ${MOTIONGEN_WARNINGS})
+
+  # The commands that need libtorch, as a module the executable loads on demand.
+  add_library(motiongen_torch_commands MODULE src/cli/torch_commands.cpp)
+  target_include_directories(motiongen_torch_commands PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(motiongen_torch_commands PRIVATE motiongen_eval_generator motiongen_generator nlohmann_json::nlohmann_json)
+  target_compile_options(motiongen_torch_commands PRIVATE ${MOTIONGEN_WARNINGS})
+  set_target_properties(motiongen_torch_commands PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
   # --- cli: thin front end ---
   add_executable(motiongen
@@ -86,9 +97,11 @@ if(NOT MOTIONGEN_FUZZ)
     src/cli/convert.cpp
     src/cli/discriminator_cmd.cpp
     src/cli/eval_cmd.cpp
-    src/cli/generator_cmd.cpp)
+    src/cli/generator_cmd.cpp
+    src/cli/torch_module.cpp)
   target_include_directories(motiongen PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(motiongen PRIVATE motiongen_eval motiongen_generator nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_link_libraries(motiongen PRIVATE motiongen_eval nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
+  add_dependencies(motiongen motiongen_torch_commands)
   target_compile_options(motiongen PRIVATE ${MOTIONGEN_WARNINGS})
 
   if(MOTIONGEN_BUILD_TESTS)

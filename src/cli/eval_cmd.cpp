@@ -10,8 +10,7 @@
 
 #include "cli/commands.h"
 #include "eval/discriminator_eval.h"
-#include "eval/generator_eval.h"
-#include "generator/generator.h"
+#include "cli/torch_args.h"
 #include "eval/plots.h"
 #include "mocap/error.h"
 #include "mocap/io.h"
@@ -163,51 +162,6 @@ int run_eval(const EvalArgs& a) {
   return 0;
 }
 
-struct GenEvalArgs {
-  std::string model, manifest, style, trials, horizons = "100,200,400";
-  int seed_frames = 240;
-  bool json = false;
-};
-
-int run_eval_generator(const GenEvalArgs& a) {
-  const generator::Model model = generator::Model::load(a.model);
-  const Manifest m = load_manifest(a.manifest);
-  DatasetFilter f;
-  f.styles = {a.style};
-  auto all = load_dataset(m, m.root, f);
-  if (all.empty()) throw Error("no AMC clip of style '" + a.style + "'", a.manifest);
-  const auto trials = split_list(a.trials);
-  std::vector<DatasetClip> test;
-  for (const auto& c : all)
-    if (trials.empty() || std::find(trials.begin(), trials.end(), c.row->subject + "_" + c.row->trial) != trials.end())
-      test.push_back(c);
-  eval::GeneratorEvalSettings s;
-  s.seed_frames = a.seed_frames;
-  s.horizons.clear();
-  for (const std::string& h : split_list(a.horizons)) {
-    const int v = std::atoi(h.c_str());
-    if (v <= 0) throw Error("--horizons takes positive frame counts, not '" + h + "'");
-    s.horizons.push_back(v);
-  }
-  if (s.horizons.empty()) throw Error("--horizons needs at least one frame count");
-  const eval::GeneratorReport rep = eval::evaluate_generator(model, test, all, s);
-  if (a.json) {
-    std::printf("%s\n", eval::generator_report_json(rep).c_str());
-    return 0;
-  }
-  std::printf("style %s, seed %d frames; clips per horizon:", rep.style.c_str(), s.seed_frames);
-  for (std::size_t i = 0; i < rep.horizons.size(); ++i) std::printf(" %d@%d", rep.clips_used[i], rep.horizons[i]);
-  std::printf("\n%-20s", "RMSE (deg) / MSE");
-  for (int h : rep.horizons) std::printf("   h=%-14d", h);
-  std::printf("\n");
-  for (const auto& me : rep.methods) {
-    std::printf("%-20s", me.name.c_str());
-    for (std::size_t i = 0; i < rep.horizons.size(); ++i) std::printf("   %6.2f / %.4f ", me.rmse_deg[i], me.mse[i]);
-    std::printf("\n");
-  }
-  return 0;
-}
-
 }  // namespace
 
 void add_eval(CLI::App& app, Registry& registry) {
@@ -238,7 +192,7 @@ void add_eval(CLI::App& app, Registry& registry) {
   eg->add_option("--seed-frames", g->seed_frames, "seed frames (default 240)")->check(CLI::PositiveNumber);
   eg->add_option("--horizons", g->horizons, "frame counts, comma-separated (default 100,200,400)");
   eg->add_flag("--json", g->json, "one JSON object");
-  registry.commands.emplace_back(eg, [g] { return run_eval_generator(*g); });
+  registry.commands.emplace_back(eg, [g] { return run_torch_command("eval_generator", *g); });
 }
 
 }  // namespace motiongen::cli

@@ -1,0 +1,44 @@
+// Arguments of the commands that need libtorch. The motiongen executable
+// parses them (so --help never loads torch) and hands them as JSON to the
+// torch module (libmotiongen_torch_commands.so), loaded only when one runs.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace motiongen::cli {
+
+struct TrainArgs {
+  std::string manifest, style, out, root, subjects, exclude, trials, arch = "residual", resume;
+  int layers = 2, hidden = 240, window = 0, epochs = 30, batch = 32, threads = 2;
+  double dropout = 0.5, lr = 1e-3, weight_decay = 1e-5, max_minutes = 0;
+  unsigned seed = 1;
+};
+
+struct GenerateArgs {
+  std::string model, seed, asf, out, bank, styles;
+  int seed_frames = 0, frames = 0;
+};
+
+struct RepairArgs {
+  std::string model, in, out, asf, missing, frames, method = "model";
+};
+
+struct GenEvalArgs {
+  std::string model, manifest, style, trials, horizons = "100,200,400";
+  int seed_frames = 240;
+  bool json = false;
+};
+
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume, layers,
+                                   hidden, window, epochs, batch, threads, dropout, lr, weight_decay, max_minutes, seed)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, horizons, seed_frames, json)
+
+// Runs a torch command ("generator_train", "generate", "repair",
+// "eval_generator") in the torch module; returns the exit status.
+int run_torch_command(const std::string& name, const nlohmann::json& args);
+
+}  // namespace motiongen::cli

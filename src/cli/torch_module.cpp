@@ -1,0 +1,40 @@
+// Loads the torch module next to the executable and runs a command in it.
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <climits>
+#include <string>
+
+#include "cli/torch_args.h"
+#include "mocap/error.h"
+
+namespace motiongen::cli {
+
+namespace {
+
+std::string module_path() {
+  char buf[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  std::string dir = ".";
+  if (n > 0) {
+    buf[n] = '\0';
+    dir = buf;
+    dir = dir.substr(0, dir.rfind('/'));
+  }
+  return dir + "/libmotiongen_torch_commands.so";
+}
+
+}  // namespace
+
+int run_torch_command(const std::string& name, const nlohmann::json& args) {
+  const std::string path = module_path();
+  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw Error(std::string("cannot load the generator module: ") + ::dlerror(), path);
+  using Fn = int (*)(const char*, const char*);
+  auto fn = reinterpret_cast<Fn>(::dlsym(handle, "motiongen_torch_command"));
+  if (!fn) throw Error("the generator module has no entry point", path);
+  const std::string json = args.dump();
+  return fn(name.c_str(), json.c_str());  // the module stays loaded until exit
+}
+
+}  // namespace motiongen::cli
