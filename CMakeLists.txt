@@ -72,6 +72,14 @@ if(NOT MOTIONGEN_FUZZ)
   target_link_libraries(motiongen_generator PUBLIC motiongen_features PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
   target_compile_options(motiongen_generator PRIVATE ${MOTIONGEN_WARNINGS})
 
+  # --- data: fetching datasets (cpp-httplib, OpenSSL for SHA-256) ---
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  find_package(OpenSSL REQUIRED)
+  add_library(motiongen_data src/data/fetch.cpp)
+  target_link_libraries(motiongen_data PUBLIC motiongen_mocap PRIVATE PkgConfig::HTTPLIB OpenSSL::Crypto OpenSSL::SSL)
+  target_compile_options(motiongen_data PRIVATE ${MOTIONGEN_WARNINGS})
+
   # --- eval: protocols, baselines, reports ---
   find_library(LIBSVM_LIBRARY svm REQUIRED)
   find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
@@ -98,9 +106,10 @@ if(NOT MOTIONGEN_FUZZ)
     src/cli/discriminator_cmd.cpp
     src/cli/eval_cmd.cpp
     src/cli/generator_cmd.cpp
-    src/cli/torch_module.cpp)
+    src/cli/torch_module.cpp
+    src/cli/data_cmd.cpp)
   target_include_directories(motiongen PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(motiongen PRIVATE motiongen_eval nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
+  target_link_libraries(motiongen PRIVATE motiongen_eval motiongen_data nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
   add_dependencies(motiongen motiongen_torch_commands)
   target_compile_options(motiongen PRIVATE ${MOTIONGEN_WARNINGS})
 

@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   # libraries
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
-  libcpp-httplib-dev libtbb-dev libsvm-dev libtorch-dev libopenblas0-openmp
+  libcpp-httplib-dev libssl-dev libtbb-dev libsvm-dev libtorch-dev libopenblas0-openmp
   # fuzzing (libFuzzer, sanitizers)
   clang libclang-rt-14-dev
   # interop test client, plots, browser test, reference values

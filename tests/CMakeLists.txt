@@ -41,5 +41,12 @@ target_compile_definitions(generator_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONG
                                                    MOTIONGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(generator_tests TEST_PREFIX "generator." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 120)
 
+add_executable(data_tests data/fetch_test.cpp support/test_data.cpp)
+target_include_directories(data_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(data_tests PRIVATE motiongen_data PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
+target_compile_options(data_tests PRIVATE ${MOTIONGEN_WARNINGS})
+target_compile_definitions(data_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
+gtest_discover_tests(data_tests TEST_PREFIX "data." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(cli)
 add_subdirectory(interop)

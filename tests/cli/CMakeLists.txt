@@ -105,3 +105,7 @@ cli_gen_test(generate_bank_missing_style 2 - "^motiongen: error: [^ ]*bank2: no 
 cli_gen_test(repair 0 "^wrote [^ ]*repaired\\.amc \\(2 bones repaired over frames 150-200, model\\)" EMPTY
              -- ${MG} repair ${FIX}/walk.gen ${CLIP} --missing lfemur,ltibia --frames 150-200 -o ${FIX}/repaired.amc)
 cli_gen_test(repair_bad_frames 2 - "^motiongen: error: --frames takes A-B" -- ${MG} repair ${FIX}/walk.gen ${CLIP} --missing lfemur --frames 20 -o ${FIX}/never4.amc)
+
+# Getting the data, through the CLI, from a local server (no internet).
+add_test(NAME cli.data_fetch_cmu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fetch_work)
+set_tests_properties(cli.data_fetch_cmu PROPERTIES LABELS "cli" TIMEOUT 60)

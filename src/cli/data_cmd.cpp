@@ -1,0 +1,51 @@
+// `motiongen data fetch cmu`.
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "data/fetch.h"
+#include "mocap/dataset.h"
+
+namespace motiongen::cli {
+namespace {
+
+struct FetchArgs {
+  std::string subjects, trials, to, base_url = "http://mocap.cs.cmu.edu", index;
+};
+
+int run_fetch(const FetchArgs& a) {
+  data::FetchSettings s;
+  s.subjects = split_list(a.subjects);
+  s.trials = split_list(a.trials);
+  s.to = a.to;
+  s.base_url = a.base_url;
+  s.index = a.index;
+  const bool tty = stderr_is_terminal();
+  const data::FetchReport r = data::fetch_cmu(s, [tty](const std::string& m) {
+    if (tty) std::fprintf(stderr, "%s\n", m.c_str());
+  });
+  for (const std::string& m : r.missing) std::fprintf(stderr, "motiongen: warning: missing %s\n", m.c_str());
+  std::printf("fetched %d files, %d already present, %zu missing; wrote %s (%d rows)\n", r.downloaded, r.already_present,
+              r.missing.size(), r.manifest.c_str(), r.manifest_rows);
+  return r.missing.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+void add_data(CLI::App& app, Registry& registry) {
+  CLI::App* group = app.add_subcommand("data", "Get motion data");
+  group->require_subcommand(1);
+  CLI::App* fetch = group->add_subcommand("fetch", "Download motion data");
+  fetch->require_subcommand(1);
+  auto a = std::make_shared<FetchArgs>();
+  CLI::App* cmu = fetch->add_subcommand("cmu", "CMU trials (each subject's ASF and AMC files), checked, with a MANIFEST.tsv");
+  cmu->add_option("--subjects", a->subjects, "subjects, comma-separated (their trials are probed 01, 02, ... up to the first missing)");
+  cmu->add_option("--trials", a->trials, "trials, comma-separated (e.g. 35_01,09_05)");
+  cmu->add_option("--to", a->to, "destination folder")->required();
+  cmu->add_option("--base-url", a->base_url, "site with the subjects/NN/ layout (default http://mocap.cs.cmu.edu)");
+  cmu->add_option("--index", a->index, "trial<TAB>description file for the style labels (default: unknown)");
+  cmu->footer("Exit 0 when everything asked for was fetched or already there, 1 when files were missing (each named on stderr).");
+  registry.commands.emplace_back(cmu, [a] { return run_fetch(*a); });
+}
+
+}  // namespace motiongen::cli

@@ -1,0 +1,145 @@
+// `fetch_cmu` against a local HTTP server on 127.0.0.1 that serves
+// ../shared/mocap/cmu in the CMU site's layout (subjects/35/35_01.amc); no
+// test touches the internet.
+#include "data/fetch.h"
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "mocap/amc.h"
+#include "mocap/asf.h"
+#include "mocap/error.h"
+#include "mocap/io.h"
+#include "mocap/manifest.h"
+#include "support/test_data.h"
+
+namespace motiongen::data {
+namespace {
+
+namespace fs = std::filesystem;
+
+class LocalCmu : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(server_.set_mount_point("/subjects", test::data_path("cmu")));
+    port_ = server_.bind_to_any_port("127.0.0.1");
+    ASSERT_GT(port_, 0);
+    thread_ = std::thread([this] { server_.listen_after_bind(); });
+    while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    dir_ = ::testing::TempDir() + "/fetched";
+    fs::remove_all(dir_);
+  }
+  void TearDown() override {
+    server_.stop();
+    thread_.join();
+  }
+  FetchSettings settings() const {
+    FetchSettings s;
+    s.base_url = "http://127.0.0.1:" + std::to_string(port_);
+    s.to = dir_;
+    return s;
+  }
+  httplib::Server server_;
+  std::thread thread_;
+  int port_ = 0;
+  std::string dir_;
+};
+
+TEST_F(LocalCmu, ProbesTrialsChecksFilesAndWritesAManifest) {
+  FetchSettings s = settings();
+  s.subjects = {"35"};
+  s.index = test::data_path("cmu/INDEX-descriptions.tsv");
+  const FetchReport r = fetch_cmu(s);
+  // 35.asf and 35_01 .. 35_11 (35_12 is the first missing trial: probing stops).
+  EXPECT_EQ(r.downloaded, 12);
+  EXPECT_TRUE(r.missing.empty()) << r.missing[0];
+  const Manifest m = load_manifest(dir_ + "/MANIFEST.tsv");
+  ASSERT_EQ(m.rows.size(), 12u);
+  const ManifestRow* row = m.find("35/35_01.amc");
+  ASSERT_NE(row, nullptr);
+  EXPECT_EQ(row->frames, 358);
+  EXPECT_EQ(row->style, "walk");  // the index description
+  EXPECT_EQ(row->skeleton, "35/35.asf");
+  // The same bytes as the shared copy (sha256 column of both manifests).
+  const ManifestRow* shared = test::manifest().find("cmu/35/35_01.amc");
+  ASSERT_NE(shared, nullptr);
+  const auto sha_of = [](const std::string& manifest, const std::string& path) {
+    const std::string text = read_file(manifest);
+    const std::size_t at = text.find("\n" + path + "\t");
+    std::string line = text.substr(at + 1, text.find('\n', at + 1) - at - 1);
+    std::vector<std::string> cells;
+    std::size_t p = 0, q;
+    while ((q = line.find('\t', p)) != std::string::npos) {
+      cells.push_back(line.substr(p, q - p));
+      p = q + 1;
+    }
+    return cells.at(10);
+  };
+  EXPECT_EQ(sha_of(dir_ + "/MANIFEST.tsv", "35/35_01.amc"), sha_of(test::data_path("MANIFEST.tsv"), "cmu/35/35_01.amc"));
+  // A rerun fetches nothing again.
+  const FetchReport again = fetch_cmu(s);
+  EXPECT_EQ(again.downloaded, 0);
+  EXPECT_EQ(again.already_present, 12);
+}
+
+TEST_F(LocalCmu, MissingFilesAreNamedAndTheRestStillFetched) {
+  FetchSettings s = settings();
+  s.trials = {"09_01", "35_02", "35_99"};
+  const FetchReport r = fetch_cmu(s);
+  // 09 has no ASF of its own on the server: named; its AMC is checked with 35's ASF.
+  ASSERT_EQ(r.missing.size(), 2u);
+  EXPECT_NE(r.missing[0].find("subjects/09/09.asf (HTTP 404)"), std::string::npos) << r.missing[0];
+  EXPECT_NE(r.missing[1].find("subjects/35/35_99.amc (HTTP 404)"), std::string::npos) << r.missing[1];
+  EXPECT_TRUE(fs::exists(dir_ + "/35/35_02.amc"));
+  EXPECT_TRUE(fs::exists(dir_ + "/09/09_01.amc"));
+  const Manifest m = load_manifest(dir_ + "/MANIFEST.tsv");
+  const ManifestRow* row = m.find("09/09_01.amc");
+  ASSERT_NE(row, nullptr);
+  EXPECT_EQ(row->skeleton, "35/35.asf");
+  EXPECT_EQ(row->style, "unknown");
+  // Both listed files load with the manifest's skeleton.
+  EXPECT_EQ(load_amc(dir_ + "/09/09_01.amc", load_asf(dir_ + "/35/35.asf")).frames(), *row->frames);
+}
+
+TEST_F(LocalCmu, ResumeRemovesTemporariesAndRefetchesBrokenFiles) {
+  FetchSettings s = settings();
+  s.trials = {"35_01"};
+  fetch_cmu(s);
+  // A killed run leaves at most a temporary; a damaged file is fetched again.
+  write_file_atomic(dir_ + "/35/35_01.amc.tmp-motiongen-123", "half");
+  write_file_atomic(dir_ + "/35/35_01.amc", "1\nroot 1 2\n");
+  const FetchReport r = fetch_cmu(s);
+  EXPECT_EQ(r.downloaded, 1);
+  EXPECT_EQ(r.already_present, 1);  // the ASF
+  EXPECT_FALSE(fs::exists(dir_ + "/35/35_01.amc.tmp-motiongen-123"));
+  EXPECT_EQ(load_amc(dir_ + "/35/35_01.amc", load_asf(dir_ + "/35/35.asf")).frames(), 358);
+}
+
+TEST(Fetch, SettingsAreChecked) {
+  FetchSettings s;
+  EXPECT_THROW(s.validate(), Error);
+  s.to = "x";
+  EXPECT_THROW(s.validate(), Error);
+  s.trials = {"3501"};
+  EXPECT_THROW(s.validate(), Error);
+  s.trials = {"35_01"};
+  s.base_url = "ftp://x";
+  EXPECT_THROW(s.validate(), Error);
+}
+
+TEST(Fetch, AnUnreachableServerIsReportedPerFile) {
+  FetchSettings s;
+  s.base_url = "http://127.0.0.1:9";  // discard port: nothing listens
+  s.to = ::testing::TempDir() + "/unreachable";
+  s.trials = {"35_01"};
+  const FetchReport r = fetch_cmu(s);
+  ASSERT_FALSE(r.missing.empty());
+  EXPECT_NE(r.missing[0].find("no answer"), std::string::npos) << r.missing[0];
+}
+
+}  // namespace
+}  // namespace motiongen::data
