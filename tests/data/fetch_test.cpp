@@ -30,7 +30,8 @@ class LocalCmu : public ::testing::Test {
     ASSERT_GT(port_, 0);
     thread_ = std::thread([this] { server_.listen_after_bind(); });
     while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    dir_ = ::testing::TempDir() + "/fetched";
+    // One folder per test: CTest runs them as parallel processes.
+    dir_ = ::testing::TempDir() + "/fetched-" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir_);
   }
   void TearDown() override {
@@ -134,7 +135,7 @@ TEST(Fetch, SettingsAreChecked) {
 TEST(Fetch, AnUnreachableServerIsReportedPerFile) {
   FetchSettings s;
   s.base_url = "http://127.0.0.1:9";  // discard port: nothing listens
-  s.to = ::testing::TempDir() + "/unreachable";
+  s.to = ::testing::TempDir() + "/fetch-unreachable";
   s.trials = {"35_01"};
   const FetchReport r = fetch_cmu(s);
   ASSERT_FALSE(r.missing.empty());
