@@ -107,9 +107,11 @@ if(NOT MOTIONGEN_FUZZ)
     src/cli/eval_cmd.cpp
     src/cli/generator_cmd.cpp
     src/cli/torch_module.cpp
-    src/cli/data_cmd.cpp)
+    src/cli/data_cmd.cpp
+    src/cli/view_cmd.cpp)
   target_include_directories(motiongen PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(motiongen PRIVATE motiongen_eval motiongen_data nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
+  target_link_libraries(motiongen PRIVATE motiongen_eval motiongen_data PkgConfig::HTTPLIB nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
+  target_compile_definitions(motiongen PRIVATE MOTIONGEN_WEB_DIR="${CMAKE_SOURCE_DIR}/web")
   add_dependencies(motiongen motiongen_torch_commands)
   target_compile_options(motiongen PRIVATE ${MOTIONGEN_WARNINGS})
 

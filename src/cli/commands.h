@@ -19,6 +19,7 @@ void add_discriminator(CLI::App& app, Registry& registry);
 void add_eval(CLI::App& app, Registry& registry);
 void add_generator(CLI::App& app, Registry& registry);
 void add_data(CLI::App& app, Registry& registry);
+void add_view(CLI::App& app, Registry& registry);
 
 // True when stderr is a terminal (progress output only then).
 bool stderr_is_terminal();

@@ -109,3 +109,12 @@ cli_gen_test(repair_bad_frames 2 - "^motiongen: error: --frames takes A-B" -- ${
 # Getting the data, through the CLI, from a local server (no internet).
 add_test(NAME cli.data_fetch_cmu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fetch_work)
 set_tests_properties(cli.data_fetch_cmu PROPERTIES LABELS "cli" TIMEOUT 60)
+
+# The browser viewer in headless Chromium (label "browser").
+find_program(CHROMIUM_EXECUTABLE chromium)
+if(CHROMIUM_EXECUTABLE)
+  add_test(NAME cli.view_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_browser.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/view_work)
+  set_tests_properties(cli.view_browser PROPERTIES LABELS "browser" TIMEOUT 180)
+else()
+  message(WARNING "chromium not found: the viewer test is not registered (run scripts/setup.sh)")
+endif()
