@@ -94,7 +94,7 @@ if(NOT MOTIONGEN_FUZZ)
   # The commands that need libtorch, as a module the executable loads on demand.
   add_library(motiongen_torch_commands MODULE src/cli/torch_commands.cpp)
   target_include_directories(motiongen_torch_commands PRIVATE ${CMAKE_SOURCE_DIR}/src)
-  target_link_libraries(motiongen_torch_commands PRIVATE motiongen_eval_generator motiongen_generator nlohmann_json::nlohmann_json)
+  target_link_libraries(motiongen_torch_commands PRIVATE motiongen_eval_generator motiongen_generator motiongen_discriminator nlohmann_json::nlohmann_json)
   target_compile_options(motiongen_torch_commands PRIVATE ${MOTIONGEN_WARNINGS})
   set_target_properties(motiongen_torch_commands PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

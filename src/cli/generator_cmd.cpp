@@ -57,6 +57,19 @@ void add_generator(CLI::App& app, Registry& registry) {
       ->check(CLI::IsMember({"model", "linear", "cubic"}));
   rp->add_option("-o,--output", r->out, "OUT.amc or OUT.bvh")->required();
   registry.commands.emplace_back(rp, [r] { return run_torch_command("repair", *r); });
+
+  auto ra = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Recognise a clip's style, then continue it in that style (the paper's Fig. 1)");
+  run->add_option("CLIP", ra->clip, "AMC clip")->required();
+  run->add_option("--asf", ra->asf, "skeleton of the clip (then no ASF is written beside an AMC output)");
+  run->add_option("--discriminator", ra->discriminator, "discriminator model")->required();
+  run->add_option("--bank", ra->bank, "folder of generator models")->required();
+  run->add_option("--frames", ra->frames, "frames to generate")->required()->check(CLI::PositiveNumber);
+  run->add_option("-o,--output", ra->out, "OUT.amc or OUT.bvh: the clip followed by the new frames (and OUT.json)")->required();
+  run->add_option("--style", ra->style, "generate in this style even when the clip is not in the database");
+  run->add_option("--rule", ra->rule, "calibrated (default) or paper")->check(CLI::IsMember({"paper", "calibrated"}));
+  run->add_flag("--json", ra->json, "print one JSON object");
+  registry.commands.emplace_back(run, [ra] { return run_torch_command("run", *ra); });
 }
 
 }  // namespace motiongen::cli

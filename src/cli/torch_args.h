@@ -31,6 +31,14 @@ struct GenEvalArgs {
 };
 
 
+// `motiongen run`: recognise, then continue in the recognised style.
+struct RunArgs {
+  std::string clip, asf, discriminator, bank, out, style, rule = "calibrated";
+  int frames = 0;
+  bool json = false;
+};
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out, style, rule, frames, json)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume, layers,
                                    hidden, window, epochs, batch, threads, dropout, lr, weight_decay, max_minutes, seed)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames)

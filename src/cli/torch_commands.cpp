@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "cli/torch_args.h"
+#include "discriminator/discriminator.h"
 #include "eval/generator_eval.h"
 #include "generator/generator.h"
 #include "mocap/amc.h"
@@ -205,6 +206,68 @@ int run_eval_generator(const GenEvalArgs& a) {
 }
 
 
+// The multi-task pipeline (the paper's Fig. 1): the discriminator names the
+// style, the generator of that style continues the clip.
+int run_pipeline(const RunArgs& a) {
+  const std::string ext = extension_of(a.out);
+  if (ext != "amc" && ext != "bvh") throw Error("output must end in .amc or .bvh", a.out);
+  if (a.frames <= 0) throw Error("--frames N must be positive");
+  const discriminator::Model disc = discriminator::load(a.discriminator);
+  const g::Bank bank = g::load_bank(a.bank);
+  const Clip clip = load_seed(a.clip, a.asf, 0);
+  const discriminator::Rule rule = a.rule == "paper" ? discriminator::Rule::paper : discriminator::Rule::calibrated;
+  const discriminator::Recognition r = discriminator::recognize(disc, clip, 1);
+  const bool accepted = r.accepted(rule);
+  const std::string recognised = disc.styles[static_cast<std::size_t>(r.style(rule))];
+  nlohmann::json votes = nlohmann::json::object();
+  for (std::size_t i = 0; i < disc.styles.size(); ++i) votes[disc.styles[i]] = r.votes[i];
+  nlohmann::json out;
+  out["file"] = a.clip;
+  out["style"] = accepted ? nlohmann::json(recognised) : nlohmann::json(nullptr);
+  out["accepted"] = accepted;
+  out["nearest_style"] = recognised;
+  out["rule"] = discriminator::rule_name(rule);
+  out["votes"] = votes;
+  std::string use = accepted ? recognised : "";
+  if (!a.style.empty()) {
+    use = a.style;
+    out["forced_style"] = a.style;
+  }
+  if (use.empty()) {
+    out["frames_generated"] = 0;
+    out["frames_written"] = 0;
+    out["output"] = nullptr;
+    if (a.json) std::printf("%s\n", out.dump().c_str());
+    else std::printf("%s: not in the database (nearest %s); nothing generated (use --style S to force one)\n",
+                     a.clip.c_str(), recognised.c_str());
+    return 0;
+  }
+  const g::Model* model = bank.find(use);
+  if (!model) {
+    std::string have;
+    for (const auto& b : bank.models) have += (have.empty() ? "" : ", ") + b.style();
+    throw Error("no generator of style '" + use + "' in the bank (it has: " + have + ")", a.bank);
+  }
+  const Clip result = g::generate_sequence(clip, {{model, a.frames}});
+  out["style_generated"] = use;
+  out["frames_generated"] = result.frames() - clip.frames();
+  out["frames_written"] = result.frames();
+  out["output"] = a.out;
+  // The motion, and the record beside it (which `motiongen view` reads for its label).
+  write_motion(result, a.out, !a.asf.empty());
+  nlohmann::json record = out;
+  record["style"] = use;
+  write_file_atomic(replace_extension(a.out, "json"), record.dump(2) + "\n");
+  if (a.json) std::printf("%s\n", out.dump().c_str());
+  else {
+    const std::string verdict = accepted ? recognised : "not in the database (nearest " + recognised + ")";
+    std::printf("%s: %s (%s rule); generated %s%s; wrote %s (%d input frames + %d generated)\n", a.clip.c_str(),
+                verdict.c_str(), discriminator::rule_name(rule).c_str(), use.c_str(), a.style.empty() ? "" : " (--style)",
+                a.out.c_str(), clip.frames(), result.frames() - clip.frames());
+  }
+  return 0;
+}
+
 std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
@@ -223,6 +286,7 @@ extern "C" int motiongen_torch_command(const char* name, const char* json) {
     if (n == "generate") return run_generate(j.get<GenerateArgs>());
     if (n == "repair") return run_repair(j.get<RepairArgs>());
     if (n == "eval_generator") return run_eval_generator(j.get<GenEvalArgs>());
+    if (n == "run") return run_pipeline(j.get<RunArgs>());
     std::cerr << "motiongen: error: unknown torch command '" << n << "'\n";
   } catch (const std::exception& e) {
     std::cerr << "motiongen: error: " << one_line(e.what()) << "\n";
