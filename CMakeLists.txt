@@ -31,6 +31,7 @@ add_library(motiongen_mocap
   src/mocap/convert.cpp
   src/mocap/dataset.cpp
   src/mocap/error.cpp
+  src/mocap/expmap_txt.cpp
   src/mocap/fk.cpp
   src/mocap/io.cpp
   src/mocap/manifest.cpp
@@ -83,7 +84,7 @@ if(NOT MOTIONGEN_FUZZ)
   # --- eval: protocols, baselines, reports ---
   find_library(LIBSVM_LIBRARY svm REQUIRED)
   find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
-  add_library(motiongen_eval src/eval/discriminator_eval.cpp src/eval/svm_baseline.cpp src/eval/plots.cpp)
+  add_library(motiongen_eval src/eval/discriminator_eval.cpp src/eval/svm_baseline.cpp src/eval/plots.cpp src/eval/cmu_mocap.cpp)
   target_include_directories(motiongen_eval PRIVATE ${LIBSVM_INCLUDE})
   target_link_libraries(motiongen_eval PUBLIC motiongen_discriminator PRIVATE nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
   target_compile_options(motiongen_eval PRIVATE ${MOTIONGEN_WARNINGS})

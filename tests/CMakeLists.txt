@@ -48,5 +48,12 @@ target_compile_options(data_tests PRIVATE ${MOTIONGEN_WARNINGS})
 target_compile_definitions(data_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
 gtest_discover_tests(data_tests TEST_PREFIX "data." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+add_executable(eval_tests eval/cmu_mocap_test.cpp support/test_data.cpp)
+target_include_directories(eval_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(eval_tests PRIVATE motiongen_eval nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_options(eval_tests PRIVATE ${MOTIONGEN_WARNINGS})
+target_compile_definitions(eval_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}" MOTIONGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(eval_tests TEST_PREFIX "eval." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(cli)
 add_subdirectory(interop)

@@ -1,0 +1,152 @@
+#include "eval/cmu_mocap.h"
+
+#include <cmath>
+
+#include "mocap/error.h"
+
+namespace motiongen::eval {
+
+LegacyRandomState::LegacyRandomState(std::uint32_t seed) {
+  mt_[0] = seed;
+  for (std::uint32_t i = 1; i < 624; ++i) mt_[i] = 1812433253u * (mt_[i - 1] ^ (mt_[i - 1] >> 30)) + i;
+  index_ = 624;
+}
+
+std::uint32_t LegacyRandomState::next_uint32() {
+  if (index_ >= 624) {
+    for (int i = 0; i < 624; ++i) {
+      const std::uint32_t y = (mt_[static_cast<std::size_t>(i)] & 0x80000000u) | (mt_[static_cast<std::size_t>((i + 1) % 624)] & 0x7fffffffu);
+      mt_[static_cast<std::size_t>(i)] = mt_[static_cast<std::size_t>((i + 397) % 624)] ^ (y >> 1) ^ ((y & 1u) ? 0x9908b0dfu : 0u);
+    }
+    index_ = 0;
+  }
+  std::uint32_t y = mt_[static_cast<std::size_t>(index_++)];
+  y ^= y >> 11;
+  y ^= (y << 7) & 0x9d2c5680u;
+  y ^= (y << 15) & 0xefc60000u;
+  y ^= y >> 18;
+  return y;
+}
+
+long long LegacyRandomState::randint(long long low, long long high) {
+  if (high <= low) throw Error("randint: high must exceed low");
+  const unsigned long long rng = static_cast<unsigned long long>(high - low - 1);
+  if (rng == 0) return low;
+  if (rng > 0xffffffffull) throw Error("randint: range above 2^32 is not implemented");
+  std::uint32_t mask = static_cast<std::uint32_t>(rng);
+  mask |= mask >> 1;
+  mask |= mask >> 2;
+  mask |= mask >> 4;
+  mask |= mask >> 8;
+  mask |= mask >> 16;
+  std::uint32_t v;
+  while ((v = next_uint32() & mask) > rng) {
+  }
+  return low + static_cast<long long>(v);
+}
+
+std::array<double, 3> expmap_to_euler(const double r[3]) {
+  // expmap2rotmat (Rodrigues), with the reference's float32 epsilon.
+  const double theta = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double eps = 1.1920928955078125e-07;
+  const double x = r[0] / (theta + eps), y = r[1] / (theta + eps), z = r[2] / (theta + eps);
+  // r0x = [[0,-z,y],[z,0,-x],[-y,x,0]]
+  const double k[3][3] = {{0, -z, y}, {z, 0, -x}, {-y, x, 0}};
+  double kk[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) kk[i][j] = k[i][0] * k[0][j] + k[i][1] * k[1][j] + k[i][2] * k[2][j];
+  double R[3][3];
+  const double s = std::sin(theta), c = 1 - std::cos(theta);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R[i][j] = (i == j ? 1.0 : 0.0) + s * k[i][j] + c * kk[i][j];
+  // rotmat2euler
+  double e1, e2, e3;
+  if (R[0][2] == 1 || R[0][2] == -1) {
+    e3 = 0;
+    const double dlta = std::atan2(R[0][1], R[0][2]);
+    if (R[0][2] == -1) {
+      e2 = M_PI / 2;
+      e1 = e3 + dlta;
+    } else {
+      e2 = -M_PI / 2;
+      e1 = -e3 + dlta;
+    }
+  } else {
+    e2 = -std::asin(R[0][2]);
+    e1 = std::atan2(R[1][2] / std::cos(e2), R[2][2] / std::cos(e2));
+    e3 = std::atan2(R[0][1] / std::cos(e2), R[0][0] / std::cos(e2));
+  }
+  return {e1, e2, e3};
+}
+
+std::vector<int> benchmark_starts(int n, int count, std::uint32_t seed) {
+  if (n <= kObserved + kPredicted) throw Error("sequence too short for a 75-frame sample");
+  LegacyRandomState rs(seed);
+  std::vector<int> out;
+  for (int k = 0; k < count; ++k) out.push_back(static_cast<int>(rs.randint(0, n - kObserved - kPredicted)));
+  return out;
+}
+
+namespace {
+
+std::vector<double> to_euler(const double* rows, int frames, int values) {
+  std::vector<double> out(static_cast<std::size_t>(frames) * static_cast<std::size_t>(values));
+  for (int f = 0; f < frames; ++f)
+    for (int t = 0; t + 2 < values; t += 3) {
+      const auto e = expmap_to_euler(rows + static_cast<std::ptrdiff_t>(f) * values + t);
+      for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(f * values + t + k)] = e[static_cast<std::size_t>(k)];
+    }
+  for (int f = 0; f < frames; ++f)
+    for (int k = 0; k < 6 && k < values; ++k) out[static_cast<std::size_t>(f * values + k)] = 0;
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> sample_error(const double* truth, const double* prediction, int values) {
+  const int T = kObserved + kPredicted;
+  const std::vector<double> gt = to_euler(truth, T, values);
+  const std::vector<double> pr = to_euler(prediction, kPredicted, values);
+  std::vector<char> used(static_cast<std::size_t>(values), 0);
+  for (int d = 0; d < values; ++d) {
+    double mean = 0, sq = 0;
+    for (int f = 0; f < T; ++f) mean += gt[static_cast<std::size_t>(f * values + d)] / T;
+    for (int f = 0; f < T; ++f) {
+      const double e = gt[static_cast<std::size_t>(f * values + d)] - mean;
+      sq += e * e;
+    }
+    used[static_cast<std::size_t>(d)] = std::sqrt(sq / T) > 1e-4;  // population std, as numpy's default
+  }
+  std::vector<double> err(kPredicted, 0.0);
+  for (int f = 0; f < kPredicted; ++f) {
+    double s = 0;
+    for (int d = 0; d < values; ++d) {
+      if (!used[static_cast<std::size_t>(d)]) continue;
+      const double e = pr[static_cast<std::size_t>(f * values + d)] - gt[static_cast<std::size_t>((kObserved + f) * values + d)];
+      s += e * e;
+    }
+    err[static_cast<std::size_t>(f)] = std::sqrt(s);
+  }
+  return err;
+}
+
+std::vector<double> zero_velocity_prediction(const double* observed, int values) {
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(kPredicted) * static_cast<std::size_t>(values));
+  const double* last = observed + static_cast<std::ptrdiff_t>(kObserved - 1) * values;
+  for (int f = 0; f < kPredicted; ++f) out.insert(out.end(), last, last + values);
+  return out;
+}
+
+std::vector<double> mean_error(const ExpmapSequence& seq, const std::vector<int>& starts, Predictor predict) {
+  std::vector<double> mean(kPredicted, 0.0);
+  for (int s : starts) {
+    const double* truth = seq.row(s);
+    const std::vector<double> pred = predict(truth, seq.values);
+    const std::vector<double> e = sample_error(truth, pred.data(), seq.values);
+    for (int f = 0; f < kPredicted; ++f) mean[static_cast<std::size_t>(f)] += e[static_cast<std::size_t>(f)] / static_cast<double>(starts.size());
+  }
+  return mean;
+}
+
+}  // namespace motiongen::eval
