@@ -128,3 +128,9 @@ add_test(NAME cli.run_not_in_database
          COMMAND ${EXPECT} 0 "\"accepted\":false.*\"frames_generated\":0.*\"output\":null.*\"style\":null" EMPTY --absent ${FIX}/run2.amc
                  -- sh -c "rm -rf ${FIX}/runbank2 && mkdir -p ${FIX}/runbank2 && cp ${FIX}/walk.gen ${FIX}/runbank2/ && ${MG} run ${CLIP} --discriminator ${FIX}/hdm.disc --bank ${FIX}/runbank2 --frames 120 -o ${FIX}/run2.amc --json")
 set_tests_properties(cli.run_not_in_database PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_model;cli_gen" LABELS "cli")
+
+# The CMU-Mocap benchmark protocol through the CLI (zero-velocity rows).
+cli_test(benchmark_cmu_mocap_json 0 "walking.:..model.:null,.zero_velocity.:.0[.]40[0-9]" EMPTY
+         -- ${MG} eval benchmark cmu-mocap --data ${MOTIONGEN_DATA_DIR}/prediction/cmu_mocap --json)
+cli_test(benchmark_cmu_mocap_missing_data 2 - "^motiongen: error: [^ ]*basketball_1\\.txt: cannot open"
+         -- ${MG} eval benchmark cmu-mocap --data ${FIX}/nowhere)
