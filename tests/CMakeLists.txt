@@ -1,59 +1,35 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One gtest binary per source folder; tests mirror src/.
-add_executable(mocap_tests
-  mocap/amc_test.cpp
-  mocap/asf_test.cpp
-  mocap/bvh_test.cpp
-  mocap/clip_test.cpp
-  mocap/convert_test.cpp
-  mocap/fk_golden_test.cpp
-  mocap/math_test.cpp
-  mocap/shared_data_test.cpp
-  mocap/text_test.cpp
-  support/test_data.cpp)
-target_include_directories(mocap_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(mocap_tests PRIVATE motiongen_mocap GTest::gtest GTest::gtest_main)
-target_compile_options(mocap_tests PRIVATE ${MOTIONGEN_WARNINGS})
-target_compile_definitions(mocap_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}"
-                                                MOTIONGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(mocap_tests TEST_PREFIX "mocap." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+# A small support library: access to the shared data (../shared/mocap).
+add_library(motiongen_test_support STATIC support/test_data.cpp)
+target_include_directories(motiongen_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(motiongen_test_support PUBLIC motiongen_mocap)
+target_compile_definitions(motiongen_test_support PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
 
-add_executable(dtw_tests dtw/dtw_test.cpp)
-target_include_directories(dtw_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(dtw_tests PRIVATE motiongen_dtw GTest::gtest GTest::gtest_main)
-target_compile_options(dtw_tests PRIVATE ${MOTIONGEN_WARNINGS})
-gtest_discover_tests(dtw_tests TEST_PREFIX "dtw." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
-
-add_executable(discriminator_tests discriminator/discriminator_test.cpp support/test_data.cpp)
-target_include_directories(discriminator_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(discriminator_tests PRIVATE motiongen_discriminator GTest::gtest GTest::gtest_main)
-target_compile_options(discriminator_tests PRIVATE ${MOTIONGEN_WARNINGS})
-target_compile_definitions(discriminator_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
-gtest_discover_tests(discriminator_tests TEST_PREFIX "discriminator." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
-
-add_executable(generator_tests generator/generator_test.cpp support/test_data.cpp)
-target_include_directories(generator_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(generator_tests PRIVATE motiongen_generator nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-target_compile_options(generator_tests PRIVATE ${MOTIONGEN_WARNINGS})
-target_compile_definitions(generator_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}"
+# One gtest binary per source folder (tests mirror src/), label "unit".
+function(motiongen_tests name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name}_tests ${T_SOURCES})
+  target_link_libraries(${name}_tests PRIVATE ${T_LIBS} motiongen_test_support nlohmann_json::nlohmann_json
+                                              GTest::gtest GTest::gtest_main)
+  target_compile_options(${name}_tests PRIVATE ${MOTIONGEN_WARNINGS})
+  target_compile_definitions(${name}_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}"
                                                    MOTIONGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(generator_tests TEST_PREFIX "generator." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 120)
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 60)
+  endif()
+  gtest_discover_tests(${name}_tests TEST_PREFIX "${name}." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT ${T_TIMEOUT})
+endfunction()
 
-add_executable(data_tests data/fetch_test.cpp support/test_data.cpp)
-target_include_directories(data_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(data_tests PRIVATE motiongen_data PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
-target_compile_options(data_tests PRIVATE ${MOTIONGEN_WARNINGS})
-target_compile_definitions(data_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
-gtest_discover_tests(data_tests TEST_PREFIX "data." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
-
-add_executable(eval_tests eval/cmu_mocap_test.cpp support/test_data.cpp)
-target_include_directories(eval_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(eval_tests PRIVATE motiongen_eval nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-target_compile_options(eval_tests PRIVATE ${MOTIONGEN_WARNINGS})
-target_compile_definitions(eval_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}" MOTIONGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(eval_tests TEST_PREFIX "eval." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+motiongen_tests(mocap LIBS motiongen_mocap SOURCES
+  mocap/amc_test.cpp mocap/asf_test.cpp mocap/bvh_test.cpp mocap/clip_test.cpp mocap/convert_test.cpp
+  mocap/fk_golden_test.cpp mocap/math_test.cpp mocap/shared_data_test.cpp mocap/text_test.cpp)
+motiongen_tests(dtw LIBS motiongen_dtw SOURCES dtw/dtw_test.cpp)
+motiongen_tests(discriminator LIBS motiongen_discriminator SOURCES discriminator/discriminator_test.cpp)
+motiongen_tests(generator LIBS motiongen_generator SOURCES generator/generator_test.cpp TIMEOUT 120)
+motiongen_tests(data LIBS motiongen_data PkgConfig::HTTPLIB SOURCES data/fetch_test.cpp)
+motiongen_tests(eval LIBS motiongen_eval SOURCES eval/cmu_mocap_test.cpp)
 
 add_subdirectory(cli)
 add_subdirectory(interop)
