@@ -93,7 +93,7 @@ if(NOT MOTIONGEN_FUZZ)
   target_compile_options(motiongen_eval_generator PRIVATE ${MOTIONGEN_WARNINGS})
 
   # The commands that need libtorch, as a module the executable loads on demand.
-  add_library(motiongen_torch_commands MODULE src/cli/torch_commands.cpp)
+  add_library(motiongen_torch_commands MODULE src/cli/torch_commands.cpp src/cli/output.cpp)
   target_include_directories(motiongen_torch_commands PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(motiongen_torch_commands PRIVATE motiongen_eval_generator motiongen_generator motiongen_discriminator nlohmann_json::nlohmann_json)
   target_compile_options(motiongen_torch_commands PRIVATE ${MOTIONGEN_WARNINGS})
@@ -109,7 +109,8 @@ if(NOT MOTIONGEN_FUZZ)
     src/cli/generator_cmd.cpp
     src/cli/torch_module.cpp
     src/cli/data_cmd.cpp
-    src/cli/view_cmd.cpp)
+    src/cli/view_cmd.cpp
+    src/cli/output.cpp)
   target_include_directories(motiongen PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(motiongen PRIVATE motiongen_eval motiongen_data PkgConfig::HTTPLIB nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
   target_compile_definitions(motiongen PRIVATE MOTIONGEN_WEB_DIR="${CMAKE_SOURCE_DIR}/web")

@@ -3,7 +3,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/output.h"
+
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -21,7 +24,5 @@ void add_generator(CLI::App& app, Registry& registry);
 void add_data(CLI::App& app, Registry& registry);
 void add_view(CLI::App& app, Registry& registry);
 
-// True when stderr is a terminal (progress output only then).
-bool stderr_is_terminal();
 
 }  // namespace motiongen::cli

@@ -1,4 +1,3 @@
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -13,7 +12,6 @@
 
 namespace motiongen::cli {
 
-bool stderr_is_terminal() { return ::isatty(2) == 1; }
 
 namespace {
 

@@ -10,17 +10,6 @@
 #include "mocap/error.h"
 #include "motiongen_version.h"
 
-namespace {
-
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   CLI::App app{"motiongen: recognise, generate and convert human motion capture (ASF/AMC, BVH)", "motiongen"};
   app.set_version_flag("--version", std::string("motiongen ") + MOTIONGEN_VERSION);
@@ -56,17 +45,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "motiongen: error: " << one_line(e.what()) << " (see motiongen --help)\n";
+    motiongen::cli::print_error(e.what(), " (see motiongen --help)");
     return 2;
   }
   try {
     for (const auto& [sub, run] : registry.commands)
       if (sub->parsed()) return run();
   } catch (const motiongen::Error& e) {
-    std::cerr << "motiongen: error: " << one_line(e.what()) << "\n";
+    motiongen::cli::print_error(e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "motiongen: error: " << one_line(e.what()) << "\n";
+    motiongen::cli::print_error(e.what());
     return 2;
   }
   return 2;

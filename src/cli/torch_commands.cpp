@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "cli/output.h"
 #include "cli/torch_args.h"
 #include "discriminator/discriminator.h"
 #include "eval/generator_eval.h"
@@ -27,7 +28,7 @@ namespace {
 
 namespace g = generator;
 
-bool stderr_is_terminal() { return ::isatty(2) == 1; }
+
 
 int run_train(const TrainArgs& a) {
   const Manifest m = load_manifest(a.manifest);
@@ -268,12 +269,6 @@ int run_pipeline(const RunArgs& a) {
   return 0;
 }
 
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
-
 }  // namespace
 }  // namespace motiongen::cli
 
@@ -287,9 +282,9 @@ extern "C" int motiongen_torch_command(const char* name, const char* json) {
     if (n == "repair") return run_repair(j.get<RepairArgs>());
     if (n == "eval_generator") return run_eval_generator(j.get<GenEvalArgs>());
     if (n == "run") return run_pipeline(j.get<RunArgs>());
-    std::cerr << "motiongen: error: unknown torch command '" << n << "'\n";
+    print_error("unknown torch command '" + n + "'");
   } catch (const std::exception& e) {
-    std::cerr << "motiongen: error: " << one_line(e.what()) << "\n";
+    print_error(e.what());
   }
   return 2;
 }

@@ -216,9 +216,8 @@ std::vector<float> build_template(const std::vector<std::vector<float>>& seqs, T
 }
 
 Clip model_features(const Model& model, const Clip& clip) {
-  Clip c = clip;
-  if (std::abs(c.fps() - model.fps) > 1e-6) c = resample(c, model.fps);
-  Clip f = features::extract(c, model.settings.features);
+  const bool other_rate = std::abs(clip.fps() - model.fps) > 1e-6;
+  Clip f = features::extract(other_rate ? resample(clip, model.fps) : clip, model.settings.features);
   if (f.channel_names() != model.channels) {
     std::vector<std::string> names = model.channels;
     f = select_channels(f, names);  // throws naming a missing channel
