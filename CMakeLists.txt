@@ -84,16 +84,16 @@ if(NOT MOTIONGEN_FUZZ)
   # --- eval: protocols, baselines, reports ---
   find_library(LIBSVM_LIBRARY svm REQUIRED)
   find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
-  add_library(motiongen_eval src/eval/discriminator_eval.cpp src/eval/svm_baseline.cpp src/eval/plots.cpp src/eval/cmu_mocap.cpp)
+  add_library(motiongen_eval src/eval/discriminator_eval.cpp src/eval/svm_baseline.cpp src/eval/plots.cpp src/eval/cmu_mocap.cpp src/eval/report.cpp)
   target_include_directories(motiongen_eval PRIVATE ${LIBSVM_INCLUDE})
   target_link_libraries(motiongen_eval PUBLIC motiongen_discriminator PRIVATE nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
   target_compile_options(motiongen_eval PRIVATE ${MOTIONGEN_WARNINGS})
-  add_library(motiongen_eval_generator src/eval/generator_eval.cpp)
+  add_library(motiongen_eval_generator src/eval/generator_eval.cpp src/eval/generator_experiments.cpp)
   target_link_libraries(motiongen_eval_generator PUBLIC motiongen_generator PRIVATE nlohmann_json::nlohmann_json)
   target_compile_options(motiongen_eval_generator PRIVATE ${MOTIONGEN_WARNINGS})
 
   # The commands that need libtorch, as a module the executable loads on demand.
-  add_library(motiongen_torch_commands MODULE src/cli/torch_commands.cpp src/cli/output.cpp)
+  add_library(motiongen_torch_commands MODULE src/cli/torch_commands.cpp src/cli/torch_experiments.cpp src/cli/output.cpp)
   target_include_directories(motiongen_torch_commands PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(motiongen_torch_commands PRIVATE motiongen_eval_generator motiongen_generator motiongen_discriminator nlohmann_json::nlohmann_json)
   target_compile_options(motiongen_torch_commands PRIVATE ${MOTIONGEN_WARNINGS})
@@ -110,6 +110,8 @@ if(NOT MOTIONGEN_FUZZ)
     src/cli/torch_module.cpp
     src/cli/data_cmd.cpp
     src/cli/view_cmd.cpp
+    src/cli/reproduce_cmd.cpp
+    src/cli/reproduce_report.cpp
     src/cli/output.cpp)
   target_include_directories(motiongen PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(motiongen PRIVATE motiongen_eval motiongen_data PkgConfig::HTTPLIB nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})

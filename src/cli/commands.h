@@ -23,6 +23,7 @@ void add_eval(CLI::App& app, Registry& registry);
 void add_generator(CLI::App& app, Registry& registry);
 void add_data(CLI::App& app, Registry& registry);
 void add_view(CLI::App& app, Registry& registry);
+void add_reproduce(CLI::App& app, Registry& registry);
 
 
 }  // namespace motiongen::cli

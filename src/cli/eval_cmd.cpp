@@ -9,6 +9,7 @@
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/experiment_args.h"
 #include "eval/cmu_mocap.h"
 #include "eval/discriminator_eval.h"
 #include "cli/torch_args.h"
@@ -220,6 +221,43 @@ int run_benchmark(const BenchmarkArgs& a) {
   return 0;
 }
 
+// The generator experiments: each runs in the torch module.
+void add_experiment_commands(CLI::App& group, Registry& registry) {
+  auto r = std::make_shared<ReconArgs>();
+  CLI::App* er = group.add_subcommand("reconstruction", "One-step reconstruction error and R^2 of a generator (Table 5)");
+  er->add_option("MODEL", r->model, "generator model")->required();
+  er->add_option("--manifest", r->manifest, "MANIFEST.tsv")->required();
+  er->add_option("--style", r->style, "style of the clips")->required();
+  er->add_option("--trials", r->trials, "only these trials (e.g. 35_01,02_01)");
+  er->add_option("--context", r->context, "true frames before the first predicted one (default 60)")->check(CLI::PositiveNumber);
+  er->add_option("--stride", r->stride, "predict every N-th frame (default 1)")->check(CLI::PositiveNumber);
+  er->add_option("--curve", r->curve, "channel whose predicted and actual values go into the JSON (e.g. rradius.rx)");
+  er->add_flag("--json", r->json, "one JSON object");
+  registry.commands.emplace_back(er, [r] { return run_torch_command("eval_reconstruction", *r); });
+  auto p = std::make_shared<RepairEvalArgs>();
+  CLI::App* ep = group.add_subcommand("repair", "Joint repair error next to linear and cubic interpolation");
+  ep->add_option("MODEL", p->model, "generator model")->required();
+  ep->add_option("--manifest", p->manifest, "MANIFEST.tsv")->required();
+  ep->add_option("--style", p->style, "style of the clips")->required();
+  ep->add_option("--trials", p->trials, "only these trials");
+  ep->add_option("--gaps", p->gaps, "masked frames per case, comma-separated (default 10,30,60,120)");
+  ep->add_option("--joints", p->joints, "masked bones per case, comma-separated (default 1,2,3)");
+  ep->add_option("--cases", p->cases, "random cases per gap, joint count and clip (default 4)")->check(CLI::PositiveNumber);
+  ep->add_option("--seed", p->seed, "seed of the random cases (default 1)");
+  ep->add_flag("--json", p->json, "one JSON object");
+  registry.commands.emplace_back(ep, [p] { return run_torch_command("eval_repair", *p); });
+  auto t = std::make_shared<TransitionArgs>();
+  CLI::App* et = group.add_subcommand("transitions", "Seam velocity of style transitions against real clips and a naive cut");
+  et->add_option("--bank", t->bank, "folder of generator models")->required();
+  et->add_option("--manifest", t->manifest, "MANIFEST.tsv")->required();
+  et->add_option("--styles", t->styles, "styles in order, comma-separated (e.g. walk,run)")->required();
+  et->add_option("--trials", t->trials, "seed clips: these trials of the first style (default: all)");
+  et->add_option("--frames", t->frames, "new frames per style (default 240)")->check(CLI::PositiveNumber);
+  et->add_option("--seed-frames", t->seed_frames, "frames of each seed clip (default 120)")->check(CLI::PositiveNumber);
+  et->add_flag("--json", t->json, "one JSON object");
+  registry.commands.emplace_back(et, [t] { return run_torch_command("eval_transitions", *t); });
+}
+
 }  // namespace
 
 void add_eval(CLI::App& app, Registry& registry) {
@@ -251,6 +289,7 @@ void add_eval(CLI::App& app, Registry& registry) {
   eg->add_option("--horizons", g->horizons, "frame counts, comma-separated (default 100,200,400)");
   eg->add_flag("--json", g->json, "one JSON object");
   registry.commands.emplace_back(eg, [g] { return run_torch_command("eval_generator", *g); });
+  add_experiment_commands(*group, registry);
   CLI::App* eb = group->add_subcommand("benchmark", "Standard benchmarks");
   eb->require_subcommand(1);
   auto b = std::make_shared<BenchmarkArgs>();

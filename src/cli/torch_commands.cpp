@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "cli/experiment_args.h"
 #include "cli/output.h"
 #include "cli/torch_args.h"
 #include "discriminator/discriminator.h"
@@ -282,6 +283,7 @@ extern "C" int motiongen_torch_command(const char* name, const char* json) {
     if (n == "repair") return run_repair(j.get<RepairArgs>());
     if (n == "eval_generator") return run_eval_generator(j.get<GenEvalArgs>());
     if (n == "run") return run_pipeline(j.get<RunArgs>());
+    if (int rc = 0; run_experiment_command(n, j, rc)) return rc;
     print_error("unknown torch command '" + n + "'");
   } catch (const std::exception& e) {
     print_error(e.what());

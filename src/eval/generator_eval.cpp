@@ -14,16 +14,6 @@ namespace {
 constexpr const char* kMethods[] = {"model", "zero_velocity", "constant_velocity", "seed_mean", "nearest_neighbour"};
 constexpr int kMethodCount = 5;
 
-Clip head(const Clip& c, int frames) {
-  std::vector<float> d(c.row(0), c.row(frames));
-  return Clip(c.skeleton(), c.channel_names(), c.fps(), std::move(d), c.angle_unit());
-}
-
-Clip slice(const Clip& c, int from, int frames) {
-  std::vector<float> d(c.row(from), c.row(from + frames));
-  return Clip(c.skeleton(), c.channel_names(), c.fps(), std::move(d), c.angle_unit());
-}
-
 double wrap180(double d) { return std::remainder(d, 360.0); }
 
 // Nearest-neighbour continuation: the database window whose last
@@ -80,6 +70,26 @@ Clip nearest_neighbour(const Clip& seed, const ManifestRow* self, const std::vec
 
 }  // namespace
 
+std::vector<double> normalised_scales(const generator::Model& model, const Clip& clip) {
+  const auto& names = model.feature_names();
+  const int C = clip.channels();
+  std::vector<double> scale(static_cast<std::size_t>(C), 0.0);
+  for (int c = 0; c < C; ++c) {
+    std::string n = clip.channel_names()[static_cast<std::size_t>(c)];
+    if (n == "root.ty") n = "root.height";
+    const auto it = std::find(names.begin(), names.end(), n);
+    if (it == names.end()) continue;
+    const std::size_t k = static_cast<std::size_t>(it - names.begin());
+    // Non-constant channels only: a rotation must span at least 1 degree in
+    // training (CMU fingers and clavicles are nearly constant, and a tiny
+    // range would let a fraction of a degree dominate the normalised error).
+    const double span = model.feature_max()[k] - model.feature_min()[k];
+    const double floor = is_rotation_channel(clip.channel_names()[static_cast<std::size_t>(c)]) ? 1.0 : 0.01;
+    if (span >= floor) scale[static_cast<std::size_t>(c)] = 1.0 / span;
+  }
+  return scale;
+}
+
 GeneratorReport evaluate_generator(const generator::Model& model, const std::vector<DatasetClip>& test,
                                    const std::vector<DatasetClip>& database, const GeneratorEvalSettings& s) {
   GeneratorReport rep;
@@ -89,31 +99,15 @@ GeneratorReport evaluate_generator(const generator::Model& model, const std::vec
   for (int m = 0; m < kMethodCount; ++m)
     rep.methods.push_back({kMethods[m], std::vector<double>(s.horizons.size(), 0.0), std::vector<double>(s.horizons.size(), 0.0)});
   const int hmax = *std::max_element(s.horizons.begin(), s.horizons.end());
-  // Channel scales for the normalised MSE: the model's training ranges of the
-  // rotations and the root height (constant channels left out).
-  const auto& names = model.feature_names();
   for (const DatasetClip& dc : test) {
     const Clip& clip = dc.clip;
     if (clip.frames() < s.seed_frames + *std::min_element(s.horizons.begin(), s.horizons.end())) continue;
-    const Clip seed = head(clip, s.seed_frames);
+    const Clip seed = frame_range(clip, 0, s.seed_frames);
     const int h_avail = std::min(hmax, clip.frames() - s.seed_frames);
-    const Clip truth = slice(clip, s.seed_frames, h_avail);
+    const Clip truth = frame_range(clip, s.seed_frames, h_avail);
     const int C = clip.channels();
     const int last = s.seed_frames - 1;
-    std::vector<double> scale(static_cast<std::size_t>(C), 0.0);
-    for (int c = 0; c < C; ++c) {
-      std::string n = clip.channel_names()[static_cast<std::size_t>(c)];
-      if (n == "root.ty") n = "root.height";
-      const auto it = std::find(names.begin(), names.end(), n);
-      if (it == names.end()) continue;
-      const std::size_t k = static_cast<std::size_t>(it - names.begin());
-      // Non-constant channels only: a rotation must span at least 1 degree in
-      // training (CMU fingers and clavicles are nearly constant, and a tiny
-      // range would let a fraction of a degree dominate the normalised error).
-      const double span = model.feature_max()[k] - model.feature_min()[k];
-      const double floor = is_rotation_channel(clip.channel_names()[static_cast<std::size_t>(c)]) ? 1.0 : 0.01;
-      if (span >= floor) scale[static_cast<std::size_t>(c)] = 1.0 / span;
-    }
+    const std::vector<double> scale = normalised_scales(model, clip);
     // Predictions of every method, h_avail frames each.
     std::vector<Clip> pred;
     pred.push_back(model.generate(seed, h_avail));

@@ -42,6 +42,11 @@ struct GeneratorReport {
 GeneratorReport evaluate_generator(const generator::Model& model, const std::vector<DatasetClip>& test,
                                    const std::vector<DatasetClip>& database, const GeneratorEvalSettings& settings);
 
+// Per channel of `clip`: 1 / the model's training range, the weight of that
+// channel in the normalised MSE (0: left out; rotations spanning under 1
+// degree in training, and channels the model does not have, are left out).
+std::vector<double> normalised_scales(const generator::Model& model, const Clip& clip);
+
 std::string generator_report_json(const GeneratorReport& r);
 
 }  // namespace motiongen::eval

@@ -1,5 +1,6 @@
 #include "eval/plots.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -75,6 +76,30 @@ bool plot_curves(const std::string& png, const std::vector<std::string>& labels,
   const std::string script = "set terminal pngcairo noenhanced size 900,500 font 'sans,10'\nset output " + quoted(png) + "\nset title " +
                              quoted(title) + "\nset xlabel 'frame (120 fps)'\nset ylabel " + quoted(ylabel) +
                              "\nset key top right\nset grid\n" + plot + "\n";
+  write_file_atomic(base + ".gp", script);
+  return run_gnuplot(base + ".gp");
+}
+
+bool plot_bars(const std::string& png, const std::vector<std::string>& categories, const std::vector<std::string>& series,
+               const std::vector<std::vector<double>>& values, const std::string& title, const std::string& ylabel) {
+  const std::string base = stem(png);
+  std::string data = "category";
+  for (const std::string& l : series) data += "\t" + l;
+  data += "\n";
+  for (std::size_t c = 0; c < categories.size(); ++c) {
+    data += quoted(categories[c]);
+    for (std::size_t k = 0; k < series.size(); ++k)
+      data += "\t" + (c < values[k].size() && std::isfinite(values[k][c]) ? std::to_string(values[k][c]) : std::string("NaN"));
+    data += "\n";
+  }
+  write_file_atomic(base + ".tsv", data);
+  std::string plot = "plot ";
+  for (std::size_t k = 0; k < series.size(); ++k)
+    plot += (k ? ", " : "") + quoted(base + ".tsv") + " using " + std::to_string(k + 2) + (k == 0 ? ":xtic(1)" : "") + " title " + quoted(series[k]);
+  const std::string script = "set terminal pngcairo noenhanced size 900,500 font 'sans,10'\nset output " + quoted(png) + "\nset title " +
+                             quoted(title) + "\nset ylabel " + quoted(ylabel) +
+                             "\nset style data histogram\nset style histogram cluster gap 1\nset style fill solid 0.8 border -1\n"
+                             "set yrange [0:*]\nset key top left\nset grid ytics\n" + plot + "\n";
   write_file_atomic(base + ".gp", script);
   return run_gnuplot(base + ".gp");
 }

@@ -122,6 +122,15 @@ void wrap_median(Clip& clip) {
   }
 }
 
+Clip frame_range(const Clip& clip, int first, int count) {
+  if (first < 0 || count < 0 || first + count > clip.frames())
+    throw Error("frames " + std::to_string(first + 1) + "-" + std::to_string(first + count) + " are outside the clip's " +
+                std::to_string(clip.frames()));
+  std::vector<float> d(clip.row(0) + static_cast<std::size_t>(first) * static_cast<std::size_t>(clip.channels()),
+                       clip.row(0) + static_cast<std::size_t>(first + count) * static_cast<std::size_t>(clip.channels()));
+  return Clip(clip.skeleton(), clip.channel_names(), clip.fps(), std::move(d), clip.angle_unit());
+}
+
 Clip resample(const Clip& clip, double fps) {
   if (!(fps > 0) || !std::isfinite(fps)) throw Error("target frame rate must be positive");
   Clip src = clip;

@@ -89,6 +89,10 @@ void unwrap_angles(Clip& clip);
 // median into [-180, 180) degrees (angles in mocap data drift by whole turns).
 void wrap_median(Clip& clip);
 
+// Frames [first, first + count) as a clip of their own (throws Error when the
+// range is outside the clip).
+Clip frame_range(const Clip& clip, int first, int count);
+
 // Linear resampling to `fps` over the same time span (frame 0 stays at t=0;
 // the last frame is the last sample time not past the input's last frame).
 // Rotation channels are unwrapped before interpolating.

@@ -1,0 +1,37 @@
+// Arguments of the generator experiments (`eval reconstruction`, `eval
+// repair`, `eval transitions`), run in the torch module like torch_args.h's.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace motiongen::cli {
+
+struct ReconArgs {
+  std::string model, manifest, style, trials, curve;
+  int context = 60, stride = 1;
+  bool json = false;
+};
+
+struct RepairEvalArgs {
+  std::string model, manifest, style, trials, gaps = "10,30,60,120", joints = "1,2,3";
+  int cases = 4;
+  unsigned seed = 1;
+  bool json = false;
+};
+
+struct TransitionArgs {
+  std::string bank, manifest, styles, trials;
+  int frames = 240, seed_frames = 120;
+  bool json = false;
+};
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ReconArgs, model, manifest, style, trials, curve, context, stride, json)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairEvalArgs, model, manifest, style, trials, gaps, joints, cases, seed, json)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TransitionArgs, bank, manifest, styles, trials, frames, seed_frames, json)
+
+// In the torch module: runs `name` if it is one of the experiments ("eval_reconstruction",
+// "eval_repair", "eval_transitions"), setting `rc`; false for other names.
+bool run_experiment_command(const std::string& name, const nlohmann::json& args, int& rc);
+
+}  // namespace motiongen::cli
