@@ -107,6 +107,9 @@ cli_gen_test(repair 0 "^wrote [^ ]*repaired\\.amc \\(2 bones repaired over frame
 cli_gen_test(repair_bad_frames 2 - "^motiongen: error: --frames takes A-B" -- ${MG} repair ${FIX}/walk.gen ${CLIP} --missing lfemur --frames 20 -o ${FIX}/never4.amc)
 
 # Getting the data, through the CLI, from a local server (no internet).
+# reproduce on the tiny config: report, figures, same numbers as the eval commands, reuse on re-run.
+add_test(NAME cli.reproduce_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reproduce_work)
+set_tests_properties(cli.reproduce_tiny PROPERTIES LABELS "cli" TIMEOUT 600)
 add_test(NAME cli.data_fetch_cmu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fetch_work)
 set_tests_properties(cli.data_fetch_cmu PROPERTIES LABELS "cli" TIMEOUT 60)
 
