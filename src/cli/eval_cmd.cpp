@@ -231,6 +231,7 @@ void add_experiment_commands(CLI::App& group, Registry& registry) {
   er->add_option("--trials", r->trials, "only these trials (e.g. 35_01,02_01)");
   er->add_option("--context", r->context, "true frames before the first predicted one (default 60)")->check(CLI::PositiveNumber);
   er->add_option("--stride", r->stride, "predict every N-th frame (default 1)")->check(CLI::PositiveNumber);
+  er->add_option("--ahead", r->ahead, "predict N frames ahead of the true past (default 4 = 1/30 s at 120 fps)")->check(CLI::PositiveNumber);
   er->add_option("--curve", r->curve, "channel whose predicted and actual values go into the JSON (e.g. rradius.rx)");
   er->add_flag("--json", r->json, "one JSON object");
   registry.commands.emplace_back(er, [r] { return run_torch_command("eval_reconstruction", *r); });

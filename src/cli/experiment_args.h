@@ -9,7 +9,7 @@ namespace motiongen::cli {
 
 struct ReconArgs {
   std::string model, manifest, style, trials, curve;
-  int context = 60, stride = 1;
+  int context = 60, stride = 1, ahead = 4;
   bool json = false;
 };
 
@@ -26,7 +26,7 @@ struct TransitionArgs {
   bool json = false;
 };
 
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ReconArgs, model, manifest, style, trials, curve, context, stride, json)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ReconArgs, model, manifest, style, trials, curve, context, stride, ahead, json)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairEvalArgs, model, manifest, style, trials, gaps, joints, cases, seed, json)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TransitionArgs, bank, manifest, styles, trials, frames, seed_frames, json)
 

@@ -49,13 +49,14 @@ int run_reconstruction(const ReconArgs& a) {
   eval::ReconstructionSettings s;
   s.context = a.context;
   s.stride = a.stride;
+  s.ahead = a.ahead;
   s.curve_channel = a.curve;
   const eval::ReconstructionReport r = eval::reconstruct(model, clips, s);
   if (a.json) {
     std::printf("%s\n", eval::reconstruction_json(r).c_str());
     return 0;
   }
-  std::printf("style %s: one-step reconstruction over %zu clips (context %d frames)\n", r.style.c_str(), r.clips.size(), s.context);
+  std::printf("style %s: one-step reconstruction over %zu clips (context %d frames, %d frame(s) ahead)\n", r.style.c_str(), r.clips.size(), s.context, s.ahead);
   for (const auto& c : r.clips) std::printf("  %-28s %5d frames  MSE %.5f  RMSE %6.2f deg\n", c.clip.c_str(), c.frames, c.mse, c.rmse_deg);
   std::printf("MSE %.5f +- %.5f, RMSE %.2f +- %.2f deg, R^2 %.4f\n", r.mse_mean, r.mse_sd, r.rmse_mean, r.rmse_sd, r.r2);
   return 0;

@@ -44,6 +44,7 @@ std::vector<int> bone_channels(const Clip& clip, const std::vector<std::string>&
 void ReconstructionSettings::validate() const {
   if (context < 1) throw Error("reconstruction context must be at least 1 frame");
   if (stride < 1) throw Error("reconstruction stride must be positive");
+  if (ahead < 1) throw Error("reconstruction must predict at least 1 frame ahead");
 }
 
 ReconstructionReport reconstruct(const generator::Model& model, const std::vector<DatasetClip>& clips,
@@ -57,7 +58,8 @@ ReconstructionReport reconstruct(const generator::Model& model, const std::vecto
   std::vector<double> mses, rmses;
   for (const DatasetClip& dc : clips) {
     const Clip& clip = dc.clip;
-    if (clip.frames() <= s.context) continue;
+    const int first = s.context + s.ahead - 1;  // the first predicted frame
+    if (clip.frames() <= first) continue;
     const std::vector<double> scale = normalised_scales(model, clip);
     const int C = clip.channels();
     const int curve = s.curve_channel.empty() ? -1 : clip.find_channel(s.curve_channel);
@@ -65,13 +67,15 @@ ReconstructionReport reconstruct(const generator::Model& model, const std::vecto
     ClipReconstruction cr;
     cr.clip = clip_name(dc);
     std::vector<double> truth_ref(static_cast<std::size_t>(C));
-    for (int c = 0; c < C; ++c) truth_ref[static_cast<std::size_t>(c)] = clip.at(s.context, c);
+    for (int c = 0; c < C; ++c) truth_ref[static_cast<std::size_t>(c)] = clip.at(first, c);
     // Normalised truth of every predicted frame, for the R^2 denominator.
     std::vector<double> tsum(static_cast<std::size_t>(C), 0.0), tsq(static_cast<std::size_t>(C), 0.0);
     double sum_mse = 0, sum_rmse = 0;
-    for (int t = s.context; t < clip.frames(); t += s.stride) {
-      const int from = std::max(0, t - lookback);
-      const Clip pred = model.generate(frame_range(clip, from, t - from), 1);
+    for (int t = first; t < clip.frames(); t += s.stride) {
+      const int end = t - s.ahead + 1;  // the true past ends before this frame
+      const int from = std::max(0, end - lookback);
+      const Clip gen = model.generate(frame_range(clip, from, end - from), s.ahead);
+      const Clip pred = frame_range(gen, s.ahead - 1, 1);
       double se = 0, sd = 0;
       int ne = 0, nd = 0;
       for (int c = 0; c < C; ++c) {

@@ -12,11 +12,12 @@
 
 namespace motiongen::eval {
 
-// ---- reconstruction: every frame from the true frames before it ----------
+// ---- reconstruction: every frame from the true frames up to `ahead` before it
 
 struct ReconstructionSettings {
   int context = 60;          // true frames before the first predicted one
   int stride = 1;            // predict every `stride`-th frame
+  int ahead = 4;             // frames ahead of the true past (4 at 120 fps = 1/30 s, one model step of the residual recipe)
   std::string curve_channel; // e.g. "rradius.rx": keep predicted/actual curves
   void validate() const;
 };

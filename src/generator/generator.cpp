@@ -421,10 +421,14 @@ Clip Model::generate(const Clip& seed, int frames) const {
   const int steps = (frames + step - 1) / step;
   std::vector<float> out(static_cast<std::size_t>(steps + 1) * static_cast<std::size_t>(F));
   std::copy(feats.row(T - 1), feats.row(T - 1) + F, out.begin());
+  // Outputs stay inside the training range, widened to the seed's own values
+  // (a new performer's pose may sit outside the training range: clamping it
+  // into the range would pull it away from where the seed is).
+  const torch::Tensor lo = std::get<0>(x.min(1)).clamp_max(0.0), hi = std::get<0>(x.max(1)).clamp_min(1.0);
   auto [y, h] = m.net->forward(x - mean, torch::Tensor());
   for (int k = 0; k < steps; ++k) {
-    // Back to absolute normalised values, kept inside the training range.
-    torch::Tensor abs = (y + mean.squeeze(1)).clamp(0.0, 1.0);
+    // Back to absolute normalised values.
+    torch::Tensor abs = torch::max(torch::min(y + mean.squeeze(1), hi), lo);
     std::copy(abs.data_ptr<float>(), abs.data_ptr<float>() + F, out.begin() + static_cast<std::ptrdiff_t>(k + 1) * F);
     if (k + 1 == steps) break;
     auto next = m.net->forward((abs - mean.squeeze(1)).unsqueeze(1), h);

@@ -56,11 +56,11 @@ TEST_F(Experiments, ReconstructionCountsFramesAndPoolsR2) {
   for (std::size_t i = 0; i < r.clips.size(); ++i) {
     const auto& c = r.clips[i];
     const int n = (*test_)[i].clip.frames();
-    EXPECT_EQ(c.frames, (n - 60 + 2) / 3);
+    EXPECT_EQ(c.frames, (n - 63 + 2) / 3);  // from frame 60 + 4 - 1
     ASSERT_EQ(c.predicted.size(), static_cast<std::size_t>(c.frames));
     ASSERT_EQ(c.actual.size(), static_cast<std::size_t>(c.frames));
     const int ch = (*test_)[i].clip.find_channel("rradius.rx");
-    EXPECT_FLOAT_EQ(c.actual[0], (*test_)[i].clip.at(60, ch));
+    EXPECT_FLOAT_EQ(c.actual[0], (*test_)[i].clip.at(63, ch));
     EXPECT_TRUE(std::isfinite(c.mse) && c.mse > 0);
     EXPECT_TRUE(c.rmse_deg > 0 && c.rmse_deg < 90);
     EXPECT_GT(c.ss_tot, 0);
