@@ -24,6 +24,11 @@ void add_generator(CLI::App& app, Registry& registry) {
   train->add_option("--hidden", t->hidden, "GRU units (default 240)")->check(CLI::PositiveNumber);
   train->add_option("--dropout", t->dropout, "dropout on the GRU outputs (default 0.5)");
   train->add_option("--window", t->window, "input frames at the clip's rate (default: 60 residual, 240 paper)");
+  train->add_option("--rollout", t->rollout, "model steps of the rollout loss (default residual: 40, fewer when a quarter of the clips are too short; paper: 1)")->check(CLI::PositiveNumber);
+  train->add_option("--rate-step", t->rate_step, "model runs at the clip's fps / N (default: 4 residual, 1 paper)")->check(CLI::PositiveNumber);
+  train->add_option("--relative-mean", t->relative_mean, "1: inputs relative to the window's mean pose (residual), 0: absolute (paper)")
+      ->check(CLI::IsMember({0, 1}));
+  train->add_option("--clip-grad", t->clip_grad, "gradient-norm clipping, 0 = off (default: 1 residual, 0 paper)")->check(CLI::NonNegativeNumber);
   train->add_option("--epochs", t->epochs, "epochs (default 30)")->check(CLI::PositiveNumber);
   train->add_option("--batch", t->batch, "batch size (default 32)")->check(CLI::PositiveNumber);
   train->add_option("--lr", t->lr, "Adam learning rate (default 1e-3)");

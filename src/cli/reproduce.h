@@ -32,6 +32,7 @@ struct Job {
   std::string stdout_file;                // "" : stdout goes to the log
   std::string creates;                    // the file whose presence means done
   std::vector<std::string> after;         // jobs that must succeed first
+  bool keep_across_builds = false;        // trained models: reused after a rebuild; results: rerun
   // Filled in by the runner:
   std::string status;                     // done, reused, failed, skipped
   double seconds = 0;
@@ -40,7 +41,8 @@ struct Job {
 // Runs the jobs (at most `parallel` at once) in dependency order, each as
 // `exe args...` with stdout into its file (atomically) and stderr into
 // DIR/logs/NAME.log. A job whose `creates` file exists and whose command
-// line is the one recorded last time is reused unless `force`.
+// line (and, unless keep_across_builds, the build of motiongen) is the one
+// recorded last time is reused unless `force`.
 void run_jobs(std::vector<Job>& jobs, const std::string& exe, const std::string& dir, int parallel, bool force);
 
 struct ReproduceContext {

@@ -87,6 +87,14 @@ void run_jobs(std::vector<Job>& jobs, const std::string& exe, const std::string&
       if (j.name == name) return &j;
     return nullptr;
   };
+  // The build: size and time of the executable and the torch module beside it.
+  std::string build;
+  for (const std::string& f : {exe, (fs::path(exe).parent_path() / "libmotiongen_torch_commands.so").string()}) {
+    std::error_code ec;
+    const auto size = fs::file_size(f, ec);
+    const auto time = fs::last_write_time(f, ec).time_since_epoch().count();
+    build += "build " + std::to_string(ec ? 0 : size) + " " + std::to_string(ec ? 0 : time) + "\n";
+  }
   auto done_ok = [](const Job& j) { return j.status == "done" || j.status == "reused"; };
   auto report = [&](const Job& j) {
     ++finished;
@@ -113,7 +121,7 @@ void run_jobs(std::vector<Job>& jobs, const std::string& exe, const std::string&
       }
       if (!ready) continue;
       const std::string cmd_file = logs + "/" + j.name + ".cmd";
-      const std::string cmd = join(j.args, "\n") + "\n";
+      const std::string cmd = join(j.args, "\n") + "\n" + (j.keep_across_builds ? "" : build);
       std::error_code ec;
       if (!force && !j.creates.empty() && fs::exists(j.creates, ec)) {
         std::string old;
@@ -287,12 +295,12 @@ int run_reproduce(const ReproduceArgs& a) {
     Job j{name, title, {"generator", "train", "--manifest", manifest, "--style", style, "--trials", join(trials, ","), "-o", out,
                         "--arch", arch, "--seed", seed, "--threads", "1", "--max-minutes", fmt_minutes(minutes), "--epochs",
                         std::to_string(c.epochs), "--layers", std::to_string(layers), "--hidden", std::to_string(hidden)},
-          "", out, {}, "", 0};
+          "", out, {}, true, "", 0};
     if (window > 0) j.args.insert(j.args.end(), {"--window", std::to_string(window)});
     jobs.push_back(j);
   };
   auto json_job = [&](const std::string& name, const std::string& title, std::vector<std::string> args, std::vector<std::string> after) {
-    jobs.push_back({name, title, std::move(args), R + name + ".json", R + name + ".json", std::move(after), "", 0});
+    jobs.push_back({name, title, std::move(args), R + name + ".json", R + name + ".json", std::move(after), false, "", 0});
   };
   // Discriminator (Section 2): CMU random splits + leave-one-subject-out, HDM05 leave-one-actor-out + open set.
   for (const std::string ds : {"cmu", "hdm05"}) {
@@ -303,7 +311,7 @@ int run_reproduce(const ReproduceArgs& a) {
       Job j{name, "discriminator evaluation, " + ds + " (" + v + ")",
             {"eval", "discriminator", "--manifest", ctx.manifest, "--dataset", ds, "--out", out, "--seed", S, "--repeats",
              std::to_string(c.disc_repeats), "--threads", "1"},
-            "", out + "/summary.json", {}, "", 0};
+            "", out + "/summary.json", {}, false, "", 0};
       j.args.insert(j.args.end(), extra.begin(), extra.end());
       jobs.push_back(j);
     }
@@ -311,7 +319,7 @@ int run_reproduce(const ReproduceArgs& a) {
   jobs.push_back({"disc-model", "discriminator model for `run` (walk, slow walk, run)",
                   {"discriminator", "train", "--manifest", ctx.manifest, "--styles", "walk,slow walk,run", "-o", ctx.dir + "/discriminator.disc",
                    "--threads", "1"},
-                  "", ctx.dir + "/discriminator.disc", {}, "", 0});
+                  "", ctx.dir + "/discriminator.disc", {}, true, "", 0});
   // Generator models: the bank (residual, seed S) and the comparisons.
   const double bm = c.model_minutes;
   const int H = c.hidden;
@@ -366,6 +374,15 @@ int run_reproduce(const ReproduceArgs& a) {
     gen_eval("goal-slow-residual-seed2", "goal: slow walks of other subjects, residual seed " + S2, M + "slow-walk-residual-seed2.gen", ctx.manifest, "slow walk", slow_test, 120, "50,100,200", "gen-slow-residual-seed2");
     gen_eval("goal-slow-paper", "goal: slow walks of other subjects, paper", M + "slow-walk-paper.gen", ctx.manifest, "slow walk", slow_test, 120, "50,100,200", "gen-slow-paper");
   }
+  // What each ingredient of the residual recipe is worth: the recipe with one switched off.
+  if (!walk_train.empty() && !walk_test.empty())
+    for (const auto& [tag, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+             {"no-rollout", {"--rollout", "1"}}, {"full-rate", {"--rate-step", "1"}}, {"absolute", {"--relative-mean", "0"}},
+             {"no-clipping", {"--clip-grad", "0"}}}) {
+      train("ablation-" + tag, "ablation: walk residual, " + tag, ctx.manifest, "walk", walk_train, M + "walk-" + tag + ".gen", "residual", S, bm, 2, H, 0);
+      jobs.back().args.insert(jobs.back().args.end(), extra.begin(), extra.end());
+      gen_eval("goal-walk-" + tag, "ablation: held-out walks, " + tag, M + "walk-" + tag + ".gen", ctx.manifest, "walk", walk_test, 120, "50,100,200", "ablation-" + tag);
+    }
   // Table 4: the last 30 % of the long takes.
   if (!slow_parts.empty()) {
     const auto tp = parts_of({"91_10", "91_27", "104_35"}, "test");

@@ -181,7 +181,8 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
     }
   r.table({"layers x units", "R² train", "R² test", "MSE test", "paper: R² train / test / MSE"}, rows,
           "Table 1: capacity at an equal time budget (" + cell(c.grid_minutes, 2) +
-              " min each, so larger models see fewer epochs): one-step prediction on walks, training trials vs held-out trials "
+              " min each, so larger models see fewer epochs): prediction 4 frames (1/30 s) ahead of the true past on walks, "
+              "training trials vs held-out trials "
               "(other trials of subject 35, and subject 02).");
   // Goal runs.
   r.heading("Held-out walks and slow walks against the four baselines", 3);
@@ -196,6 +197,24 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
   rollout_table(r, res.get("goal-walk-residual"), "walk (residual)", "Held-out walks (35_01-03, subject 02), seed 120 frames.");
   rollout_table(r, res.get("goal-walk-paper"), "walk (paper)", "The same clips, the paper's architecture.");
   rollout_table(r, res.get("goal-slow-residual"), "slow walk (residual)", "Slow walks of subjects 07 and 08 (model: long takes of 91, 104).");
+  // Ablation.
+  {
+    std::vector<std::vector<std::string>> ab;
+    for (const auto& [name, label] : std::vector<std::pair<std::string, std::string>>{
+             {"goal-walk-residual", "residual recipe (all on)"}, {"goal-walk-no-rollout", "without the rollout loss (1 step)"},
+             {"goal-walk-full-rate", "at 120 fps (no 30 fps model)"}, {"goal-walk-absolute", "absolute inputs (not relative to the window mean)"},
+             {"goal-walk-no-clipping", "without gradient clipping"}, {"goal-walk-paper", "paper architecture"}}) {
+      const json j = res.get(name);
+      if (j.is_null()) continue;
+      std::vector<std::string> row = {label};
+      for (std::size_t i = 0; i < j["horizons"].size(); ++i)
+        row.push_back(cell(num(j["model"]["rmse_deg"][i]), 2) + " / " + cell(num(j["model"]["mse"][i]), 4));
+      ab.push_back(row);
+    }
+    if (!ab.empty())
+      r.table({"walk model", "h=50 RMSE deg / MSE", "h=100", "h=200"}, ab,
+              "What each ingredient is worth: the residual recipe with one switched off, same budget and seed, held-out walks.");
+  }
   // Table 4.
   r.heading("Table 4: prediction error at 100/200/400 frames (long takes split in time)", 3);
   r.paragraph("The long takes 91_10, 91_27, 104_35 (slow walk) and 03_03, 03_04 (uneven terrain) split in time: the first 70 % "
@@ -206,7 +225,9 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
   rollout_table(r, res.get("table4-uneven-residual"), "uneven terrain (residual)", "Table 4, uneven-terrain walk.");
   rollout_table(r, res.get("table4-uneven-paper"), "uneven terrain (paper)", "Table 4, uneven-terrain walk, the paper's architecture.");
   // Table 5.
-  r.heading("Table 5: reconstruction error (one-step prediction from the true past)", 3);
+  r.heading("Table 5: reconstruction error (prediction from the true past)", 3);
+  r.paragraph("Every frame of a held-out clip predicted from the true frames up to 4 frames (1/30 s, one step of the residual "
+              "recipe's 30 fps model) before it; normalised MSE over the model's training ranges, and RMSE in degrees.");
   std::vector<std::vector<std::string>> t5;
   for (const char* arch : {"residual", "paper"}) {
     const json w = res.get(std::string("table5-walk-") + arch), n = res.get(std::string("table5-run-") + arch);
@@ -227,7 +248,7 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
     const json& c0 = j["per_clip"][0];
     const std::vector<float> pred = c0["curve"]["predicted"].get<std::vector<float>>(), act = c0["curve"]["actual"].get<std::vector<float>>();
     const std::string path = ctx.dir + "/figures/" + png;
-    if (eval::plot_curves(path, {"actual", "predicted (one step)"}, {act, pred}, title + " — " + c0["clip"].get<std::string>(), "degrees"))
+    if (eval::plot_curves(path, {"actual", "predicted (1/30 s ahead)"}, {act, pred}, title + " — " + c0["clip"].get<std::string>(), "degrees"))
       r.figure(rel(ctx.dir, path), caption);
   };
   curve_fig("table5-walk-residual", "fig8_walk_rradius.png", "r-radius pitch, walk", "Fig. 8a: predicted vs actual r-radius (rx), walk");

@@ -13,6 +13,9 @@ struct TrainArgs {
   int layers = 2, hidden = 240, window = 0, epochs = 30, batch = 32, threads = 2;
   double dropout = 0.5, lr = 1e-3, weight_decay = 1e-5, max_minutes = 0;
   unsigned seed = 1;
+  // The residual recipe's ingredients, each switchable (0 / -1: the arch's default).
+  int rollout = 0, rate_step = 0, relative_mean = -1;
+  double clip_grad = -1;
 };
 
 struct GenerateArgs {
@@ -40,7 +43,8 @@ struct RunArgs {
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out, style, rule, frames, json)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume, layers,
-                                   hidden, window, epochs, batch, threads, dropout, lr, weight_decay, max_minutes, seed)
+                                   hidden, window, epochs, batch, threads, dropout, lr, weight_decay, max_minutes, seed,
+                                   rollout, rate_step, relative_mean, clip_grad)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, horizons, seed_frames, json)

@@ -58,6 +58,22 @@ int run_train(const TrainArgs& a) {
   s.seed = a.seed;
   s.threads = a.threads;
   s.max_minutes = a.max_minutes;
+  if (a.rollout > 0) {
+    s.rollout = a.rollout;
+  } else if (s.arch == g::Arch::residual) {
+    // 40 model steps (1.33 s at 30 fps) measured best on walks; fewer where the
+    // clips are too short for it (CMU runs: 17), so that at least three
+    // quarters of the clips give a training window.
+    std::vector<int> room;
+    const int step = a.rate_step > 0 ? a.rate_step : s.rate_step;
+    const int win = std::max(1, (a.window > 0 ? a.window : s.window) / step);
+    for (const auto& c : clips) room.push_back(c.clip.frames() / step - win);
+    std::sort(room.begin(), room.end());
+    s.rollout = std::clamp(room[room.size() / 4], 1, 40);
+  }
+  if (a.rate_step > 0) s.rate_step = a.rate_step;
+  if (a.relative_mean >= 0) s.relative_to_seed_mean = a.relative_mean != 0;
+  if (a.clip_grad >= 0) s.clip_grad = a.clip_grad;
   s.checkpoint = a.out + ".ckpt";
   g::TrainReport rep;
   const bool tty = stderr_is_terminal();
@@ -70,9 +86,11 @@ int run_train(const TrainArgs& a) {
     if (e.epoch == total) std::fprintf(stderr, "\n");
   }, a.resume);
   model.save(a.out);
-  std::printf("style %s: %zu clips (%zu for validation), %d training windows, %s arch %dx%d, window %d frames\n",
+  std::printf("style %s: %zu clips (%zu for validation), %d training windows, %s arch %dx%d, window %d frames, "
+              "rollout %d, rate step %d, %s, clip %g\n",
               a.style.c_str(), clips.size(), rep.val_clips.size(), rep.train_windows, g::arch_name(s.arch).c_str(),
-              s.layers, s.hidden, s.window);
+              s.layers, s.hidden, s.window, s.rollout, s.rate_step, s.relative_to_seed_mean ? "relative to the window mean" : "absolute",
+              s.clip_grad);
   const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
   std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
               best.train_loss, best.val_loss, rep.stopped_by_budget ? " (stopped by --max-minutes)" : "");
