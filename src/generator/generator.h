@@ -127,9 +127,11 @@ struct Bank {
 Bank load_bank(const std::string& dir);
 
 // Continues `seed` with each (model, frames) in turn: every model starts from
-// what came before (its context includes the previous style's last frames),
-// so the seams need no cut. Returns the seed followed by all new frames.
-Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model*, int>>& parts);
+// what came before (its context includes the previous style's last frames).
+// At each seam the first `blend_frames` new frames ease from the previous
+// motion, carried on at its last velocity, into the model's frames (the seed
+// itself is never changed). Returns the seed followed by all new frames.
+Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model*, int>>& parts, int blend_frames = 24);
 
 // Fills the channels of `bones` in frames [first, last] (0-based, inclusive)
 // from the model's continuation of the frames before `first`, with a linear

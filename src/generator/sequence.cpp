@@ -71,9 +71,28 @@ void check_gap(const Clip& clip, int first, int last) {
 
 }  // namespace
 
-Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model*, int>>& parts) {
+Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model*, int>>& parts, int blend_frames) {
+  if (blend_frames < 0) throw Error("blend frames must be >= 0");
   Clip out = seed;
-  for (const auto& [model, frames] : parts) out = concat(out, model->generate(out, frames));
+  const double turn = seed.angle_unit() == AngleUnit::degrees ? 360.0 : 2 * kPi;
+  for (const auto& [model, frames] : parts) {
+    Clip gen = model->generate(out, frames);
+    // Seam: the first frames ease from the previous motion carried on at its
+    // last velocity into the new model's frames (smoothstep weights), so the
+    // pose speed does not jump where one style's model takes over.
+    const int last = out.frames() - 1, k = std::min(blend_frames, gen.frames());
+    if (last >= 1)
+      for (int c = 0; c < gen.channels(); ++c) {
+        double v = static_cast<double>(out.at(last, c)) - out.at(last - 1, c);
+        if (is_rotation_channel(gen.channel_names()[static_cast<std::size_t>(c)])) v = std::remainder(v, turn);
+        for (int i = 0; i < k; ++i) {
+          const double t = static_cast<double>(i + 1) / (k + 1), w = t * t * (3 - 2 * t);
+          const double ext = out.at(last, c) + (i + 1) * v;
+          gen.at(i, c) = static_cast<float>((1 - w) * ext + w * gen.at(i, c));
+        }
+      }
+    out = concat(out, gen);
+  }
   return out;
 }
 

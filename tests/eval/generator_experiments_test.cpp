@@ -103,6 +103,22 @@ TEST_F(Experiments, RepairCellsAndAnExactLinearBaseline) {
   EXPECT_THROW(repair_experiment(*model_, *test_, s), Error);
 }
 
+TEST_F(Experiments, SeamsEaseFromThePreviousVelocity) {
+  const Clip seed = frame_range((*test_)[0].clip, 0, 120);
+  const Clip raw = generator::generate_sequence(seed, {{model_, 60}}, 0);
+  const Clip eased = generator::generate_sequence(seed, {{model_, 60}}, 24);
+  ASSERT_EQ(eased.frames(), 180);
+  const int c = seed.find_channel("lfemur.rx");
+  for (int f = 0; f < 120; ++f) EXPECT_EQ(eased.at(f, c), seed.at(f, c));  // the seed is never changed
+  const double v = seed.at(119, c) - seed.at(118, c);
+  for (int i = 0; i < 24; ++i) {
+    const double t = (i + 1) / 25.0, w = t * t * (3 - 2 * t);
+    EXPECT_NEAR(eased.at(120 + i, c), (1 - w) * (seed.at(119, c) + (i + 1) * v) + w * raw.at(120 + i, c), 1e-3);
+  }
+  for (int f = 144; f < 180; ++f) EXPECT_EQ(eased.at(f, c), raw.at(f, c));
+  EXPECT_THROW(generator::generate_sequence(seed, {{model_, 10}}, -1), Error);
+}
+
 TEST(PoseSpeed, WrapsWholeTurns) {
   const auto sk = load_asf(test::data_path("cmu/35/35.asf"));
   Clip c = Clip::zeros(sk, 120, 3);
