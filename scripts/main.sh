@@ -21,8 +21,13 @@ mode=--quick
 data=$(dirname "$manifest")
 clip=$data/cmu/35/35_01.amc
 [ -f "$clip" ] || clip=$(awk -F'\t' 'NR > 1 && $5 == "walk" && $1 ~ /\.amc$/ { print $1; exit }' "$manifest" | sed "s|^|$data/|")
+rm -f "$root/out/run/continued.bvh" "$root/out/run/continued.json"
 mkdir -p "$root/out/run"
 "$mg" run "$clip" --discriminator "$out/discriminator.disc" --bank "$out/bank" --frames 480 -o "$root/out/run/continued.bvh"
 echo "report:    $out/index.html (and report.md)"
-echo "generated: $root/out/run/continued.bvh (+ continued.json); models in $out/bank"
+if [ -f "$root/out/run/continued.bvh" ]; then
+  echo "generated: $root/out/run/continued.bvh (+ continued.json); models in $out/bank"
+else
+  echo "generated: nothing (the clip's style is not in the database; add --style S to force one)"
+fi
 echo "view:      $mg view $clip $root/out/run/continued.bvh --label original"

@@ -40,6 +40,29 @@ cmp -s "$work/t5.json" "$work/r/results/table5-run-residual.json" || fail "eval 
 mse=$(/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print('%.4f ± %.4f' % (j['mse']['mean'], j['mse']['sd']))" "$work/t5.json")
 grep -q "| ours, residual | [^|]* | $mse |" "$work/r/report.md" || fail "report.md lacks the run reconstruction '$mse'"
 
+# `run` with what reproduce made: three known styles are recognised and
+# continued (the readers load the result, N frames longer); an unknown style
+# is reported, exit 0, and nothing is written.
+for pair in 35/35_01:walk 09/09_08:run 07/07_04:"slow walk"; do
+  clip=${pair%%:*} style=${pair#*:}
+  out=$work/run_$(basename "$clip").bvh
+  "$mg" run "$data/cmu/$clip.amc" --discriminator "$work/r/discriminator.disc" --bank "$work/r/bank" --frames 120 -o "$out" --json >"$work/run.json" ||
+    fail "run $clip exited non-zero"
+  /usr/bin/python3 - "$work/run.json" "$style" "$out" <<'PY' || fail "run $clip: wrong record"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["style"] == sys.argv[2] and j["accepted"] is True, j
+assert j["frames_generated"] == 120 and j["output"] == sys.argv[3], j
+PY
+  frames=$("$mg" info "$out" --json | /usr/bin/python3 -c "import json,sys; print(json.load(sys.stdin)['frames'])")
+  want=$(( $("$mg" info "$data/cmu/$clip.amc" --json | /usr/bin/python3 -c "import json,sys; print(json.load(sys.stdin)['frames'])") + 120 ))
+  [ "$frames" = "$want" ] || fail "run $clip wrote $frames frames, expected $want"
+done
+"$mg" run "$data/cmu/02/02_05.amc" --discriminator "$work/r/discriminator.disc" --bank "$work/r/bank" --frames 120 \
+  -o "$work/run_unknown.bvh" --json >"$work/run.json" || fail "run on an unknown style exited non-zero"
+grep -q '"style":null' "$work/run.json" || fail "punch was not reported as not in the database: $(cat "$work/run.json")"
+[ ! -e "$work/run_unknown.bvh" ] || fail "run wrote output for a style not in the database"
+
 # A re-run reuses everything it made.
 "$mg" reproduce --manifest "$data/MANIFEST.tsv" --out "$work/r" --mode tiny --seed 3 >/dev/null 2>"$work/err2.txt" || fail "re-run failed"
 grep -q " start " "$work/err2.txt" && fail "the re-run started jobs again: $(grep ' start ' "$work/err2.txt" | head -3)"
