@@ -164,59 +164,12 @@ int run_eval(const EvalArgs& a) {
   return 0;
 }
 
-struct BenchmarkArgs {
-  std::string data;
-  bool json = false;
-};
-
-// The CMU-Mocap protocol on the test split: zero-velocity (8-sample and
-// all-windows variants) and LTD's published mean as a labelled reference.
-int run_benchmark(const BenchmarkArgs& a) {
-  const std::vector<std::string> actions = {"basketball", "jumping", "running", "soccer", "walking", "washwindow"};
-  nlohmann::json j;
-  j["frames"] = std::vector<int>(eval::kReportFrames.begin(), eval::kReportFrames.end());
-  j["milliseconds"] = {80, 160, 320, 400, 560, 1000};
-  j["protocol"] = "8-sample";
-  j["model"] = nullptr;
-  j["note"] = "no generator is trained for this benchmark yet: the model rows are null";
-  nlohmann::json acts = nlohmann::json::object(), all = nlohmann::json::object();
-  std::vector<double> mean(6, 0.0), mean_all(6, 0.0);
-  for (const std::string& action : actions) {
-    const ExpmapSequence seq = load_expmap_txt(a.data + "/test/" + action + "/" + action + "_1.txt");
-    const auto err = eval::mean_error(seq, eval::benchmark_starts(seq.frames), eval::zero_velocity_prediction);
-    std::vector<int> every;
-    for (int st = 0; st + eval::kObserved + eval::kPredicted <= seq.frames; ++st) every.push_back(st);
-    const auto err_all = eval::mean_error(seq, every, eval::zero_velocity_prediction);
-    std::vector<double> row, row_all;
-    for (std::size_t k = 0; k < eval::kReportFrames.size(); ++k) {
-      row.push_back(err[static_cast<std::size_t>(eval::kReportFrames[k])]);
-      row_all.push_back(err_all[static_cast<std::size_t>(eval::kReportFrames[k])]);
-      mean[k] += row.back() / static_cast<double>(actions.size());
-      mean_all[k] += row_all.back() / static_cast<double>(actions.size());
-    }
-    acts[action] = {{"model", nullptr}, {"zero_velocity", row}};
-    all[action] = {{"model", nullptr}, {"zero_velocity", row_all}, {"samples", every.size()}};
-  }
-  j["actions"] = acts;
-  j["mean"] = {{"model", nullptr}, {"zero_velocity", mean}};
-  j["all_windows"] = {{"actions", all}, {"mean", {{"model", nullptr}, {"zero_velocity", mean_all}}}};
-  j["ltd_published_mean"] = {{"values", {0.25, 0.39, 0.68, 0.79, nullptr, 1.33}},
-                             {"source", "LTD repository README, 8-action mean (not strictly comparable)"}};
-  if (a.json) {
-    std::printf("%s\n", j.dump().c_str());
-    return 0;
-  }
-  std::printf("CMU-Mocap test split, 8 samples per action, Euler-angle L2 at 80 160 320 400 560 1000 ms\n");
-  auto print_row = [](const std::string& name, const std::vector<double>& v) {
-    std::printf("%-28s", name.c_str());
-    for (double x : v) std::printf(" %6.3f", x);
-    std::printf("\n");
-  };
-  for (const std::string& action : actions) print_row(action + " zero-velocity", acts[action]["zero_velocity"].get<std::vector<double>>());
-  print_row("6-action mean zero-velocity", mean);
-  print_row("all windows: mean zero-vel.", mean_all);
-  std::printf("%-28s  0.250  0.390  0.680  0.790      -  1.330  (LTD README, 8-action mean)\n", "LTD published mean");
-  std::printf("model: not trained for this benchmark yet\n");
+// The CMU-Mocap protocol with zero-velocity only (no torch needed); the
+// default path trains a model in the torch module.
+int run_benchmark_zero_velocity(const CmuBenchmarkArgs& a) {
+  const eval::BenchmarkTable t = eval::run_benchmark(a.data);
+  if (a.json) std::printf("%s\n", eval::benchmark_json(t).c_str());
+  else std::printf("%s", eval::benchmark_text(t).c_str());
   return 0;
 }
 
@@ -253,11 +206,28 @@ void add_eval(CLI::App& app, Registry& registry) {
   registry.commands.emplace_back(eg, [g] { return run_torch_command("eval_generator", *g); });
   CLI::App* eb = group->add_subcommand("benchmark", "Standard benchmarks");
   eb->require_subcommand(1);
-  auto b = std::make_shared<BenchmarkArgs>();
-  CLI::App* cm = eb->add_subcommand("cmu-mocap", "The CMU-Mocap prediction benchmark (Li et al. 2018 / Mao et al. 2019 protocol)");
-  cm->add_option("--data", b->data, "folder with test/<action>/<action>_1.txt (e.g. ../shared/mocap/prediction/cmu_mocap)")->required();
+  auto b = std::make_shared<CmuBenchmarkArgs>();
+  CLI::App* cm = eb->add_subcommand("cmu-mocap", "The CMU-Mocap prediction benchmark (Li et al. 2018 / Mao et al. 2019 protocol): "
+                                                  "trains the generator on the train split, scores the test split");
+  cm->add_option("--data", b->data, "folder with train/ and test/<action>/<action>_N.txt (e.g. ../shared/mocap/prediction/cmu_mocap)")->required();
+  cm->add_option("--arch", b->arch, "residual (default) or paper")->check(CLI::IsMember({"paper", "residual"}));
+  cm->add_option("--seed", b->seed, "training seed (default 1)");
+  cm->add_option("--out", b->out, "folder: the trained model is saved there as cmu_mocap.gen and reused on a re-run");
+  cm->add_option("--model", b->model, "evaluate this model file (no training)");
+  cm->add_option("--max-minutes", b->max_minutes, "training time budget in minutes (default 12)");
+  cm->add_option("--threads", b->threads, "torch threads (default 1)")->check(CLI::PositiveNumber);
+  cm->add_option("--layers", b->layers, "GRU layers (default 1)")->check(CLI::PositiveNumber);
+  cm->add_option("--hidden", b->hidden, "GRU units (default 256)")->check(CLI::PositiveNumber);
+  cm->add_option("--epochs", b->epochs, "maximum epochs (default 200; the time budget usually ends training)")->check(CLI::PositiveNumber);
+  cm->add_option("--batch", b->batch, "batch size (default 32)")->check(CLI::PositiveNumber);
+  cm->add_option("--lr", b->lr, "Adam learning rate (default 1e-3)");
+  cm->add_option("--dropout", b->dropout, "dropout on the GRU output (default 0.1)");
+  cm->add_option("--window-stride", b->window_stride, "frames between training windows (default 2)")->check(CLI::PositiveNumber);
+  cm->add_option("--max-train-files", b->max_train_files, "use only the first N train files of each action (0: all)");
+  cm->add_flag("--no-model", b->no_model, "zero-velocity and the LTD row only (no torch, no training)");
+  cm->add_flag("--log", b->log, "one line per training epoch on stderr");
   cm->add_flag("--json", b->json, "one JSON object");
-  registry.commands.emplace_back(cm, [b] { return run_benchmark(*b); });
+  registry.commands.emplace_back(cm, [b] { return b->no_model ? run_benchmark_zero_velocity(*b) : run_torch_command("benchmark_cmu_mocap", *b); });
 }
 
 }  // namespace motiongen::cli

@@ -4,13 +4,17 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 
 #include "cli/output.h"
 #include "cli/torch_args.h"
 #include "discriminator/discriminator.h"
+#include "eval/cmu_mocap.h"
 #include "eval/generator_eval.h"
 #include "generator/generator.h"
 #include "mocap/amc.h"
@@ -207,6 +211,150 @@ int run_eval_generator(const GenEvalArgs& a) {
 }
 
 
+// The CMU-Mocap benchmark with a trained generator. The model sees the
+// benchmark's expmap values of the dims that vary in the training data, from
+// index 6 on (feature "d<index>"); global translation and rotation (dims 0-5,
+// which the error ignores) and the dims constant in training are passed
+// through as zero-velocity (the last observed value).
+int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
+  eval::check_test_split(a.data);
+  namespace fs = std::filesystem;
+  const std::string saved = a.out.empty() ? "" : a.out + "/cmu_mocap.gen";
+  nlohmann::json info;
+  g::Model model;
+  std::error_code ec;
+  if (!a.model.empty() || (!saved.empty() && fs::exists(saved, ec))) {
+    const std::string path = a.model.empty() ? saved : a.model;
+    model = g::Model::load(path);
+    if (a.model.empty()) std::fprintf(stderr, "motiongen: reusing %s (delete it to train again)\n", path.c_str());
+    info["file"] = path;
+    info["trained_in_this_run"] = false;
+  } else {
+    std::vector<eval::SplitFile> files = eval::load_split(a.data, "train");
+    if (a.max_train_files > 0) {
+      std::vector<eval::SplitFile> keep;
+      std::map<std::string, int> count;
+      for (auto& f : files)
+        if (++count[f.action] <= a.max_train_files) keep.push_back(std::move(f));
+      files = std::move(keep);
+    }
+    const int values = files[0].seq.values;
+    std::vector<int> dims;
+    for (int d = 6; d < values; ++d) {
+      double lo = 1e300, hi = -1e300;
+      for (const auto& f : files) {
+        if (f.seq.values != values) throw Error("train files with different numbers of values per row", f.path);
+        for (int t = 0; t < f.seq.frames; ++t) {
+          lo = std::min(lo, f.seq.row(t)[d]);
+          hi = std::max(hi, f.seq.row(t)[d]);
+        }
+      }
+      if (hi - lo > 1e-6) dims.push_back(d);
+    }
+    if (dims.empty()) throw Error("every joint value is constant in the train split", a.data);
+    std::vector<std::string> names;
+    for (int d : dims) names.push_back("d" + std::to_string(d));
+    std::vector<g::TrainingSeries> series;
+    for (const auto& f : files) {
+      std::vector<float> v(static_cast<std::size_t>(f.seq.frames) * dims.size());
+      for (int t = 0; t < f.seq.frames; ++t)
+        for (std::size_t k = 0; k < dims.size(); ++k) v[static_cast<std::size_t>(t) * dims.size() + k] = static_cast<float>(f.seq.row(t)[dims[k]]);
+      series.push_back({f.path, Clip(nullptr, names, 25.0, std::move(v), AngleUnit::radians)});
+    }
+    g::Settings s = a.arch == "paper" ? g::Settings::paper() : g::Settings{};
+    s.window = eval::kObserved;
+    s.rate_step = 1;
+    if (s.arch == g::Arch::residual) s.rollout = eval::kPredicted;
+    s.layers = a.layers;
+    s.hidden = a.hidden;
+    s.dropout = a.dropout;
+    s.epochs = a.epochs;
+    s.batch = a.batch;
+    s.lr = a.lr;
+    s.clip_grad = s.arch == g::Arch::residual ? a.clip_grad : 0.0;
+    s.seed = a.seed;
+    s.threads = a.threads;
+    s.max_minutes = a.max_minutes;
+    s.window_stride = a.window_stride;
+    if (!saved.empty()) {
+      fs::create_directories(a.out, ec);
+      if (ec) throw Error("cannot create the folder: " + ec.message(), a.out);
+      s.checkpoint = saved + ".ckpt";
+    }
+    g::TrainReport rep;
+    const bool log = a.log || stderr_is_terminal();
+    model = g::train_series(series, "cmu-mocap", s, &rep, [log](const g::EpochReport& e, int total) {
+      if (log) std::fprintf(stderr, "epoch %d/%d  loss %.6f  val %.6f  %.0f s\n", e.epoch, total, e.train_loss, e.val_loss, e.seconds);
+    });
+    if (!saved.empty()) model.save(saved);
+    const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
+    info["file"] = saved.empty() ? nlohmann::json(nullptr) : nlohmann::json(saved);
+    info["trained_in_this_run"] = true;
+    info["train_files"] = files.size();
+    info["val_files"] = rep.val_clips;
+    info["train_windows"] = rep.train_windows;
+    info["val_windows"] = rep.val_windows;
+    info["epochs_run"] = rep.epochs.size();
+    info["best_epoch"] = rep.best_epoch;
+    info["best_val_loss"] = best.val_loss;
+    info["train_seconds"] = rep.epochs.back().seconds;
+    info["stopped_by_budget"] = rep.stopped_by_budget;
+  }
+  const g::Settings& s = model.settings();
+  info["arch"] = g::arch_name(s.arch);
+  info["layers"] = s.layers;
+  info["hidden"] = s.hidden;
+  info["dropout"] = s.dropout;
+  info["window"] = s.window;
+  info["rollout"] = s.rollout;
+  info["lr"] = s.lr;
+  info["batch"] = s.batch;
+  info["window_stride"] = s.window_stride;
+  info["seed"] = s.seed;
+  info["features"] = model.feature_names().size();
+  // The dims the model predicts, from its feature names.
+  std::vector<int> dims;
+  for (const std::string& n : model.feature_names()) {
+    if (n.size() < 2 || n[0] != 'd' || n.find_first_not_of("0123456789", 1) != std::string::npos)
+      throw Error("not a CMU-Mocap benchmark model (feature '" + n + "')", a.model.empty() ? saved : a.model);
+    dims.push_back(std::atoi(n.c_str() + 1));
+  }
+  const int F = static_cast<int>(dims.size());
+  const eval::Predictor predict = [&model, &dims, F](const double* observed, int values) {
+    std::vector<float> w(static_cast<std::size_t>(eval::kObserved) * static_cast<std::size_t>(F));
+    for (int t = 0; t < eval::kObserved; ++t)
+      for (int k = 0; k < F; ++k) {
+        if (dims[static_cast<std::size_t>(k)] >= values) throw Error("the model predicts more values than a test row has");
+        w[static_cast<std::size_t>(t * F + k)] = static_cast<float>(observed[t * values + dims[static_cast<std::size_t>(k)]]);
+      }
+    const std::vector<float> p = model.predict_series(w.data(), eval::kObserved, eval::kPredicted);
+    std::vector<double> out = eval::zero_velocity_prediction(observed, values);
+    for (int t = 0; t < eval::kPredicted; ++t)
+      for (int k = 0; k < F; ++k) out[static_cast<std::size_t>(t * values + dims[static_cast<std::size_t>(k)])] = p[static_cast<std::size_t>(t * F + k)];
+    return out;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const eval::BenchmarkTable t = eval::run_benchmark(a.data, predict);
+  info["score_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (a.json) {
+    std::printf("%s\n", eval::benchmark_json(t, info.dump()).c_str());
+    return 0;
+  }
+  char label[64];
+  std::snprintf(label, sizeof label, "%s %dx%d", g::arch_name(s.arch).c_str(), s.layers, s.hidden);
+  std::printf("%s", eval::benchmark_text(t, label).c_str());
+  if (info.value("trained_in_this_run", false))
+    std::printf("model: %s %dx%d, %d epochs in %.0f s (best %d%s), %d training windows from %zu files%s%s\n",
+                g::arch_name(s.arch).c_str(), s.layers, s.hidden, info["epochs_run"].get<int>(), info["train_seconds"].get<double>(),
+                info["best_epoch"].get<int>(), info["stopped_by_budget"].get<bool>() ? ", stopped by --max-minutes" : "",
+                info["train_windows"].get<int>(), info["train_files"].get<std::size_t>(), saved.empty() ? "" : "; wrote ",
+                saved.c_str());
+  else
+    std::printf("model: %s (loaded)\n", info["file"].get<std::string>().c_str());
+  return 0;
+}
+
+
 // The multi-task pipeline (the paper's Fig. 1): the discriminator names the
 // style, the generator of that style continues the clip.
 int run_pipeline(const RunArgs& a) {
@@ -282,6 +430,7 @@ extern "C" int motiongen_torch_command(const char* name, const char* json) {
     if (n == "repair") return run_repair(j.get<RepairArgs>());
     if (n == "eval_generator") return run_eval_generator(j.get<GenEvalArgs>());
     if (n == "run") return run_pipeline(j.get<RunArgs>());
+    if (n == "benchmark_cmu_mocap") return run_benchmark_cmu_mocap(j.get<CmuBenchmarkArgs>());
     print_error("unknown torch command '" + n + "'");
   } catch (const std::exception& e) {
     print_error(e.what());

@@ -1,6 +1,10 @@
 #include "eval/cmu_mocap.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "mocap/error.h"
 
@@ -138,15 +142,132 @@ std::vector<double> zero_velocity_prediction(const double* observed, int values)
   return out;
 }
 
-std::vector<double> mean_error(const ExpmapSequence& seq, const std::vector<int>& starts, Predictor predict) {
+std::vector<double> mean_error(const ExpmapSequence& seq, const std::vector<int>& starts, const Predictor& predict) {
   std::vector<double> mean(kPredicted, 0.0);
   for (int s : starts) {
     const double* truth = seq.row(s);
     const std::vector<double> pred = predict(truth, seq.values);
+    if (pred.size() != static_cast<std::size_t>(kPredicted) * static_cast<std::size_t>(seq.values))
+      throw Error("a benchmark predictor returned " + std::to_string(pred.size()) + " values, expected " +
+                  std::to_string(kPredicted * seq.values));
     const std::vector<double> e = sample_error(truth, pred.data(), seq.values);
     for (int f = 0; f < kPredicted; ++f) mean[static_cast<std::size_t>(f)] += e[static_cast<std::size_t>(f)] / static_cast<double>(starts.size());
   }
   return mean;
+}
+
+std::vector<std::string> benchmark_actions() {
+  return {"basketball", "jumping", "running", "soccer", "walking", "washwindow"};
+}
+
+std::vector<SplitFile> load_split(const std::string& data, const std::string& split) {
+  namespace fs = std::filesystem;
+  const std::string dir = data + "/" + split;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw Error("no " + split + " split here (expected <action>/<action>_N.txt files)", dir);
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& a : fs::directory_iterator(dir, ec)) {
+    if (!a.is_directory()) continue;
+    for (const auto& f : fs::directory_iterator(a.path(), ec))
+      if (f.is_regular_file() && f.path().extension() == ".txt") files.emplace_back(a.path().filename().string(), f.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw Error("no <action>/*.txt files in the " + split + " split", dir);
+  std::vector<SplitFile> out;
+  for (auto& [action, path] : files) out.push_back({action, path, load_expmap_txt(path)});
+  return out;
+}
+
+void check_test_split(const std::string& data) {
+  for (const std::string& action : benchmark_actions()) load_expmap_txt(data + "/test/" + action + "/" + action + "_1.txt");
+}
+
+BenchmarkTable run_benchmark(const std::string& data, const Predictor& model) {
+  BenchmarkTable t;
+  t.actions = benchmark_actions();
+  t.has_model = static_cast<bool>(model);
+  const std::size_t R = kReportFrames.size();
+  const double na = static_cast<double>(t.actions.size());
+  t.mean_model.assign(R, 0.0);
+  t.mean_zero.assign(R, 0.0);
+  t.mean_model_all.assign(R, 0.0);
+  t.mean_zero_all.assign(R, 0.0);
+  auto at_report = [&](const std::vector<double>& err, std::vector<double>& mean) {
+    std::vector<double> row;
+    for (std::size_t k = 0; k < R; ++k) {
+      row.push_back(err[static_cast<std::size_t>(kReportFrames[k])]);
+      mean[k] += row.back() / na;
+    }
+    return row;
+  };
+  for (const std::string& action : t.actions) {
+    const ExpmapSequence seq = load_expmap_txt(data + "/test/" + action + "/" + action + "_1.txt");
+    if (seq.frames < kObserved + kPredicted)
+      throw Error("the test sequence has " + std::to_string(seq.frames) + " frames after subsampling; the protocol needs " +
+                  std::to_string(kObserved + kPredicted), data + "/test/" + action + "/" + action + "_1.txt");
+    const std::vector<int> starts = benchmark_starts(seq.frames);
+    std::vector<int> every;
+    for (int st = 0; st + kObserved + kPredicted <= seq.frames; ++st) every.push_back(st);
+    t.windows.push_back(static_cast<int>(every.size()));
+    t.zero.push_back(at_report(mean_error(seq, starts, zero_velocity_prediction), t.mean_zero));
+    t.zero_all.push_back(at_report(mean_error(seq, every, zero_velocity_prediction), t.mean_zero_all));
+    if (model) {
+      t.model.push_back(at_report(mean_error(seq, starts, model), t.mean_model));
+      t.model_all.push_back(at_report(mean_error(seq, every, model), t.mean_model_all));
+    }
+  }
+  return t;
+}
+
+std::string benchmark_json(const BenchmarkTable& t, const std::string& model_info) {
+  using nlohmann::json;
+  auto row = [&](const std::vector<std::vector<double>>& v, std::size_t a) { return t.has_model ? json(v[a]) : json(nullptr); };
+  json j;
+  j["frames"] = std::vector<int>(kReportFrames.begin(), kReportFrames.end());
+  j["milliseconds"] = {80, 160, 320, 400, 560, 1000};
+  j["protocol"] = "8-sample";
+  json acts = json::object(), all = json::object();
+  for (std::size_t a = 0; a < t.actions.size(); ++a) {
+    acts[t.actions[a]] = {{"model", row(t.model, a)}, {"zero_velocity", t.zero[a]}};
+    all[t.actions[a]] = {{"model", row(t.model_all, a)}, {"zero_velocity", t.zero_all[a]}, {"samples", t.windows[a]}};
+  }
+  j["actions"] = acts;
+  j["mean"] = {{"model", t.has_model ? json(t.mean_model) : json(nullptr)}, {"zero_velocity", t.mean_zero}};
+  j["all_windows"] = {{"actions", all},
+                      {"mean", {{"model", t.has_model ? json(t.mean_model_all) : json(nullptr)}, {"zero_velocity", t.mean_zero_all}}}};
+  j["ltd_published_mean"] = {{"values", {0.25, 0.39, 0.68, 0.79, nullptr, 1.33}},
+                             {"source", "LTD repository README, 8-action mean (not strictly comparable)"}};
+  j["model_info"] = model_info.empty() ? json(nullptr) : json::parse(model_info);
+  return j.dump();
+}
+
+std::string benchmark_text(const BenchmarkTable& t, const std::string& model_label) {
+  std::string out = "CMU-Mocap test split, Euler-angle L2 at 80 160 320 400 560 1000 ms (8 samples per action; "
+                    "all windows in brackets for the mean)\n";
+  char buf[256];
+  auto line = [&](const std::string& name, const std::vector<double>& v) {
+    std::snprintf(buf, sizeof buf, "  %-22s", name.c_str());
+    out += buf;
+    for (double x : v) {
+      std::snprintf(buf, sizeof buf, " %6.3f", x);
+      out += buf;
+    }
+    out += "\n";
+  };
+  for (std::size_t a = 0; a < t.actions.size(); ++a) {
+    out += t.actions[a] + "\n";
+    if (t.has_model) line(model_label, t.model[a]);
+    line("zero-velocity", t.zero[a]);
+  }
+  out += "6-action mean\n";
+  if (t.has_model) line(model_label, t.mean_model);
+  line("zero-velocity", t.mean_zero);
+  out += "  LTD published mean       0.250  0.390  0.680  0.790      -  1.330  (LTD README, 8-action mean)\n";
+  out += "6-action mean, all windows\n";
+  if (t.has_model) line(model_label, t.mean_model_all);
+  line("zero-velocity", t.mean_zero_all);
+  if (!t.has_model) out += "model: none (--no-model)\n";
+  return out;
 }
 
 }  // namespace motiongen::eval

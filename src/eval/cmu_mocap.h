@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,8 +46,39 @@ std::vector<double> sample_error(const double* truth, const double* prediction, 
 
 // Mean per-frame error over the given starts for a predictor that maps the
 // 50 observed frames to 25 (zero-velocity: repeat the last observed frame).
-using Predictor = std::vector<double> (*)(const double* observed, int values);
+using Predictor = std::function<std::vector<double>(const double* observed, int values)>;
 std::vector<double> zero_velocity_prediction(const double* observed, int values);
-std::vector<double> mean_error(const ExpmapSequence& seq, const std::vector<int>& starts, Predictor predict);
+std::vector<double> mean_error(const ExpmapSequence& seq, const std::vector<int>& starts, const Predictor& predict);
+
+// The test actions present in the data (6 of the protocol's 8).
+std::vector<std::string> benchmark_actions();
+
+// Every <data>/<split>/<action>/*.txt (actions and files sorted by name),
+// read with the reference subsampling.
+struct SplitFile {
+  std::string action, path;
+  ExpmapSequence seq;
+};
+std::vector<SplitFile> load_split(const std::string& data, const std::string& split);
+
+// The test split scored at the report frames: per action and the mean over
+// the actions, the 8-sample protocol and all windows (every valid start), for
+// zero-velocity and (when given) a model.
+struct BenchmarkTable {
+  std::vector<std::string> actions;
+  std::vector<std::vector<double>> model, zero, model_all, zero_all;  // [action][report frame]
+  std::vector<int> windows;                                           // all-windows samples per action
+  std::vector<double> mean_model, mean_zero, mean_model_all, mean_zero_all;
+  bool has_model = false;
+};
+BenchmarkTable run_benchmark(const std::string& data, const Predictor& model = {});
+// Loads the test files only (errors name a missing file before any training).
+void check_test_split(const std::string& data);
+
+// One JSON object: frames, milliseconds, protocol, actions, mean, all_windows,
+// ltd_published_mean, and `model_info` (a JSON text; "" for null).
+std::string benchmark_json(const BenchmarkTable& t, const std::string& model_info = "");
+// Tables per action (model, zero-velocity) and the mean with LTD's row.
+std::string benchmark_text(const BenchmarkTable& t, const std::string& model_label = "model");
 
 }  // namespace motiongen::eval

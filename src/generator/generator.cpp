@@ -213,28 +213,55 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
             const Progress& progress, const std::string& resume) {
   s.validate();
   if (clips.empty()) throw Error("no training clips for style '" + style + "'");
+  const double fps = clips[0].clip.fps();
+  std::vector<TrainingSeries> series;
+  for (const TrainingClip& c : clips) {
+    if (std::abs(c.clip.fps() - fps) > 1e-6) throw Error("training clips at different frame rates");
+    for (int phase = 0; phase < s.rate_step; ++phase)
+      series.push_back({c.id, generator_features(subsample(c.clip, s.rate_step, phase))});
+  }
+  Model model = train_series(series, style, s, report, progress, resume);
+  model.impl()->fps = fps;
+  return model;
+}
+
+Model train_series(const std::vector<TrainingSeries>& series, const std::string& style, const Settings& s,
+                   TrainReport* report, const Progress& progress, const std::string& resume) {
+  s.validate();
+  if (series.empty()) throw Error("no training clips for style '" + style + "'");
   torch::manual_seed(s.seed);
   torch::set_num_threads(s.threads);
   Model model;
   Model::Impl& m = *model.impl();
   m.settings = s;
   m.style = style;
-  m.fps = clips[0].clip.fps();
-  // Validation split by trial (about 20 %, at least one clip, when there are 3+).
-  std::vector<int> order(clips.size());
+  m.fps = series[0].features.fps() * s.rate_step;
+  // Validation split by id (about 20 %, at least one id, when there are 3+),
+  // ids in order of first appearance.
+  std::vector<std::string> ids;
+  std::vector<int> group(series.size());
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const auto it = std::find(ids.begin(), ids.end(), series[i].id);
+    group[i] = static_cast<int>(it - ids.begin());
+    if (it == ids.end()) ids.push_back(series[i].id);
+    if (series[i].features.channel_names() != series[0].features.channel_names())
+      throw Error("training series with different feature layouts");
+    if (std::abs(series[i].features.fps() - series[0].features.fps()) > 1e-6) throw Error("training series at different frame rates");
+  }
+  std::vector<int> order(ids.size());
   std::iota(order.begin(), order.end(), 0);
   std::mt19937 rng(s.seed);
   std::shuffle(order.begin(), order.end(), rng);
-  const std::size_t nval = clips.size() >= 3 ? std::max<std::size_t>(1, clips.size() / 5) : 0;
-  std::vector<char> is_val(clips.size(), 0);
+  const std::size_t nval = ids.size() >= 3 ? std::max<std::size_t>(1, ids.size() / 5) : 0;
+  std::vector<char> is_val(ids.size(), 0);
   for (std::size_t k = 0; k < nval; ++k) is_val[static_cast<std::size_t>(order[k])] = 1;
   std::vector<Clip> train_feats, val_feats;
-  for (std::size_t i = 0; i < clips.size(); ++i) {
-    const Clip& c = clips[i].clip;
-    if (std::abs(c.fps() - m.fps) > 1e-6) throw Error("training clips at different frame rates");
-    for (int phase = 0; phase < s.rate_step; ++phase)
-      (is_val[i] ? val_feats : train_feats).push_back(generator_features(subsample(c, s.rate_step, phase)));
-    if (is_val[i] && report) report->val_clips.push_back(clips[i].id);
+  for (std::size_t i = 0; i < series.size(); ++i)
+    (is_val[static_cast<std::size_t>(group[i])] ? val_feats : train_feats).push_back(series[i].features);
+  if (report) {
+    report->val_clips.clear();
+    for (std::size_t g = 0; g < ids.size(); ++g)
+      if (is_val[g]) report->val_clips.push_back(ids[g]);
   }
   m.names = train_feats[0].channel_names();
   std::vector<const Clip*> ptrs;
@@ -398,6 +425,31 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   return model;
 }
 
+namespace {
+
+// `steps` next frames (normalised, kept inside the training range) after a
+// normalised context of T x F, predictions fed back in.
+std::vector<float> rollout(const Model::Impl& m, const float* context, int T, int steps) {
+  const int F = static_cast<int>(m.names.size());
+  torch::NoGradGuard ng;
+  torch::Tensor x = torch::from_blob(const_cast<float*>(context), {1, T, F}, torch::kFloat).clone();
+  torch::Tensor mean = m.settings.relative_to_seed_mean ? x.mean(1, true) : torch::zeros({1, 1, F});
+  std::vector<float> out(static_cast<std::size_t>(steps) * static_cast<std::size_t>(F));
+  auto [y, h] = m.net->forward(x - mean, torch::Tensor());
+  for (int k = 0; k < steps; ++k) {
+    // Back to absolute normalised values, kept inside the training range.
+    torch::Tensor abs = (y + mean.squeeze(1)).clamp(0.0, 1.0).contiguous();
+    std::copy(abs.data_ptr<float>(), abs.data_ptr<float>() + F, out.begin() + static_cast<std::ptrdiff_t>(k) * F);
+    if (k + 1 == steps) break;
+    auto next = m.net->forward((abs - mean.squeeze(1)).unsqueeze(1), h);
+    y = next.first;
+    h = next.second;
+  }
+  return out;
+}
+
+}  // namespace
+
 Clip Model::generate(const Clip& seed, int frames) const {
   const Impl& m = *impl_;
   const Settings& s = m.settings;
@@ -415,22 +467,10 @@ Clip Model::generate(const Clip& seed, int frames) const {
   if (feats.channel_names() != m.names) throw Error("the seed clip's channels do not match the model's features");
   m.norm.apply(feats);
   const int F = feats.channels();
-  torch::NoGradGuard ng;
-  torch::Tensor x = torch::from_blob(feats.data().data(), {1, T, F}, torch::kFloat).clone();
-  torch::Tensor mean = s.relative_to_seed_mean ? x.mean(1, true) : torch::zeros({1, 1, F});
   const int steps = (frames + step - 1) / step;
-  std::vector<float> out(static_cast<std::size_t>(steps + 1) * static_cast<std::size_t>(F));
-  std::copy(feats.row(T - 1), feats.row(T - 1) + F, out.begin());
-  auto [y, h] = m.net->forward(x - mean, torch::Tensor());
-  for (int k = 0; k < steps; ++k) {
-    // Back to absolute normalised values, kept inside the training range.
-    torch::Tensor abs = (y + mean.squeeze(1)).clamp(0.0, 1.0);
-    std::copy(abs.data_ptr<float>(), abs.data_ptr<float>() + F, out.begin() + static_cast<std::ptrdiff_t>(k + 1) * F);
-    if (k + 1 == steps) break;
-    auto next = m.net->forward((abs - mean.squeeze(1)).unsqueeze(1), h);
-    y = next.first;
-    h = next.second;
-  }
+  std::vector<float> out(feats.row(T - 1), feats.row(T - 1) + F);
+  const std::vector<float> pred = rollout(m, feats.data().data(), T, steps);
+  out.insert(out.end(), pred.begin(), pred.end());
   Clip gen(seed.skeleton(), m.names, seed.fps() / step, std::move(out), seed.angle_unit());
   m.norm.invert(gen);
   if (step > 1) gen = resample(gen, seed.fps());
@@ -461,6 +501,19 @@ Clip Model::generate(const Clip& seed, int frames) const {
     for (int f = 0; f < frames; ++f) result.at(f, c) += static_cast<float>(k * turn);
   }
   return result;
+}
+
+std::vector<float> Model::predict_series(const float* window, int frames, int steps) const {
+  const Impl& m = *impl_;
+  if (frames < 1 || steps < 1) throw Error("predict_series needs at least one context frame and one step");
+  const int F = static_cast<int>(m.names.size());
+  const int T = std::min(m.settings.model_window(), frames);
+  const float* first = window + static_cast<std::ptrdiff_t>(frames - T) * F;
+  Clip ctx(nullptr, m.names, m.fps / m.settings.rate_step, std::vector<float>(first, first + static_cast<std::ptrdiff_t>(T) * F));
+  m.norm.apply(ctx);
+  Clip pred(nullptr, m.names, ctx.fps(), rollout(m, ctx.data().data(), T, steps));
+  m.norm.invert(pred);
+  return pred.data();
 }
 
 void Model::save(const std::string& path) const {

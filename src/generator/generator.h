@@ -62,6 +62,13 @@ struct TrainingClip {
   Clip clip;            // AMC clip, full skeleton layout
 };
 
+// A generic feature series (frames x F at the model's rate, any channel
+// names; no skeleton needed), e.g. the benchmark's expmap rows.
+struct TrainingSeries {
+  std::string id;       // file or trial: the validation split never splits one id
+  Clip features;        // all series share one channel layout and rate
+};
+
 struct EpochReport {
   int epoch = 0;
   double train_loss = 0, val_loss = 0;
@@ -100,6 +107,12 @@ class Model {
 
   void save(const std::string& path) const;
   static Model load(const std::string& path);
+
+  // Continues a window of feature rows (`frames` x F, feature units, at the
+  // model's rate; the last min(frames, model window) rows are the context) by
+  // `steps` rows: the same normalisation, seed-mean shift, feedback and
+  // clamping to the training range as generate(). Returns steps x F.
+  std::vector<float> predict_series(const float* window, int frames, int steps) const;
 
   // The network's raw next-frame output for `frames` x F normalised input
   // values (eval mode; no mean shift, no clamping): for golden tests.
@@ -148,6 +161,14 @@ using Progress = std::function<void(const EpochReport&, int total_epochs)>;
 // as an uninterrupted run.
 Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings,
             TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
+
+// The training core: `series` already holds the features (validation split
+// by id, about 20 % of the ids when there are 3+; min-max normalisation fit
+// on the training part). train() is this on the AMC clips' generator features
+// (every rate_step-th frame, all phases). The model's fps() is the series
+// rate times rate_step.
+Model train_series(const std::vector<TrainingSeries>& series, const std::string& style, const Settings& settings,
+                   TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
 
 // Timing helpers for bench/generator_bench (random data, `threads` torch
 // threads): seconds per training step (forward, backward, Adam) of a batch of

@@ -129,8 +129,25 @@ add_test(NAME cli.run_not_in_database
                  -- sh -c "rm -rf ${FIX}/runbank2 && mkdir -p ${FIX}/runbank2 && cp ${FIX}/walk.gen ${FIX}/runbank2/ && ${MG} run ${CLIP} --discriminator ${FIX}/hdm.disc --bank ${FIX}/runbank2 --frames 120 -o ${FIX}/run2.amc --json")
 set_tests_properties(cli.run_not_in_database PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_model;cli_gen" LABELS "cli")
 
-# The CMU-Mocap benchmark protocol through the CLI (zero-velocity rows).
+# The CMU-Mocap benchmark protocol through the CLI: zero-velocity rows without
+# torch (--no-model), and a tiny trained model scored on all 6 actions.
+set(CMU_MOCAP ${MOTIONGEN_DATA_DIR}/prediction/cmu_mocap)
 cli_test(benchmark_cmu_mocap_json 0 "walking.:..model.:null,.zero_velocity.:.0[.]40[0-9]" EMPTY
-         -- ${MG} eval benchmark cmu-mocap --data ${MOTIONGEN_DATA_DIR}/prediction/cmu_mocap --json)
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --no-model --json)
+set(TINY_BENCH --hidden 8 --epochs 1 --window-stride 40 --max-train-files 1 --threads 1)
+cli_test(benchmark_cmu_mocap_model 0
+         "basketball.:..model.:.[0-9].*jumping.:..model.:.[0-9].*running.:..model.:.[0-9].*soccer.:..model.:.[0-9].*walking.:..model.:.[0-9].*washwindow.:..model.:.[0-9].*.mean.:..model.:.[0-9].*protocol.:.8-sample"
+         EMPTY
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} ${TINY_BENCH} --out ${FIX}/cmu_bench --json)
+set_tests_properties(cli.benchmark_cmu_mocap_model PROPERTIES FIXTURES_SETUP cli_cmu_bench)
+# A re-run reuses the saved model (and says so), --model evaluates a given file.
+cli_test(benchmark_cmu_mocap_reuse 0 "trained_in_this_run.:false" "reusing .*cmu_bench/cmu_mocap[.]gen"
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --out ${FIX}/cmu_bench --json)
+cli_test(benchmark_cmu_mocap_given_model 0 "^walking$" EMPTY
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --model ${FIX}/cmu_bench/cmu_mocap.gen)
+set_tests_properties(cli.benchmark_cmu_mocap_reuse cli.benchmark_cmu_mocap_given_model PROPERTIES
+                     FIXTURES_REQUIRED "cli_fixtures;cli_cmu_bench")
+cli_gen_test(benchmark_cmu_mocap_not_a_benchmark_model 2 - "^motiongen: error: .*not a CMU-Mocap benchmark model"
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --model ${FIX}/walk.gen)
 cli_test(benchmark_cmu_mocap_missing_data 2 - "^motiongen: error: [^ ]*basketball_1\\.txt: cannot open"
          -- ${MG} eval benchmark cmu-mocap --data ${FIX}/nowhere)

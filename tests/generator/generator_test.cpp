@@ -210,6 +210,82 @@ TEST_F(TinyWalk, ResumeFromACheckpointGivesTheUninterruptedResult) {
   EXPECT_THROW(train(*clips_, "walk", other, nullptr, {}, first.checkpoint), Error);
 }
 
+// The generic series path (the CMU-Mocap benchmark's): a tiny model on
+// synthetic sines learns, predicts finite values inside the training range,
+// keeps a constant channel, and round-trips through save/load.
+std::vector<TrainingSeries> sine_series() {
+  std::vector<TrainingSeries> out;
+  for (int i = 0; i < 5; ++i) {
+    std::vector<float> d;
+    for (int t = 0; t < 160; ++t) {
+      const double ph = 0.15 * t + 0.7 * i;
+      d.push_back(static_cast<float>(std::sin(ph)));
+      d.push_back(static_cast<float>(0.5 * std::cos(ph)));
+      d.push_back(2.0f);  // constant
+    }
+    out.push_back({"s" + std::to_string(i), Clip(nullptr, {"a", "b", "c"}, 25.0, std::move(d), AngleUnit::radians)});
+  }
+  return out;
+}
+
+Settings tiny_series() {
+  Settings s;
+  s.hidden = 16;
+  s.layers = 1;
+  s.dropout = 0;
+  s.epochs = 6;
+  s.window = 20;
+  s.rate_step = 1;
+  s.rollout = 5;
+  s.window_stride = 2;
+  s.batch = 16;
+  s.lr = 1e-2;
+  s.threads = 1;
+  s.seed = 3;
+  return s;
+}
+
+TEST(GeneratorSeries, TrainsPredictsAndRoundTrips) {
+  const auto series = sine_series();
+  TrainReport rep;
+  const Model m = train_series(series, "sines", tiny_series(), &rep);
+  ASSERT_EQ(rep.epochs.size(), 6u);
+  EXPECT_EQ(rep.val_clips.size(), 1u);
+  EXPECT_LT(rep.epochs.back().train_loss, rep.epochs.front().train_loss);
+  EXPECT_DOUBLE_EQ(m.fps(), 25.0);
+  EXPECT_EQ(m.feature_names(), (std::vector<std::string>{"a", "b", "c"}));
+  const std::vector<float>& w = series[0].features.data();
+  const int steps = 12;
+  const std::vector<float> p = m.predict_series(w.data(), 30, steps);  // the last 20 rows are the context
+  ASSERT_EQ(p.size(), static_cast<std::size_t>(steps * 3));
+  for (int k = 0; k < steps; ++k) {
+    EXPECT_TRUE(std::isfinite(p[static_cast<std::size_t>(3 * k)]));
+    EXPECT_GE(p[static_cast<std::size_t>(3 * k)], m.feature_min()[0] - 1e-5f);
+    EXPECT_LE(p[static_cast<std::size_t>(3 * k)], m.feature_max()[0] + 1e-5f);
+    EXPECT_FLOAT_EQ(p[static_cast<std::size_t>(3 * k + 2)], 2.0f);
+  }
+  // Better than repeating the last frame on the next few steps of a sine.
+  double model_err = 0, zero_err = 0;
+  for (int k = 0; k < 5; ++k) {
+    const float truth = w[static_cast<std::size_t>(3 * (30 + k))], last = w[static_cast<std::size_t>(3 * 29)];
+    model_err += std::abs(p[static_cast<std::size_t>(3 * k)] - truth);
+    zero_err += std::abs(last - truth);
+  }
+  EXPECT_LT(model_err, zero_err);
+  // Deterministic, and the saved model predicts the same.
+  EXPECT_EQ(train_series(series, "sines", tiny_series()).predict_series(w.data(), 30, steps), p);
+  const std::string path = ::testing::TempDir() + "/sines.gen";
+  m.save(path);
+  const Model c = Model::load(path);
+  EXPECT_EQ(c.feature_names(), m.feature_names());
+  EXPECT_EQ(c.predict_series(w.data(), 30, steps), p);
+  EXPECT_THROW(m.predict_series(w.data(), 0, steps), Error);
+  // Mixed layouts are an error.
+  auto bad = series;
+  bad[1].features = Clip(nullptr, {"a", "b"}, 25.0, std::vector<float>(20, 0.0f));
+  EXPECT_THROW(train_series(bad, "sines", tiny_series()), Error);
+}
+
 TEST(GeneratorSettings, Validate) {
   Settings s;
   s.hidden = 0;
