@@ -215,7 +215,8 @@ int run_eval_generator(const GenEvalArgs& a) {
 // benchmark's expmap values of the dims that vary in the training data, from
 // index 6 on (feature "d<index>"); global translation and rotation (dims 0-5,
 // which the error ignores) and the dims constant in training are passed
-// through as zero-velocity (the last observed value).
+// through as zero-velocity (the last observed value); "constant" means a
+// range of at most 1e-4 over the whole split.
 int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
   eval::check_test_split(a.data);
   namespace fs = std::filesystem;
@@ -249,7 +250,7 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
           hi = std::max(hi, f.seq.row(t)[d]);
         }
       }
-      if (hi - lo > 1e-6) dims.push_back(d);
+      if (hi - lo > 1e-4) dims.push_back(d);  // the metric's own threshold (on std)
     }
     if (dims.empty()) throw Error("every joint value is constant in the train split", a.data);
     std::vector<std::string> names;
@@ -276,6 +277,8 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
     s.threads = a.threads;
     s.max_minutes = a.max_minutes;
     s.window_stride = a.window_stride;
+    s.uniform_scale = a.norm == "uniform";
+    s.zero_init_output = a.zero_init;
     if (!saved.empty()) {
       fs::create_directories(a.out, ec);
       if (ec) throw Error("cannot create the folder: " + ec.message(), a.out);
@@ -310,6 +313,8 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
   info["lr"] = s.lr;
   info["batch"] = s.batch;
   info["window_stride"] = s.window_stride;
+  info["norm"] = s.uniform_scale ? "uniform" : "minmax";
+  info["zero_init_output"] = s.zero_init_output;
   info["seed"] = s.seed;
   info["features"] = model.feature_names().size();
   // The dims the model predicts, from its feature names.

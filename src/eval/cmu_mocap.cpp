@@ -243,7 +243,7 @@ std::string benchmark_json(const BenchmarkTable& t, const std::string& model_inf
 
 std::string benchmark_text(const BenchmarkTable& t, const std::string& model_label) {
   std::string out = "CMU-Mocap test split, Euler-angle L2 at 80 160 320 400 560 1000 ms (8 samples per action; "
-                    "all windows in brackets for the mean)\n";
+                    "the all-windows variant at the end)\n";
   char buf[256];
   auto line = [&](const std::string& name, const std::vector<double>& v) {
     std::snprintf(buf, sizeof buf, "  %-22s", name.c_str());

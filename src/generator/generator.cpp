@@ -267,6 +267,12 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   std::vector<const Clip*> ptrs;
   for (const Clip& c : train_feats) ptrs.push_back(&c);
   m.norm.fit(ptrs);
+  if (s.uniform_scale) {
+    float span = 0;
+    for (std::size_t k = 0; k < m.norm.min.size(); ++k) span = std::max(span, m.norm.max[k] - m.norm.min[k]);
+    if (span > 1e-6f)
+      for (std::size_t k = 0; k < m.norm.min.size(); ++k) m.norm.max[k] = m.norm.min[k] + span;
+  }
   const Windows tw = cut_windows(train_feats, m.norm, s), vw = cut_windows(val_feats, m.norm, s);
   if (tw.starts.empty())
     throw Error("no training clip of style '" + style + "' is long enough for a window of " + std::to_string(s.window) +
@@ -274,6 +280,11 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   const int F = static_cast<int>(m.names.size());
   const int len = s.model_window() + s.rollout;
   m.net = Net(F, s);
+  if (s.zero_init_output) {
+    torch::NoGradGuard ng;
+    m.net->dense->weight.zero_();
+    m.net->dense->bias.zero_();
+  }
   torch::optim::Adam opt(m.net->parameters(), torch::optim::AdamOptions(s.lr).weight_decay(s.weight_decay));
   std::vector<torch::Tensor> best;
   double best_loss = std::numeric_limits<double>::infinity();
@@ -524,7 +535,8 @@ void Model::save(const std::string& path) const {
                    {"window", s.window}, {"rate_step", s.rate_step}, {"rollout", s.rollout},
                    {"relative_to_seed_mean", s.relative_to_seed_mean}, {"relu_output", s.relu_output},
                    {"clip_grad", s.clip_grad}, {"epochs", s.epochs}, {"batch", s.batch}, {"lr", s.lr},
-                   {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride}};
+                   {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride},
+                   {"uniform_scale", s.uniform_scale}, {"zero_init_output", s.zero_init_output}};
   j["style"] = m.style;
   j["fps"] = m.fps;
   j["features"] = m.names;
@@ -566,6 +578,8 @@ Model Model::load(const std::string& path) {
     s.weight_decay = js.at("weight_decay").get<double>();
     s.seed = js.at("seed").get<unsigned>();
     s.window_stride = js.at("window_stride").get<int>();
+    s.uniform_scale = js.value("uniform_scale", false);  // absent in older files
+    s.zero_init_output = js.value("zero_init_output", false);
     s.validate();
     m.style = j.at("style").get<std::string>();
     m.fps = j.at("fps").get<double>();

@@ -51,6 +51,13 @@ struct Settings {
   int threads = 2;
   double max_minutes = 0;     // <= 0: no time budget
   int window_stride = 2;      // model frames between training windows
+  // Normalisation: false, min-max per channel to [0, 1]; true, each channel
+  // shifted by its minimum and all divided by one span (the largest range), so
+  // the loss weighs every channel in its own units (the benchmark's metric).
+  bool uniform_scale = false;
+  // Residual: start training from a zero output layer (the untrained model is
+  // zero-velocity; only its deviations are learnt).
+  bool zero_init_output = false;
   std::string checkpoint;     // written (atomically) after every epoch; "" for none
   void validate() const;      // throws Error
   static Settings paper();    // the paper's architecture and settings

@@ -280,6 +280,21 @@ TEST(GeneratorSeries, TrainsPredictsAndRoundTrips) {
   EXPECT_EQ(c.feature_names(), m.feature_names());
   EXPECT_EQ(c.predict_series(w.data(), 30, steps), p);
   EXPECT_THROW(m.predict_series(w.data(), 0, steps), Error);
+  // One scale for all channels (and a zero output layer to start from): the
+  // spans are equal and the settings survive save/load.
+  Settings u = tiny_series();
+  u.uniform_scale = true;
+  u.zero_init_output = true;
+  u.epochs = 1;
+  const Model um = train_series(series, "sines", u);
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NEAR(um.feature_max()[k] - um.feature_min()[k], um.feature_max()[0] - um.feature_min()[0], 1e-5f);
+  EXPECT_GT(um.feature_max()[0] - um.feature_min()[0], 1.9f);
+  um.save(path);
+  const Model ul = Model::load(path);
+  EXPECT_TRUE(ul.settings().uniform_scale);
+  EXPECT_TRUE(ul.settings().zero_init_output);
+  EXPECT_EQ(ul.predict_series(w.data(), 30, steps), um.predict_series(w.data(), 30, steps));
   // Mixed layouts are an error.
   auto bad = series;
   bad[1].features = Clip(nullptr, {"a", "b"}, 25.0, std::vector<float>(20, 0.0f));
