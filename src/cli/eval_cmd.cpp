@@ -227,6 +227,8 @@ void add_eval(CLI::App& app, Registry& registry) {
   cm->add_option("--window-stride", b->window_stride, "frames between training windows (default 2)")->check(CLI::PositiveNumber);
   cm->add_option("--max-train-files", b->max_train_files, "use only the first N train files of each action (0: all)");
   cm->add_flag("--zero-init", b->zero_init, "start from a zero output layer (the untrained model is zero-velocity)");
+  cm->add_flag("--velocity-inputs", b->velocity_inputs, "per-frame changes of the values as extra model features");
+  cm->add_flag("--no-clamp", b->no_clamp, "do not clamp predictions to the training range (scoring only)");
   cm->add_flag("--no-model", b->no_model, "zero-velocity and the LTD row only (no torch, no training)");
   cm->add_flag("--log", b->log, "one line per training epoch on stderr");
   cm->add_flag("--json", b->json, "one JSON object");

@@ -211,6 +211,33 @@ int run_eval_generator(const GenEvalArgs& a) {
 }
 
 
+// A benchmark model's feature: expmap value `dim` ("d<dim>") or its
+// per-frame change, clamped to +-kVelocityClamp (expmap flips make rare
+// jumps of several radians) times kVelocityGain ("v<dim>", --velocity-inputs).
+struct BenchChannel {
+  int dim = 0;
+  bool velocity = false;
+};
+constexpr double kVelocityGain = 4.0, kVelocityClamp = 0.5;
+
+std::vector<float> bench_features(const double* rows, int frames, int values, const std::vector<BenchChannel>& ch) {
+  const std::size_t F = ch.size();
+  std::vector<float> out(static_cast<std::size_t>(frames) * F);
+  for (int t = 0; t < frames; ++t)
+    for (std::size_t k = 0; k < F; ++k) {
+      const int d = ch[k].dim;
+      double v = rows[static_cast<std::ptrdiff_t>(t) * values + d];
+      if (ch[k].velocity) {
+        // Backward differences (frame 0 repeats frame 1's).
+        const int a = t == 0 ? 0 : t - 1, b = t == 0 ? std::min(1, frames - 1) : t;
+        const double dv = rows[static_cast<std::ptrdiff_t>(b) * values + d] - rows[static_cast<std::ptrdiff_t>(a) * values + d];
+        v = std::clamp(dv, -kVelocityClamp, kVelocityClamp) * kVelocityGain;
+      }
+      out[static_cast<std::size_t>(t) * F + k] = static_cast<float>(v);
+    }
+  return out;
+}
+
 // The CMU-Mocap benchmark with a trained generator. The model sees the
 // benchmark's expmap values of the dims that vary in the training data, from
 // index 6 on (feature "d<index>"); global translation and rotation (dims 0-5,
@@ -254,14 +281,19 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
     }
     if (dims.empty()) throw Error("every joint value is constant in the train split", a.data);
     std::vector<std::string> names;
-    for (int d : dims) names.push_back("d" + std::to_string(d));
-    std::vector<g::TrainingSeries> series;
-    for (const auto& f : files) {
-      std::vector<float> v(static_cast<std::size_t>(f.seq.frames) * dims.size());
-      for (int t = 0; t < f.seq.frames; ++t)
-        for (std::size_t k = 0; k < dims.size(); ++k) v[static_cast<std::size_t>(t) * dims.size() + k] = static_cast<float>(f.seq.row(t)[dims[k]]);
-      series.push_back({f.path, Clip(nullptr, names, 25.0, std::move(v), AngleUnit::radians)});
+    std::vector<BenchChannel> chans;
+    for (int d : dims) {
+      names.push_back("d" + std::to_string(d));
+      chans.push_back({d, false});
     }
+    if (a.velocity_inputs)
+      for (int d : dims) {
+        names.push_back("v" + std::to_string(d));
+        chans.push_back({d, true});
+      }
+    std::vector<g::TrainingSeries> series;
+    for (const auto& f : files)
+      series.push_back({f.path, Clip(nullptr, names, 25.0, bench_features(f.seq.row(0), f.seq.frames, values, chans), AngleUnit::radians)});
     g::Settings s = a.arch == "paper" ? g::Settings::paper() : g::Settings{};
     s.window = eval::kObserved;
     s.rate_step = 1;
@@ -318,24 +350,26 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
   info["seed"] = s.seed;
   info["features"] = model.feature_names().size();
   // The dims the model predicts, from its feature names.
-  std::vector<int> dims;
+  std::vector<BenchChannel> chans;
   for (const std::string& n : model.feature_names()) {
-    if (n.size() < 2 || n[0] != 'd' || n.find_first_not_of("0123456789", 1) != std::string::npos)
+    if (n.size() < 2 || (n[0] != 'd' && n[0] != 'v') || n.find_first_not_of("0123456789", 1) != std::string::npos)
       throw Error("not a CMU-Mocap benchmark model (feature '" + n + "')", a.model.empty() ? saved : a.model);
-    dims.push_back(std::atoi(n.c_str() + 1));
+    chans.push_back({std::atoi(n.c_str() + 1), n[0] == 'v'});
   }
-  const int F = static_cast<int>(dims.size());
-  const eval::Predictor predict = [&model, &dims, F](const double* observed, int values) {
-    std::vector<float> w(static_cast<std::size_t>(eval::kObserved) * static_cast<std::size_t>(F));
-    for (int t = 0; t < eval::kObserved; ++t)
-      for (int k = 0; k < F; ++k) {
-        if (dims[static_cast<std::size_t>(k)] >= values) throw Error("the model predicts more values than a test row has");
-        w[static_cast<std::size_t>(t * F + k)] = static_cast<float>(observed[t * values + dims[static_cast<std::size_t>(k)]]);
-      }
-    const std::vector<float> p = model.predict_series(w.data(), eval::kObserved, eval::kPredicted);
+  info["velocity_inputs"] = std::any_of(chans.begin(), chans.end(), [](const BenchChannel& c) { return c.velocity; });
+  const int F = static_cast<int>(chans.size());
+  info["clamped_to_training_range"] = !a.no_clamp;
+  const bool clamp = !a.no_clamp;
+  const eval::Predictor predict = [&model, &chans, F, clamp](const double* observed, int values) {
+    for (const BenchChannel& c : chans)
+      if (c.dim >= values) throw Error("the model predicts more values than a test row has");
+    const std::vector<float> w = bench_features(observed, eval::kObserved, values, chans);
+    const std::vector<float> p = model.predict_series(w.data(), eval::kObserved, eval::kPredicted, clamp);
     std::vector<double> out = eval::zero_velocity_prediction(observed, values);
     for (int t = 0; t < eval::kPredicted; ++t)
-      for (int k = 0; k < F; ++k) out[static_cast<std::size_t>(t * values + dims[static_cast<std::size_t>(k)])] = p[static_cast<std::size_t>(t * F + k)];
+      for (int k = 0; k < F; ++k)
+        if (!chans[static_cast<std::size_t>(k)].velocity)
+          out[static_cast<std::size_t>(t * values + chans[static_cast<std::size_t>(k)].dim)] = p[static_cast<std::size_t>(t * F + k)];
     return out;
   };
   const auto t0 = std::chrono::steady_clock::now();

@@ -118,8 +118,9 @@ class Model {
   // Continues a window of feature rows (`frames` x F, feature units, at the
   // model's rate; the last min(frames, model window) rows are the context) by
   // `steps` rows: the same normalisation, seed-mean shift, feedback and
-  // clamping to the training range as generate(). Returns steps x F.
-  std::vector<float> predict_series(const float* window, int frames, int steps) const;
+  // clamping to the training range as generate() (`clamp` false: no
+  // clamping). Returns steps x F.
+  std::vector<float> predict_series(const float* window, int frames, int steps, bool clamp = true) const;
 
   // The network's raw next-frame output for `frames` x F normalised input
   // values (eval mode; no mean shift, no clamping): for golden tests.
