@@ -222,13 +222,17 @@ void add_eval(CLI::App& app, Registry& registry) {
   cm->add_option("--batch", b->batch, "batch size (default 32)")->check(CLI::PositiveNumber);
   cm->add_option("--lr", b->lr, "Adam learning rate (default 1e-3)");
   cm->add_option("--dropout", b->dropout, "dropout on the GRU output (default 0.1)");
-  cm->add_option("--norm", b->norm, "minmax (per value, to [0, 1]) or uniform (one scale for all values)")
+  cm->add_option("--norm", b->norm, "uniform (default: one scale for all values) or minmax (per value, to [0, 1])")
       ->check(CLI::IsMember({"minmax", "uniform"}));
   cm->add_option("--window-stride", b->window_stride, "frames between training windows (default 2)")->check(CLI::PositiveNumber);
   cm->add_option("--max-train-files", b->max_train_files, "use only the first N train files of each action (0: all)");
-  cm->add_flag("--zero-init", b->zero_init, "start from a zero output layer (the untrained model is zero-velocity)");
-  cm->add_flag("--velocity-inputs", b->velocity_inputs, "per-frame changes of the values as extra model features");
-  cm->add_flag("--no-clamp", b->no_clamp, "do not clamp predictions to the training range (scoring only)");
+  cm->add_flag("--zero-init,!--no-zero-init", b->zero_init,
+               "start from a zero output layer, the untrained model being zero-velocity (default on)");
+  cm->add_flag("--velocity-inputs,!--no-velocity-inputs", b->velocity_inputs,
+               "per-frame changes of the values as extra model features (default on)");
+  cm->add_option("--clamp-margin", b->clamp_margin,
+                 "predictions are clamped to the training range widened by this much (normalised units; default 0.25)");
+  cm->add_flag("--no-clamp", b->no_clamp, "do not clamp predictions at all");
   cm->add_flag("--no-model", b->no_model, "zero-velocity and the LTD row only (no torch, no training)");
   cm->add_flag("--log", b->log, "one line per training epoch on stderr");
   cm->add_flag("--json", b->json, "one JSON object");

@@ -33,11 +33,12 @@ struct GenEvalArgs {
 // `motiongen eval benchmark cmu-mocap`: train (or load) a generator on the
 // train split, score the test split next to zero-velocity.
 struct CmuBenchmarkArgs {
-  std::string data, arch = "residual", out, model, norm = "minmax";
+  std::string data, arch = "residual", out, model, norm = "uniform";
   unsigned seed = 1;
   int threads = 1, layers = 1, hidden = 256, epochs = 200, batch = 32, window_stride = 2, max_train_files = 0;
   double dropout = 0.1, lr = 1e-3, max_minutes = 12, clip_grad = 1.0;
-  bool json = false, no_model = false, log = false, zero_init = false, velocity_inputs = false, no_clamp = false;
+  bool json = false, no_model = false, log = false, zero_init = true, velocity_inputs = true, no_clamp = false;
+  double clamp_margin = 0.25;
 };
 
 // `motiongen run`: recognise, then continue in the recognised style.
@@ -53,7 +54,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjec
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, epochs, batch,
-                                   window_stride, max_train_files, dropout, lr, max_minutes, clip_grad, json, no_model, log, norm, zero_init, velocity_inputs, no_clamp)
+                                   window_stride, max_train_files, dropout, lr, max_minutes, clip_grad, json, no_model, log, norm, zero_init, velocity_inputs, no_clamp,
+                                   clamp_margin)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, horizons, seed_frames, json)
 
 // Runs a torch command ("generator_train", "generate", "repair",

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <map>
 
 #include "cli/output.h"
@@ -358,8 +359,8 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
   }
   info["velocity_inputs"] = std::any_of(chans.begin(), chans.end(), [](const BenchChannel& c) { return c.velocity; });
   const int F = static_cast<int>(chans.size());
-  info["clamped_to_training_range"] = !a.no_clamp;
-  const bool clamp = !a.no_clamp;
+  const float clamp = a.no_clamp ? std::numeric_limits<float>::infinity() : static_cast<float>(a.clamp_margin);
+  info["clamp_margin"] = a.no_clamp ? nlohmann::json(nullptr) : nlohmann::json(a.clamp_margin);
   const eval::Predictor predict = [&model, &chans, F, clamp](const double* observed, int values) {
     for (const BenchChannel& c : chans)
       if (c.dim >= values) throw Error("the model predicts more values than a test row has");

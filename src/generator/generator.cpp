@@ -280,7 +280,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   const int F = static_cast<int>(m.names.size());
   const int len = s.model_window() + s.rollout;
   m.net = Net(F, s);
-  if (s.zero_init_output) {
+  if (s.zero_init_output && s.arch == Arch::residual) {  // (with the paper's ReLU output it would never learn)
     torch::NoGradGuard ng;
     m.net->dense->weight.zero_();
     m.net->dense->bias.zero_();
@@ -438,9 +438,10 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
 
 namespace {
 
-// `steps` next frames (normalised, kept inside the training range unless
-// `clamp` is false) after a normalised context of T x F, predictions fed back in.
-std::vector<float> rollout(const Model::Impl& m, const float* context, int T, int steps, bool clamp = true) {
+// `steps` next frames (normalised, kept inside the training range [0, 1]
+// widened by `margin` on both sides) after a normalised context of T x F,
+// predictions fed back in.
+std::vector<float> rollout(const Model::Impl& m, const float* context, int T, int steps, float margin = 0.0f) {
   const int F = static_cast<int>(m.names.size());
   torch::NoGradGuard ng;
   torch::Tensor x = torch::from_blob(const_cast<float*>(context), {1, T, F}, torch::kFloat).clone();
@@ -450,7 +451,7 @@ std::vector<float> rollout(const Model::Impl& m, const float* context, int T, in
   for (int k = 0; k < steps; ++k) {
     // Back to absolute normalised values, kept inside the training range.
     torch::Tensor abs = y + mean.squeeze(1);
-    abs = (clamp ? abs.clamp(0.0, 1.0) : abs).contiguous();
+    abs = (std::isfinite(margin) ? abs.clamp(-margin, 1.0 + margin) : abs).contiguous();
     std::copy(abs.data_ptr<float>(), abs.data_ptr<float>() + F, out.begin() + static_cast<std::ptrdiff_t>(k) * F);
     if (k + 1 == steps) break;
     auto next = m.net->forward((abs - mean.squeeze(1)).unsqueeze(1), h);
@@ -515,7 +516,7 @@ Clip Model::generate(const Clip& seed, int frames) const {
   return result;
 }
 
-std::vector<float> Model::predict_series(const float* window, int frames, int steps, bool clamp) const {
+std::vector<float> Model::predict_series(const float* window, int frames, int steps, float clamp_margin) const {
   const Impl& m = *impl_;
   if (frames < 1 || steps < 1) throw Error("predict_series needs at least one context frame and one step");
   const int F = static_cast<int>(m.names.size());
@@ -523,7 +524,7 @@ std::vector<float> Model::predict_series(const float* window, int frames, int st
   const float* first = window + static_cast<std::ptrdiff_t>(frames - T) * F;
   Clip ctx(nullptr, m.names, m.fps / m.settings.rate_step, std::vector<float>(first, first + static_cast<std::ptrdiff_t>(T) * F));
   m.norm.apply(ctx);
-  Clip pred(nullptr, m.names, ctx.fps(), rollout(m, ctx.data().data(), T, steps, clamp));
+  Clip pred(nullptr, m.names, ctx.fps(), rollout(m, ctx.data().data(), T, steps, clamp_margin));
   m.norm.invert(pred);
   return pred.data();
 }

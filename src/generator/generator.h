@@ -55,8 +55,8 @@ struct Settings {
   // shifted by its minimum and all divided by one span (the largest range), so
   // the loss weighs every channel in its own units (the benchmark's metric).
   bool uniform_scale = false;
-  // Residual: start training from a zero output layer (the untrained model is
-  // zero-velocity; only its deviations are learnt).
+  // Residual only (ignored by paper): start training from a zero output layer
+  // (the untrained model is zero-velocity; only its deviations are learnt).
   bool zero_init_output = false;
   std::string checkpoint;     // written (atomically) after every epoch; "" for none
   void validate() const;      // throws Error
@@ -118,9 +118,10 @@ class Model {
   // Continues a window of feature rows (`frames` x F, feature units, at the
   // model's rate; the last min(frames, model window) rows are the context) by
   // `steps` rows: the same normalisation, seed-mean shift, feedback and
-  // clamping to the training range as generate() (`clamp` false: no
-  // clamping). Returns steps x F.
-  std::vector<float> predict_series(const float* window, int frames, int steps, bool clamp = true) const;
+  // clamping to the training range as generate() (widened by `clamp_margin`
+  // on both sides, in normalised units; infinity: no clamping). Returns
+  // steps x F.
+  std::vector<float> predict_series(const float* window, int frames, int steps, float clamp_margin = 0.0f) const;
 
   // The network's raw next-frame output for `frames` x F normalised input
   // values (eval mode; no mean shift, no clamping): for golden tests.
