@@ -13,7 +13,7 @@ namespace motiongen::cli {
 struct ReproduceConfig {
   std::string mode;                       // quick, full or tiny
   double model_minutes = 0.5;             // time budget of each generator training
-  double grid_minutes = 0.25;             // ... of each Table 1 model
+  double grid_minutes = 0.2;              // ... of each Table 1 model
   int epochs = 1000;                      // upper bound; the budget stops training first
   int hidden = 240;                       // units of the main models
   std::vector<int> grid_layers = {1, 2, 3}, grid_units = {120, 240, 480};
@@ -21,7 +21,7 @@ struct ReproduceConfig {
   bool disc_variants = false;             // also expmap + DBA templates
   int recon_stride = 2;                   // one-step reconstruction: every N-th frame
   int repair_cases = 2;
-  int benchmark_minutes = 1;              // CMU-Mocap benchmark model (0: zero-velocity only)
+  double benchmark_minutes = 1.0;         // CMU-Mocap benchmark model's budget (0: a tiny model)
   static ReproduceConfig make(const std::string& mode);
 };
 

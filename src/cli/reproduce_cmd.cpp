@@ -36,7 +36,7 @@ ReproduceConfig ReproduceConfig::make(const std::string& mode) {
     c.disc_variants = true;
     c.recon_stride = 1;
     c.repair_cases = 4;
-    c.benchmark_minutes = 10;
+    c.benchmark_minutes = 12;
   } else if (mode == "tiny") {  // the test config: seconds, not minutes
     c.model_minutes = 0.01;
     c.grid_minutes = 0.01;
@@ -423,8 +423,13 @@ int run_reproduce(const ReproduceArgs& a) {
     json_job("repair-walk", "repair of masked joints (held-out walks)", {"eval", "repair", B + "walk.gen", "--manifest", ctx.manifest, "--style", "walk",
              "--trials", join(walk_test, ","), "--cases", std::to_string(c.repair_cases), "--seed", S, "--json"}, {"gen-walk-residual"});
   // The CMU-Mocap prediction benchmark (issue 6).
-  if (!ctx.benchmark_data.empty())
-    json_job("benchmark-cmu-mocap", "CMU-Mocap prediction benchmark", {"eval", "benchmark", "cmu-mocap", "--data", ctx.benchmark_data, "--json"}, {});
+  if (!ctx.benchmark_data.empty()) {
+    std::vector<std::string> args = {"eval", "benchmark", "cmu-mocap", "--data", ctx.benchmark_data, "--out", ctx.dir + "/benchmark",
+                                      "--seed", S, "--threads", "1", "--json"};
+    if (c.benchmark_minutes > 0) args.insert(args.end(), {"--max-minutes", fmt_minutes(c.benchmark_minutes)});
+    else args.insert(args.end(), {"--hidden", "8", "--epochs", "1", "--max-train-files", "1"});  // tiny
+    json_job("benchmark-cmu-mocap", "CMU-Mocap prediction benchmark (model trained on its train split)", args, {});
+  }
   else
     ctx.notes.push_back("CMU-Mocap benchmark: no prediction/cmu_mocap folder beside the manifest");
   // A transition job needs the bank complete: drop references to jobs that do not exist.

@@ -213,33 +213,66 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
             const Progress& progress, const std::string& resume) {
   s.validate();
   if (clips.empty()) throw Error("no training clips for style '" + style + "'");
+  const double fps = clips[0].clip.fps();
+  std::vector<TrainingSeries> series;
+  for (const TrainingClip& c : clips) {
+    if (std::abs(c.clip.fps() - fps) > 1e-6) throw Error("training clips at different frame rates");
+    for (int phase = 0; phase < s.rate_step; ++phase)
+      series.push_back({c.id, generator_features(subsample(c.clip, s.rate_step, phase))});
+  }
+  Model model = train_series(series, style, s, report, progress, resume);
+  model.impl()->fps = fps;
+  return model;
+}
+
+Model train_series(const std::vector<TrainingSeries>& series, const std::string& style, const Settings& s,
+                   TrainReport* report, const Progress& progress, const std::string& resume) {
+  s.validate();
+  if (series.empty()) throw Error("no training clips for style '" + style + "'");
   torch::manual_seed(s.seed);
   torch::set_num_threads(s.threads);
   Model model;
   Model::Impl& m = *model.impl();
   m.settings = s;
   m.style = style;
-  m.fps = clips[0].clip.fps();
-  // Validation split by trial (about 20 %, at least one clip, when there are 3+).
-  std::vector<int> order(clips.size());
+  m.fps = series[0].features.fps() * s.rate_step;
+  // Validation split by id (about 20 %, at least one id, when there are 3+),
+  // ids in order of first appearance.
+  std::vector<std::string> ids;
+  std::vector<int> group(series.size());
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const auto it = std::find(ids.begin(), ids.end(), series[i].id);
+    group[i] = static_cast<int>(it - ids.begin());
+    if (it == ids.end()) ids.push_back(series[i].id);
+    if (series[i].features.channel_names() != series[0].features.channel_names())
+      throw Error("training series with different feature layouts");
+    if (std::abs(series[i].features.fps() - series[0].features.fps()) > 1e-6) throw Error("training series at different frame rates");
+  }
+  std::vector<int> order(ids.size());
   std::iota(order.begin(), order.end(), 0);
   std::mt19937 rng(s.seed);
   std::shuffle(order.begin(), order.end(), rng);
-  const std::size_t nval = clips.size() >= 3 ? std::max<std::size_t>(1, clips.size() / 5) : 0;
-  std::vector<char> is_val(clips.size(), 0);
+  const std::size_t nval = ids.size() >= 3 ? std::max<std::size_t>(1, ids.size() / 5) : 0;
+  std::vector<char> is_val(ids.size(), 0);
   for (std::size_t k = 0; k < nval; ++k) is_val[static_cast<std::size_t>(order[k])] = 1;
   std::vector<Clip> train_feats, val_feats;
-  for (std::size_t i = 0; i < clips.size(); ++i) {
-    const Clip& c = clips[i].clip;
-    if (std::abs(c.fps() - m.fps) > 1e-6) throw Error("training clips at different frame rates");
-    for (int phase = 0; phase < s.rate_step; ++phase)
-      (is_val[i] ? val_feats : train_feats).push_back(generator_features(subsample(c, s.rate_step, phase)));
-    if (is_val[i] && report) report->val_clips.push_back(clips[i].id);
+  for (std::size_t i = 0; i < series.size(); ++i)
+    (is_val[static_cast<std::size_t>(group[i])] ? val_feats : train_feats).push_back(series[i].features);
+  if (report) {
+    report->val_clips.clear();
+    for (std::size_t g = 0; g < ids.size(); ++g)
+      if (is_val[g]) report->val_clips.push_back(ids[g]);
   }
   m.names = train_feats[0].channel_names();
   std::vector<const Clip*> ptrs;
   for (const Clip& c : train_feats) ptrs.push_back(&c);
   m.norm.fit(ptrs);
+  if (s.uniform_scale) {
+    float span = 0;
+    for (std::size_t k = 0; k < m.norm.min.size(); ++k) span = std::max(span, m.norm.max[k] - m.norm.min[k]);
+    if (span > 1e-6f)
+      for (std::size_t k = 0; k < m.norm.min.size(); ++k) m.norm.max[k] = m.norm.min[k] + span;
+  }
   const Windows tw = cut_windows(train_feats, m.norm, s), vw = cut_windows(val_feats, m.norm, s);
   if (tw.starts.empty())
     throw Error("no training clip of style '" + style + "' is long enough for a window of " + std::to_string(s.window) +
@@ -247,6 +280,11 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   const int F = static_cast<int>(m.names.size());
   const int len = s.model_window() + s.rollout;
   m.net = Net(F, s);
+  if (s.zero_init_output && s.arch == Arch::residual) {  // (with the paper's ReLU output it would never learn)
+    torch::NoGradGuard ng;
+    m.net->dense->weight.zero_();
+    m.net->dense->bias.zero_();
+  }
   torch::optim::Adam opt(m.net->parameters(), torch::optim::AdamOptions(s.lr).weight_decay(s.weight_decay));
   std::vector<torch::Tensor> best;
   double best_loss = std::numeric_limits<double>::infinity();
@@ -398,6 +436,43 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   return model;
 }
 
+namespace {
+
+// `steps` next frames (normalised, kept inside the training range [0, 1]
+// widened by `margin` on both sides and, with `widen_to_context`, to the
+// context's own values: a new performer's pose may sit outside the training
+// range, and clamping it into the range would pull it away from where the
+// seed is) after a normalised context of T x F, predictions fed back in.
+std::vector<float> rollout(const Model::Impl& m, const float* context, int T, int steps, float margin = 0.0f,
+                           bool widen_to_context = false) {
+  const int F = static_cast<int>(m.names.size());
+  torch::NoGradGuard ng;
+  torch::Tensor x = torch::from_blob(const_cast<float*>(context), {1, T, F}, torch::kFloat).clone();
+  torch::Tensor mean = m.settings.relative_to_seed_mean ? x.mean(1, true) : torch::zeros({1, 1, F});
+  std::vector<float> out(static_cast<std::size_t>(steps) * static_cast<std::size_t>(F));
+  torch::Tensor lo, hi;
+  if (widen_to_context) {
+    lo = std::get<0>(x.min(1)).clamp_max(-margin);
+    hi = std::get<0>(x.max(1)).clamp_min(1.0 + margin);
+  }
+  auto [y, h] = m.net->forward(x - mean, torch::Tensor());
+  for (int k = 0; k < steps; ++k) {
+    // Back to absolute normalised values, kept inside the allowed range.
+    torch::Tensor abs = y + mean.squeeze(1);
+    if (widen_to_context) abs = torch::max(torch::min(abs, hi), lo);
+    else if (std::isfinite(margin)) abs = abs.clamp(-margin, 1.0 + margin);
+    abs = abs.contiguous();
+    std::copy(abs.data_ptr<float>(), abs.data_ptr<float>() + F, out.begin() + static_cast<std::ptrdiff_t>(k) * F);
+    if (k + 1 == steps) break;
+    auto next = m.net->forward((abs - mean.squeeze(1)).unsqueeze(1), h);
+    y = next.first;
+    h = next.second;
+  }
+  return out;
+}
+
+}  // namespace
+
 Clip Model::generate(const Clip& seed, int frames) const {
   const Impl& m = *impl_;
   const Settings& s = m.settings;
@@ -415,26 +490,10 @@ Clip Model::generate(const Clip& seed, int frames) const {
   if (feats.channel_names() != m.names) throw Error("the seed clip's channels do not match the model's features");
   m.norm.apply(feats);
   const int F = feats.channels();
-  torch::NoGradGuard ng;
-  torch::Tensor x = torch::from_blob(feats.data().data(), {1, T, F}, torch::kFloat).clone();
-  torch::Tensor mean = s.relative_to_seed_mean ? x.mean(1, true) : torch::zeros({1, 1, F});
   const int steps = (frames + step - 1) / step;
-  std::vector<float> out(static_cast<std::size_t>(steps + 1) * static_cast<std::size_t>(F));
-  std::copy(feats.row(T - 1), feats.row(T - 1) + F, out.begin());
-  // Outputs stay inside the training range, widened to the seed's own values
-  // (a new performer's pose may sit outside the training range: clamping it
-  // into the range would pull it away from where the seed is).
-  const torch::Tensor lo = std::get<0>(x.min(1)).clamp_max(0.0), hi = std::get<0>(x.max(1)).clamp_min(1.0);
-  auto [y, h] = m.net->forward(x - mean, torch::Tensor());
-  for (int k = 0; k < steps; ++k) {
-    // Back to absolute normalised values.
-    torch::Tensor abs = torch::max(torch::min(y + mean.squeeze(1), hi), lo);
-    std::copy(abs.data_ptr<float>(), abs.data_ptr<float>() + F, out.begin() + static_cast<std::ptrdiff_t>(k + 1) * F);
-    if (k + 1 == steps) break;
-    auto next = m.net->forward((abs - mean.squeeze(1)).unsqueeze(1), h);
-    y = next.first;
-    h = next.second;
-  }
+  std::vector<float> out(feats.row(T - 1), feats.row(T - 1) + F);
+  const std::vector<float> pred = rollout(m, feats.data().data(), T, steps, 0.0f, true);
+  out.insert(out.end(), pred.begin(), pred.end());
   Clip gen(seed.skeleton(), m.names, seed.fps() / step, std::move(out), seed.angle_unit());
   m.norm.invert(gen);
   if (step > 1) gen = resample(gen, seed.fps());
@@ -467,6 +526,19 @@ Clip Model::generate(const Clip& seed, int frames) const {
   return result;
 }
 
+std::vector<float> Model::predict_series(const float* window, int frames, int steps, float clamp_margin) const {
+  const Impl& m = *impl_;
+  if (frames < 1 || steps < 1) throw Error("predict_series needs at least one context frame and one step");
+  const int F = static_cast<int>(m.names.size());
+  const int T = std::min(m.settings.model_window(), frames);
+  const float* first = window + static_cast<std::ptrdiff_t>(frames - T) * F;
+  Clip ctx(nullptr, m.names, m.fps / m.settings.rate_step, std::vector<float>(first, first + static_cast<std::ptrdiff_t>(T) * F));
+  m.norm.apply(ctx);
+  Clip pred(nullptr, m.names, ctx.fps(), rollout(m, ctx.data().data(), T, steps, clamp_margin));
+  m.norm.invert(pred);
+  return pred.data();
+}
+
 void Model::save(const std::string& path) const {
   const Impl& m = *impl_;
   const Settings& s = m.settings;
@@ -475,7 +547,8 @@ void Model::save(const std::string& path) const {
                    {"window", s.window}, {"rate_step", s.rate_step}, {"rollout", s.rollout},
                    {"relative_to_seed_mean", s.relative_to_seed_mean}, {"relu_output", s.relu_output},
                    {"clip_grad", s.clip_grad}, {"epochs", s.epochs}, {"batch", s.batch}, {"lr", s.lr},
-                   {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride}};
+                   {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride},
+                   {"uniform_scale", s.uniform_scale}, {"zero_init_output", s.zero_init_output}};
   j["style"] = m.style;
   j["fps"] = m.fps;
   j["features"] = m.names;
@@ -517,6 +590,8 @@ Model Model::load(const std::string& path) {
     s.weight_decay = js.at("weight_decay").get<double>();
     s.seed = js.at("seed").get<unsigned>();
     s.window_stride = js.at("window_stride").get<int>();
+    s.uniform_scale = js.value("uniform_scale", false);  // absent in older files
+    s.zero_init_output = js.value("zero_init_output", false);
     s.validate();
     m.style = j.at("style").get<std::string>();
     m.fps = j.at("fps").get<double>();

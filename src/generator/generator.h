@@ -51,6 +51,13 @@ struct Settings {
   int threads = 2;
   double max_minutes = 0;     // <= 0: no time budget
   int window_stride = 2;      // model frames between training windows
+  // Normalisation: false, min-max per channel to [0, 1]; true, each channel
+  // shifted by its minimum and all divided by one span (the largest range), so
+  // the loss weighs every channel in its own units (the benchmark's metric).
+  bool uniform_scale = false;
+  // Residual only (ignored by paper): start training from a zero output layer
+  // (the untrained model is zero-velocity; only its deviations are learnt).
+  bool zero_init_output = false;
   std::string checkpoint;     // written (atomically) after every epoch; "" for none
   void validate() const;      // throws Error
   static Settings paper();    // the paper's architecture and settings
@@ -60,6 +67,13 @@ struct Settings {
 struct TrainingClip {
   std::string id;       // trial id; the validation split never splits one
   Clip clip;            // AMC clip, full skeleton layout
+};
+
+// A generic feature series (frames x F at the model's rate, any channel
+// names; no skeleton needed), e.g. the benchmark's expmap rows.
+struct TrainingSeries {
+  std::string id;       // file or trial: the validation split never splits one id
+  Clip features;        // all series share one channel layout and rate
 };
 
 struct EpochReport {
@@ -100,6 +114,14 @@ class Model {
 
   void save(const std::string& path) const;
   static Model load(const std::string& path);
+
+  // Continues a window of feature rows (`frames` x F, feature units, at the
+  // model's rate; the last min(frames, model window) rows are the context) by
+  // `steps` rows: the same normalisation, seed-mean shift, feedback and
+  // clamping to the training range as generate() (widened by `clamp_margin`
+  // on both sides, in normalised units; infinity: no clamping). Returns
+  // steps x F.
+  std::vector<float> predict_series(const float* window, int frames, int steps, float clamp_margin = 0.0f) const;
 
   // The network's raw next-frame output for `frames` x F normalised input
   // values (eval mode; no mean shift, no clamping): for golden tests.
@@ -150,6 +172,14 @@ using Progress = std::function<void(const EpochReport&, int total_epochs)>;
 // as an uninterrupted run.
 Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings,
             TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
+
+// The training core: `series` already holds the features (validation split
+// by id, about 20 % of the ids when there are 3+; min-max normalisation fit
+// on the training part). train() is this on the AMC clips' generator features
+// (every rate_step-th frame, all phases). The model's fps() is the series
+// rate times rate_step.
+Model train_series(const std::vector<TrainingSeries>& series, const std::string& style, const Settings& settings,
+                   TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
 
 // Timing helpers for bench/generator_bench (random data, `threads` torch
 // threads): seconds per training step (forward, backward, Adam) of a batch of
