@@ -95,11 +95,11 @@ bool plot_bars(const std::string& png, const std::vector<std::string>& categorie
   write_file_atomic(base + ".tsv", data);
   std::string plot = "plot ";
   for (std::size_t k = 0; k < series.size(); ++k)
-    plot += (k ? ", " : "") + quoted(base + ".tsv") + " using " + std::to_string(k + 2) + (k == 0 ? ":xtic(1)" : "") + " title " + quoted(series[k]);
+    plot += (k ? ", " : "") + quoted(base + ".tsv") + " skip 1 using " + std::to_string(k + 2) + (k == 0 ? ":xtic(1)" : "") + " title " + quoted(series[k]);
   const std::string script = "set terminal pngcairo noenhanced size 900,500 font 'sans,10'\nset output " + quoted(png) + "\nset title " +
                              quoted(title) + "\nset ylabel " + quoted(ylabel) +
                              "\nset style data histogram\nset style histogram cluster gap 1\nset style fill solid 0.8 border -1\n"
-                             "set yrange [0:*]\nset key top left\nset grid ytics\n" + plot + "\n";
+                             "set datafile separator '\\t'\nset yrange [0:105]\nset key outside bottom center horizontal\nset grid ytics\n" + plot + "\n";
   write_file_atomic(base + ".gp", script);
   return run_gnuplot(base + ".gp");
 }
