@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <ATen/CPUGeneratorImpl.h>
+#include <malloc.h>
 
 #include "features/features.h"
 #include "mocap/container.h"
@@ -49,6 +50,16 @@ Settings Settings::paper() {
 }
 
 namespace {
+
+// Training allocates and frees the same large activation buffers every step;
+// glibc returns blocks above its mmap threshold to the system each time, and
+// the page faults of getting them back cost ~5 % of a step. Keeping them in the
+// heap (a higher mmap and trim threshold, process-wide, like the thread count)
+// avoids that. Measured by bench/generator_bench.
+void keep_training_buffers() {
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
 
 const ContainerKind kKind{"MOTIONGEN-GEN\n\0\0", 1, "generator model"};
 
@@ -231,6 +242,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   if (series.empty()) throw Error("no training clips for style '" + style + "'");
   torch::manual_seed(s.seed);
   torch::set_num_threads(s.threads);
+  keep_training_buffers();
   Model model;
   Model::Impl& m = *model.impl();
   m.settings = s;
@@ -653,6 +665,7 @@ Model Model::from_parameters(const Settings& settings, const std::vector<std::st
 double time_training_step(const Settings& settings, int features, int batch, int frames, int reps) {
   torch::manual_seed(1);
   torch::set_num_threads(settings.threads);
+  keep_training_buffers();
   Net net(features, settings);
   net->train();
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(settings.lr).weight_decay(settings.weight_decay));
