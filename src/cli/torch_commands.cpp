@@ -274,7 +274,24 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
   if (!a.model.empty() || (!saved.empty() && fs::exists(saved, ec))) {
     const std::string path = a.model.empty() ? saved : a.model;
     model = g::Model::load(path);
-    if (a.model.empty()) std::fprintf(stderr, "motiongen: reusing %s (delete it to train again)\n", path.c_str());
+    if (a.model.empty()) {
+      // A saved model is reused only for the command that made it.
+      const g::Settings& ms = model.settings();
+      std::string diff;
+      auto check = [&](const char* name, const std::string& saved_v, const std::string& asked) {
+        if (saved_v != asked) diff += std::string(diff.empty() ? "" : ", ") + name + " " + saved_v + " (asked " + asked + ")";
+      };
+      check("--arch", g::arch_name(ms.arch), a.arch);
+      check("--layers", std::to_string(ms.layers), std::to_string(a.layers));
+      check("--hidden", std::to_string(ms.hidden), std::to_string(a.hidden));
+      check("--seed", std::to_string(ms.seed), std::to_string(a.seed));
+      check("--batch", std::to_string(ms.batch), std::to_string(a.batch));
+      check("--window-stride", std::to_string(ms.window_stride), std::to_string(a.window_stride));
+      check("--norm", ms.uniform_scale ? "uniform" : "minmax", a.norm);
+      if (!diff.empty())
+        throw Error("the saved model was trained with other settings: " + diff + "; delete it or use another --out", path);
+      std::fprintf(stderr, "motiongen: reusing %s (delete it to train again)\n", path.c_str());
+    }
     info["file"] = path;
     info["trained_in_this_run"] = false;
   } else {

@@ -145,10 +145,13 @@ cli_test(benchmark_cmu_mocap_model 0
 set_tests_properties(cli.benchmark_cmu_mocap_model PROPERTIES FIXTURES_SETUP cli_cmu_bench)
 # A re-run reuses the saved model (and says so), --model evaluates a given file.
 cli_test(benchmark_cmu_mocap_reuse 0 "trained_in_this_run.:false" "reusing .*cmu_bench/cmu_mocap[.]gen"
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} ${TINY_BENCH} --out ${FIX}/cmu_bench --json)
+# ... but not for other settings: that is an error naming the difference.
+cli_test(benchmark_cmu_mocap_reuse_other_settings 2 - "^motiongen: error: [^ ]*cmu_mocap[.]gen: the saved model was trained with other settings: --hidden 8 .asked 256."
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --out ${FIX}/cmu_bench --json)
 cli_test(benchmark_cmu_mocap_given_model 0 "^walking$" EMPTY
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --model ${FIX}/cmu_bench/cmu_mocap.gen)
-set_tests_properties(cli.benchmark_cmu_mocap_reuse cli.benchmark_cmu_mocap_given_model PROPERTIES
+set_tests_properties(cli.benchmark_cmu_mocap_reuse cli.benchmark_cmu_mocap_reuse_other_settings cli.benchmark_cmu_mocap_given_model PROPERTIES
                      FIXTURES_REQUIRED "cli_fixtures;cli_cmu_bench")
 cli_gen_test(benchmark_cmu_mocap_not_a_benchmark_model 2 - "^motiongen: error: .*not a CMU-Mocap benchmark model"
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --model ${FIX}/walk.gen)
