@@ -104,12 +104,10 @@ int run_eval(const EvalArgs& a) {
     known_filter.dataset = all_filter.dataset = "HDM05";
   }
   known_filter.styles = styles;
-  auto known = load_dataset(m, m.root, known_filter);
-  std::vector<DatasetClip> unknown;
-  if (a.dataset == "cmu") {
-    for (auto& c : load_dataset(m, m.root, all_filter))
-      if (std::find(styles.begin(), styles.end(), c.row->style) == styles.end()) unknown.push_back(std::move(c));
-  }
+  // CMU: every clip is read once, then split into the known styles and the rest.
+  std::vector<DatasetClip> known, unknown;
+  for (auto& c : load_dataset(m, m.root, a.dataset == "cmu" ? all_filter : known_filter))
+    (std::find(styles.begin(), styles.end(), c.row->style) != styles.end() ? known : unknown).push_back(std::move(c));
   discriminator::Settings s;
   s.method = a.method == "dba" ? discriminator::TemplateMethod::dba : discriminator::TemplateMethod::paper;
   s.features = features::kind_from_name(a.features);

@@ -211,9 +211,9 @@ std::vector<std::string> write_time_splits(const Manifest& m, const std::vector<
   for (const TimeSplit& s : splits) {
     DatasetFilter f;
     f.styles = {s.style};
+    f.trials = {s.trial};
     const auto clips = load_dataset(m, m.root, f);
     for (const DatasetClip& c : clips) {
-      if (c.row->subject + "_" + c.row->trial != s.trial) continue;
       const int n = c.clip.frames();
       const int train = static_cast<int>(0.7 * n), gap = 240;
       if (n - train - gap < 2) continue;
@@ -257,7 +257,7 @@ int run_reproduce(const ReproduceArgs& a) {
   fs::create_directories(ctx.dir + "/bank");
   std::set<std::string> have;  // trial ids in the manifest
   for (const auto& r : m.rows)
-    if (!r.trial.empty()) have.insert(r.subject + "_" + r.trial);
+    if (!r.trial.empty()) have.insert(trial_id(r));
   auto present = [&](const std::vector<std::string>& trials, const std::string& what) {
     std::vector<std::string> out;
     for (const auto& t : trials)
@@ -412,12 +412,15 @@ int run_reproduce(const ReproduceArgs& a) {
     recon("fig9-run-leap", "Fig. 9: r-humerus across run -> leap (49_04)", B + "run.gen", "run (mixed with leap)", leap, "rhumerus.rx", "gen-run-residual", 1);
   // Transitions and repair.
   if (!walk_train.empty() && !run_train.empty()) {
+    // A transition job waits for the whole bank (the slow-walk model too, when there is one).
+    std::vector<std::string> bank_jobs = {"gen-walk-residual", "gen-run-residual"};
+    if (!slow_parts.empty()) bank_jobs.push_back("gen-slow-residual");
     if (!walk_test.empty())
       json_job("transitions-walk-run", "transitions walk -> run", {"eval", "transitions", "--bank", B, "--manifest", ctx.manifest, "--styles", "walk,run",
-               "--trials", join(walk_test, ","), "--frames", "240", "--seed-frames", "120", "--json"}, {"gen-walk-residual", "gen-run-residual", "gen-slow-residual"});
+               "--trials", join(walk_test, ","), "--frames", "240", "--seed-frames", "120", "--json"}, bank_jobs);
     if (!run_test.empty())
       json_job("transitions-run-walk", "transitions run -> walk", {"eval", "transitions", "--bank", B, "--manifest", ctx.manifest, "--styles", "run,walk",
-               "--trials", join(run_test, ","), "--frames", "240", "--seed-frames", "120", "--json"}, {"gen-walk-residual", "gen-run-residual", "gen-slow-residual"});
+               "--trials", join(run_test, ","), "--frames", "240", "--seed-frames", "120", "--json"}, bank_jobs);
   }
   if (!walk_train.empty() && !walk_test.empty())
     json_job("repair-walk", "repair of masked joints (held-out walks)", {"eval", "repair", B + "walk.gen", "--manifest", ctx.manifest, "--style", "walk",
@@ -432,13 +435,6 @@ int run_reproduce(const ReproduceArgs& a) {
   }
   else
     ctx.notes.push_back("CMU-Mocap benchmark: no prediction/cmu_mocap folder beside the manifest");
-  // A transition job needs the bank complete: drop references to jobs that do not exist.
-  for (Job& j : jobs) {
-    std::vector<std::string> keep;
-    for (const auto& d : j.after)
-      if (std::any_of(jobs.begin(), jobs.end(), [&](const Job& o) { return o.name == d; })) keep.push_back(d);
-    j.after = keep;
-  }
   std::fprintf(stderr, "reproduce (%s): %zu jobs, %d side by side, models trained under %s min each (Table 1: %s min)\n", c.mode.c_str(),
                jobs.size(), a.threads, fmt_minutes(c.model_minutes).c_str(), fmt_minutes(c.grid_minutes).c_str());
   const std::string exe = fs::canonical("/proc/self/exe").string();

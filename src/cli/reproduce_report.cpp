@@ -3,6 +3,7 @@
 // paper's numbers, with figures drawn by gnuplot.
 #include <cmath>
 #include <ctime>
+#include <map>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -33,33 +34,26 @@ constexpr PaperTable1Row kPaperTable1[] = {
 const char* const kPaperCrucial = "root, lfemur, ltibia, lfoot, rfemur, rtibia, rfoot, lowerback, upperback, thorax, lowerneck, "
                                   "upperneck, head, lhumerus, lradius, rhumerus, rradius";
 
+// The JSON each job wrote (its stdout file, or summary.json of its folder),
+// read once; null for a job that is missing, failed or wrote no JSON.
 class Results {
  public:
-  Results(const ReproduceContext& ctx, const std::vector<Job>& jobs) : ctx_(ctx), jobs_(jobs) {}
-  const Job* job(const std::string& name) const {
-    for (const Job& j : jobs_)
-      if (j.name == name) return &j;
-    return nullptr;
-  }
-  // The JSON a job wrote (its stdout file, or summary.json of its folder); null when missing.
-  json get(const std::string& name) const {
-    const Job* j = job(name);
-    if (!j || (j->status != "done" && j->status != "reused")) return nullptr;
-    const std::string file = !j->stdout_file.empty() ? j->stdout_file : j->creates;
-    try {
-      return json::parse(read_file(file));
-    } catch (const std::exception&) {
-      return nullptr;
+  explicit Results(const std::vector<Job>& jobs) {
+    for (const Job& j : jobs) {
+      if (j.status != "done" && j.status != "reused") continue;
+      try {
+        parsed_[j.name] = json::parse(read_file(!j.stdout_file.empty() ? j.stdout_file : j.creates));
+      } catch (const std::exception&) {
+      }
     }
   }
-  std::string status(const std::string& name) const {
-    const Job* j = job(name);
-    return j ? j->status : "not planned";
+  json get(const std::string& name) const {
+    const auto it = parsed_.find(name);
+    return it == parsed_.end() ? json(nullptr) : it->second;
   }
 
  private:
-  const ReproduceContext& ctx_;
-  const std::vector<Job>& jobs_;
+  std::map<std::string, json> parsed_;
 };
 
 double num(const json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
@@ -186,11 +180,12 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
               "(other trials of subject 35, and subject 02).");
   // Goal runs.
   r.heading("Held-out walks and slow walks against the four baselines", 3);
+  const std::string seed1 = std::to_string(ctx.seed), seed2 = std::to_string(ctx.seed + 1);
   std::vector<std::vector<std::string>> goal;
   for (const auto& [name, label] : std::vector<std::pair<std::string, std::string>>{
-           {"goal-walk-residual", "walk, residual, seed 1"}, {"goal-walk-residual-seed2", "walk, residual, seed 2"},
-           {"goal-walk-paper", "walk, paper"}, {"goal-slow-residual", "slow walk, residual, seed 1"},
-           {"goal-slow-residual-seed2", "slow walk, residual, seed 2"}, {"goal-slow-paper", "slow walk, paper"}})
+           {"goal-walk-residual", "walk, residual, seed " + seed1}, {"goal-walk-residual-seed2", "walk, residual, seed " + seed2},
+           {"goal-walk-paper", "walk, paper"}, {"goal-slow-residual", "slow walk, residual, seed " + seed1},
+           {"goal-slow-residual-seed2", "slow walk, residual, seed " + seed2}, {"goal-slow-paper", "slow walk, paper"}})
     goal.push_back({label, beats_all(res.get(name))});
   r.table({"run", "below all four baselines at every horizon?"}, goal,
           "Goal: below zero-velocity, constant velocity, seed mean and nearest neighbour, with two training seeds.");
@@ -241,7 +236,6 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
   r.table({"model", "walk MSE", "run MSE", "walk RMSE deg", "run RMSE deg"}, t5,
           "Mean ± sd over held-out clips (walk: 35_01-03, 02_01-02; run: 09_08-09).");
   // Figures 8 and 9.
-  fs::create_directories(ctx.dir + "/figures");
   auto curve_fig = [&](const std::string& name, const std::string& png, const std::string& title, const std::string& caption) {
     const json j = res.get(name);
     if (j.is_null() || j["per_clip"].empty() || !j["per_clip"][0].contains("curve")) return;
@@ -310,7 +304,7 @@ void benchmark_section(eval::Report& r, const Results& res) {
 }  // namespace
 
 void write_reproduction_report(const ReproduceContext& ctx, const std::vector<Job>& jobs) {
-  const Results res(ctx, jobs);
+  const Results res(jobs);
   fs::create_directories(ctx.dir + "/figures");
   eval::Report r;
   r.heading("motiongen: reproduction of Liu & Wu 2023, \"Multi-task motion generation\"", 1);

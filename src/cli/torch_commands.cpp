@@ -42,14 +42,10 @@ int run_train(const TrainArgs& a) {
   f.styles = {a.style};
   f.subjects = split_list(a.subjects);
   f.exclude_subjects = split_list(a.exclude);
-  const auto trials = split_list(a.trials);
+  f.trials = split_list(a.trials);
   const std::string root = a.root.empty() ? m.root : a.root;
   std::vector<g::TrainingClip> clips;
-  for (auto& c : load_dataset(m, root, f)) {
-    const std::string id = c.row->subject + "_" + c.row->trial;
-    if (!trials.empty() && std::find(trials.begin(), trials.end(), id) == trials.end()) continue;
-    clips.push_back({id, std::move(c.clip)});
-  }
+  for (auto& c : load_dataset(m, root, f)) clips.push_back({trial_id(*c.row), std::move(c.clip)});
   if (clips.empty()) throw Error("no AMC clip of style '" + a.style + "' matches", a.manifest);
   g::Settings s = a.arch == "paper" ? g::Settings::paper() : g::Settings{};
   s.layers = a.layers;
@@ -128,8 +124,7 @@ Clip load_seed(const std::string& path, const std::string& asf, int seed_frames)
   if (seed_frames > 0) {
     if (seed_frames > seed.frames())
       throw Error("--seed-frames " + std::to_string(seed_frames) + " exceeds the clip's " + std::to_string(seed.frames()) + " frames", path);
-    std::vector<float> d(seed.row(0), seed.row(seed_frames));
-    seed = Clip(seed.skeleton(), seed.channel_names(), seed.fps(), std::move(d), seed.angle_unit());
+    seed = frame_range(seed, 0, seed_frames);
   }
   return seed;
 }
@@ -201,7 +196,7 @@ int run_eval_generator(const GenEvalArgs& a) {
   const auto trials = split_list(a.trials);
   std::vector<DatasetClip> test;
   for (const auto& c : all)
-    if (trials.empty() || std::find(trials.begin(), trials.end(), c.row->subject + "_" + c.row->trial) != trials.end())
+    if (trials.empty() || std::find(trials.begin(), trials.end(), trial_id(*c.row)) != trials.end())
       test.push_back(c);
   eval::GeneratorEvalSettings s;
   s.seed_frames = a.seed_frames;

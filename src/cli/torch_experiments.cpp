@@ -14,18 +14,13 @@
 namespace motiongen::cli {
 namespace {
 
-std::string trial_id(const DatasetClip& c) { return c.row->subject + "_" + c.row->trial; }
-
 // Clips of `styles` in the manifest, then only `trials` (if given).
 std::vector<DatasetClip> clips_of(const Manifest& m, const std::vector<std::string>& styles, const std::string& trials,
                                   const std::string& manifest_path) {
   DatasetFilter f;
   f.styles = styles;
-  auto all = load_dataset(m, m.root, f);
-  const auto keep = split_list(trials);
-  std::vector<DatasetClip> out;
-  for (auto& c : all)
-    if (keep.empty() || std::find(keep.begin(), keep.end(), trial_id(c)) != keep.end()) out.push_back(std::move(c));
+  f.trials = split_list(trials);
+  auto out = load_dataset(m, m.root, f);
   if (out.empty()) throw Error("no AMC clip of the style(s) and trials asked for", manifest_path);
   return out;
 }
@@ -90,8 +85,14 @@ int run_transitions(const TransitionArgs& a) {
   s.frames = a.frames;
   s.seed_frames = a.seed_frames;
   s.validate();
-  const auto seeds = clips_of(m, {s.styles.front()}, a.trials, a.manifest);
+  // Every clip of the styles is read once; the seeds are those of the first style (and trials).
   const auto real = clips_of(m, s.styles, "", a.manifest);
+  const auto keep = split_list(a.trials);
+  std::vector<DatasetClip> seeds;
+  for (const auto& c : real)
+    if (c.row->style == s.styles.front() && (keep.empty() || std::find(keep.begin(), keep.end(), trial_id(*c.row)) != keep.end()))
+      seeds.push_back(c);
+  if (seeds.empty()) throw Error("no AMC clip of the style(s) and trials asked for", a.manifest);
   const eval::TransitionReport r = eval::transition_experiment(bank, seeds, real, s);
   if (a.json) {
     std::printf("%s\n", eval::transition_json(r).c_str());

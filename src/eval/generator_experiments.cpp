@@ -27,18 +27,6 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 std::string clip_name(const DatasetClip& c) { return c.row ? c.row->path : std::string(); }
 
-// Rotational channels of the named bones.
-std::vector<int> bone_channels(const Clip& clip, const std::vector<std::string>& bones) {
-  std::vector<int> out;
-  for (int c = 0; c < clip.channels(); ++c) {
-    const std::string& n = clip.channel_names()[static_cast<std::size_t>(c)];
-    if (!is_rotation_channel(n)) continue;
-    const std::string bone = n.substr(0, n.find('.'));
-    if (std::find(bones.begin(), bones.end(), bone) != bones.end()) out.push_back(c);
-  }
-  return out;
-}
-
 }  // namespace
 
 void ReconstructionSettings::validate() const {
@@ -75,12 +63,12 @@ ReconstructionReport reconstruct(const generator::Model& model, const std::vecto
       const int end = t - s.ahead + 1;  // the true past ends before this frame
       const int from = std::max(0, end - lookback);
       const Clip gen = model.generate(frame_range(clip, from, end - from), s.ahead);
-      const Clip pred = frame_range(gen, s.ahead - 1, 1);
+      const int k = s.ahead - 1;  // the predicted frame t
       double se = 0, sd = 0;
       int ne = 0, nd = 0;
       for (int c = 0; c < C; ++c) {
         const bool rot = is_rotation_channel(clip.channel_names()[static_cast<std::size_t>(c)]);
-        double d = static_cast<double>(pred.at(0, c)) - clip.at(t, c);
+        double d = static_cast<double>(gen.at(k, c)) - clip.at(t, c);
         double tv = clip.at(t, c);
         if (rot) {
           d = wrap180(d);
@@ -105,7 +93,7 @@ ReconstructionReport reconstruct(const generator::Model& model, const std::vecto
         const double ref = clip.at(t, curve);
         cr.actual.push_back(clip.at(t, curve));
         // The prediction on the truth's branch of whole turns.
-        cr.predicted.push_back(static_cast<float>(ref + wrap180(pred.at(0, curve) - ref)));
+        cr.predicted.push_back(static_cast<float>(ref + wrap180(gen.at(k, curve) - ref)));
       }
       ++cr.frames;
     }
@@ -243,12 +231,6 @@ void TransitionSettings::validate() const {
 
 namespace {
 
-Clip concat(const Clip& a, const Clip& b) {
-  std::vector<float> d = a.data();
-  d.insert(d.end(), b.data().begin(), b.data().end());
-  return Clip(a.skeleton(), a.channel_names(), a.fps(), std::move(d), a.angle_unit());
-}
-
 // Max pose speed of the steps within +-around of the step into frame `boundary`.
 double peak_at(const std::vector<double>& speed, int boundary, int around) {
   double p = 0;
@@ -302,7 +284,7 @@ TransitionReport transition_experiment(const generator::Bank& bank, const std::v
       if (c->row != dc.row && c->clip.channel_names() == seed.channel_names()) other = c;
     }
     if (other) {
-      tc.naive_peak = peak_at(pose_speed(concat(seed, other->clip)), s.seed_frames, s.around);
+      tc.naive_peak = peak_at(pose_speed(concat_frames(seed, other->clip)), s.seed_frames, s.around);
       naive_within += tc.naive_peak <= rep.real_p99;
     } else {
       tc.naive_peak = std::nan("");

@@ -528,7 +528,7 @@ Clip Model::generate(const Clip& seed, int frames) const {
     result.at(f, ty) = gen.at(g, hy);
   }
   // Whole-turn shifts so each rotation continues the seed's last value.
-  const double turn = seed.angle_unit() == AngleUnit::degrees ? 360.0 : 2 * kPi;
+  const double turn = full_turn(seed);
   for (int c = 0; c < result.channels(); ++c) {
     if (!is_rotation_channel(result.channel_names()[static_cast<std::size_t>(c)])) continue;
     const double k = std::round((seed.at(last, c) - result.at(0, c)) / turn);

@@ -45,24 +45,6 @@ Bank load_bank(const std::string& dir) {
 
 namespace {
 
-Clip concat(const Clip& a, const Clip& b) {
-  std::vector<float> d = a.data();
-  d.insert(d.end(), b.data().begin(), b.data().end());
-  return Clip(a.skeleton(), a.channel_names(), a.fps(), std::move(d), a.angle_unit());
-}
-
-std::vector<int> channels_of(const Clip& clip, const std::vector<std::string>& bones) {
-  std::vector<int> out;
-  for (const std::string& b : bones) {
-    const int bone = clip.skeleton()->find_bone(b);
-    if (bone < 0) throw Error("no bone '" + b + "' in the skeleton");
-    const Bone& bn = clip.skeleton()->bone(bone);
-    if (bn.dofs.empty()) throw Error("bone '" + b + "' has no DOF to repair");
-    for (std::size_t d = 0; d < bn.dofs.size(); ++d) out.push_back(bn.first_channel + static_cast<int>(d));
-  }
-  return out;
-}
-
 void check_gap(const Clip& clip, int first, int last) {
   if (first < 0 || last < first || last >= clip.frames())
     throw Error("gap frames " + std::to_string(first + 1) + "-" + std::to_string(last + 1) + " are outside the clip's " +
@@ -74,7 +56,7 @@ void check_gap(const Clip& clip, int first, int last) {
 Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model*, int>>& parts, int blend_frames) {
   if (blend_frames < 0) throw Error("blend frames must be >= 0");
   Clip out = seed;
-  const double turn = seed.angle_unit() == AngleUnit::degrees ? 360.0 : 2 * kPi;
+  const double turn = full_turn(seed);
   for (const auto& [model, frames] : parts) {
     Clip gen = model->generate(out, frames);
     // Seam: the first frames ease from the previous motion carried on at its
@@ -91,7 +73,7 @@ Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model
           gen.at(i, c) = static_cast<float>((1 - w) * ext + w * gen.at(i, c));
         }
       }
-    out = concat(out, gen);
+    out = concat_frames(out, gen);
   }
   return out;
 }
@@ -99,9 +81,8 @@ Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model
 Clip repair(const Model& model, const Clip& clip, const std::vector<std::string>& bones, int first, int last) {
   check_gap(clip, first, last);
   if (first < 1) throw Error("repair needs at least one frame before the gap");
-  const std::vector<int> ch = channels_of(clip, bones);
-  std::vector<float> d(clip.row(0), clip.row(first));
-  const Clip before(clip.skeleton(), clip.channel_names(), clip.fps(), std::move(d), clip.angle_unit());
+  const std::vector<int> ch = bone_channels(clip, bones);
+  const Clip before = frame_range(clip, 0, first);
   const int n = last - first + 1;
   const bool has_after = last + 1 < clip.frames();
   const Clip pred = model.generate(before, n + (has_after ? 1 : 0));
@@ -116,7 +97,7 @@ Clip repair(const Model& model, const Clip& clip, const std::vector<std::string>
 
 Clip repair_linear(const Clip& clip, const std::vector<std::string>& bones, int first, int last) {
   check_gap(clip, first, last);
-  const std::vector<int> ch = channels_of(clip, bones);
+  const std::vector<int> ch = bone_channels(clip, bones);
   Clip out = clip;
   const int a = std::max(0, first - 1), b = std::min(clip.frames() - 1, last + 1);
   for (int c : ch)
@@ -132,7 +113,7 @@ Clip repair_linear(const Clip& clip, const std::vector<std::string>& bones, int 
 Clip repair_cubic(const Clip& clip, const std::vector<std::string>& bones, int first, int last) {
   check_gap(clip, first, last);
   if (first < 1 || last + 1 >= clip.frames()) return repair_linear(clip, bones, first, last);
-  const std::vector<int> ch = channels_of(clip, bones);
+  const std::vector<int> ch = bone_channels(clip, bones);
   Clip out = clip;
   const int a = first - 1, b = last + 1;
   const int a0 = std::max(0, a - 1), b1 = std::min(clip.frames() - 1, b + 1);

@@ -84,11 +84,7 @@ std::vector<std::string> rotational_channel_names(const Skeleton& skeleton) {
   return out;
 }
 
-namespace {
-
 double full_turn(const Clip& clip) { return clip.angle_unit() == AngleUnit::degrees ? 360.0 : 2 * kPi; }
-
-}  // namespace
 
 void unwrap_angles(Clip& clip) {
   const double turn = full_turn(clip);
@@ -129,6 +125,25 @@ Clip frame_range(const Clip& clip, int first, int count) {
   std::vector<float> d(clip.row(0) + static_cast<std::size_t>(first) * static_cast<std::size_t>(clip.channels()),
                        clip.row(0) + static_cast<std::size_t>(first + count) * static_cast<std::size_t>(clip.channels()));
   return Clip(clip.skeleton(), clip.channel_names(), clip.fps(), std::move(d), clip.angle_unit());
+}
+
+Clip concat_frames(const Clip& a, const Clip& b) {
+  if (a.channel_names() != b.channel_names()) throw Error("cannot join clips with different channels");
+  std::vector<float> d = a.data();
+  d.insert(d.end(), b.data().begin(), b.data().end());
+  return Clip(a.skeleton(), a.channel_names(), a.fps(), std::move(d), a.angle_unit());
+}
+
+std::vector<int> bone_channels(const Clip& clip, const std::vector<std::string>& bones) {
+  std::vector<int> out;
+  for (const std::string& b : bones) {
+    const int bone = clip.skeleton()->find_bone(b);
+    if (bone < 0) throw Error("no bone '" + b + "' in the skeleton");
+    const Bone& bn = clip.skeleton()->bone(bone);
+    if (bn.dofs.empty()) throw Error("bone '" + b + "' has no DOF to repair");
+    for (std::size_t d = 0; d < bn.dofs.size(); ++d) out.push_back(bn.first_channel + static_cast<int>(d));
+  }
+  return out;
 }
 
 Clip resample(const Clip& clip, double fps) {

@@ -81,6 +81,9 @@ inline Clip feature_channels(const Clip& clip) {
   return select_channels(clip, rotational_channel_names(*clip.skeleton()));
 }
 
+// A full turn in the clip's angle unit: 360 (degrees) or 2 pi (radians).
+double full_turn(const Clip& clip);
+
 // Adds multiples of 360 degrees (2 pi for radians) along each rotation channel
 // so that no frame-to-frame step exceeds half a turn.
 void unwrap_angles(Clip& clip);
@@ -92,6 +95,13 @@ void wrap_median(Clip& clip);
 // Frames [first, first + count) as a clip of their own (throws Error when the
 // range is outside the clip).
 Clip frame_range(const Clip& clip, int first, int count);
+
+// The frames of `a` followed by those of `b` (same channels; throws Error otherwise).
+Clip concat_frames(const Clip& a, const Clip& b);
+
+// The channels of the named bones (in the skeleton's layout), bone by bone;
+// throws Error for an unknown bone or a bone without DOF.
+std::vector<int> bone_channels(const Clip& clip, const std::vector<std::string>& bones);
 
 // Linear resampling to `fps` over the same time span (frame 0 stays at t=0;
 // the last frame is the last sample time not past the input's last frame).

@@ -33,6 +33,8 @@ std::string lower(std::string s) {
 }
 }  // namespace
 
+std::string trial_id(const ManifestRow& row) { return row.subject + "_" + row.trial; }
+
 std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::string& root, const DatasetFilter& filter) {
   std::map<std::string, std::shared_ptr<const Skeleton>> skeletons;
   std::vector<DatasetClip> out;
@@ -42,6 +44,7 @@ std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::strin
     if (!filter.styles.empty() && !contains(filter.styles, row.style)) continue;
     if (!filter.subjects.empty() && !contains(filter.subjects, row.subject)) continue;
     if (contains(filter.exclude_subjects, row.subject)) continue;
+    if (!filter.trials.empty() && !contains(filter.trials, trial_id(row))) continue;
     if (row.skeleton.empty()) throw Error("manifest row has no skeleton column", row.path);
     auto& sk = skeletons[row.skeleton];
     if (!sk) sk = load_asf(root + "/" + row.skeleton);

@@ -14,6 +14,7 @@ struct DatasetFilter {
   std::vector<std::string> styles;            // empty: every style
   std::vector<std::string> subjects;          // empty: every subject
   std::vector<std::string> exclude_subjects;
+  std::vector<std::string> trials;            // empty: every trial; else trial ids as trial_id() gives them
   std::string dataset;                        // "" or e.g. "CMU", "HDM05" (case-insensitive)
 };
 
@@ -21,6 +22,9 @@ struct DatasetClip {
   const ManifestRow* row = nullptr;
   Clip clip;
 };
+
+// "<subject>_<trial>", e.g. "35_01": how trials are named on the command line.
+std::string trial_id(const ManifestRow& row);
 
 // Every AMC row matching the filter. Throws Error naming a file that fails.
 std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::string& root, const DatasetFilter& filter);
