@@ -23,9 +23,10 @@ namespace d = discriminator;
 
 struct TrainArgs {
   std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler";
-  int window = 120, stride = 60, threads = 0, band = 3;
+  int window = discriminator::Settings{}.window, stride = discriminator::Settings{}.stride, threads = 0, band = 3, templates = discriminator::Settings{}.templates_per_style;
   bool full_band = false;
   double threshold = 0.995;
+  std::string crucial_by = "training";
 };
 
 int run_train(const TrainArgs& a) {
@@ -48,6 +49,8 @@ int run_train(const TrainArgs& a) {
   s.method = a.method == "dba" ? d::TemplateMethod::dba : d::TemplateMethod::paper;
   s.features = features::kind_from_name(a.features);
   s.crucial_threshold = a.threshold;
+  s.templates_per_style = a.templates;
+  s.crucial_by = a.crucial_by == "out-of-fold" ? d::CrucialBy::out_of_fold : d::CrucialBy::training;
   s.threads = a.threads;
   const d::Model model = d::train(train, f.styles, s, [](const std::string& msg) {
     if (stderr_is_terminal()) std::fprintf(stderr, "%s\n", msg.c_str());
@@ -70,7 +73,8 @@ int run_train(const TrainArgs& a) {
     std::printf("  note: the paper's threshold (9/5) h = %.1f votes exceeds the %zu crucial DOF: "
                 "the paper rule can never accept with this model; use --rule calibrated\n",
                 model.paper_threshold_per_window(), model.crucial_channels.size());
-  std::printf("calibrated rule: agreement >= %.3f and per-style distance limits\n", model.agreement_threshold);
+  std::printf("calibrated rule: novelty (distance / vote share) <= %.4f, %s\n", model.novelty_limit,
+              model.calibration.c_str());
   std::printf("wrote %s\n", a.out.c_str());
   return 0;
 }
@@ -123,16 +127,16 @@ int run_recognize(const RecognizeArgs& a) {
       nlohmann::json votes = nlohmann::json::object();
       for (std::size_t i = 0; i < model.styles.size(); ++i) votes[model.styles[i]] = r.votes[i];
       j["votes"] = votes;
-      j["threshold"] = rule == d::Rule::paper ? r.paper_threshold
-                                              : model.agreement_threshold * static_cast<double>(model.crucial_channels.size()) * r.windows;
+      // Calibrated: the votes the nearest style needs at this distance.
+      j["threshold"] = rule == d::Rule::paper ? r.paper_threshold : d::calibrated_vote_threshold(model, r);
       j["paper"] = {{"accepted", r.accepted_paper}, {"threshold", r.paper_threshold}};
       j["paper"]["style"] = model.styles[static_cast<std::size_t>(r.best)];
       j["calibrated"] = {{"accepted", r.accepted_calibrated},
                          {"style", model.styles[static_cast<std::size_t>(r.nearest)]},
                          {"agreement", r.nearest_agreement},
-                         {"min_agreement", model.agreement_threshold},
                          {"distance", r.nearest_distance},
-                         {"max_distance", model.distance_limit[static_cast<std::size_t>(r.nearest)]}};
+                         {"novelty", r.novelty},
+                         {"max_novelty", model.novelty_limit}};
       nlohmann::json wins = nlohmann::json::array();
       for (const auto& w : r.window_votes) {
         nlohmann::json wv = nlohmann::json::object();
@@ -170,7 +174,9 @@ int run_show(const ShowArgs& a) {
   j["crucial_joints"] = m.crucial_joints;
   j["crucial_rule"] = m.crucial_rule;
   j["paper_rule_can_accept"] = m.paper_rule_can_accept();
-  j["agreement_threshold"] = m.agreement_threshold;
+  j["novelty_limit"] = m.novelty_limit;
+  j["templates_per_style"] = m.settings.templates_per_style;
+  j["template_sets"] = m.sets();
   nlohmann::json acc = nlohmann::json::object();
   for (std::size_t c = 0; c < m.channels.size(); ++c) acc[m.channels[c]] = m.channel_accuracy[c];
   j["dof_accuracy"] = acc;
@@ -205,11 +211,15 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   train->add_option("--exclude-subjects", t->exclude, "leave these subjects out");
   train->add_option("--template", t->method, "paper (Alg. 1) or dba")->check(CLI::IsMember({"paper", "dba"}));
   train->add_option("--features", t->features, "euler (the paper's 59 DOF) or expmap")->check(CLI::IsMember({"euler", "expmap"}));
-  train->add_option("--window", t->window, "window length in frames (default 120)")->check(CLI::PositiveNumber);
-  train->add_option("--stride", t->stride, "frames between windows (default 60)")->check(CLI::PositiveNumber);
+  train->add_option("--templates", t->templates, "template sets per style (clusters of its windows; 1 = the paper's one)")
+      ->check(CLI::PositiveNumber);
+  train->add_option("--window", t->window, "window length in frames (default 240)")->check(CLI::PositiveNumber);
+  train->add_option("--stride", t->stride, "frames between windows (default 120)")->check(CLI::PositiveNumber);
   train->add_option("--band", t->band, "DTW band radius in frames (default 3)")->check(CLI::NonNegativeNumber);
   train->add_flag("--full-band", t->full_band, "classic DTW without a band");
   train->add_option("--crucial-threshold", t->threshold, "Alg. 2 accuracy threshold (default 0.995)");
+  train->add_option("--crucial-by", t->crucial_by, "rank DOF for Alg. 2 on the training windows (the paper) or held-out ones")
+      ->check(CLI::IsMember({"training", "out-of-fold"}));
   train->add_option("--threads", t->threads, "threads (default: all cores)");
   registry.commands.emplace_back(train, [t] { return run_train(*t); });
   auto sh = std::make_shared<ShowArgs>();

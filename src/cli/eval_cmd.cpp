@@ -25,7 +25,10 @@ namespace {
 struct EvalArgs {
   std::string manifest, dataset, out, method = "paper", features = "euler";
   unsigned seed = 1;
-  int repeats = 10, threads = 0, window = 120, stride = 60, band = 3, min_crucial = 17;
+  int repeats = 10, threads = 0, window = discriminator::Settings{}.window, stride = discriminator::Settings{}.stride, band = 3, min_crucial = 17,
+      templates = discriminator::Settings{}.templates_per_style;
+  bool center = discriminator::Settings{}.center;
+  std::string crucial_by = "training";
   double crucial_threshold = 0.995;
 };
 
@@ -83,7 +86,7 @@ void write_tables_and_figures(const eval::DiscriminatorReport& rep, const std::s
       for (std::size_t c = 0; c < model.channels.size(); ++c)
         if (model.channels[c].rfind("rhumerus.", 0) == 0) {
           labels.push_back(std::string(style) + " " + model.channels[c]);
-          curves.push_back(model.template_of(static_cast<int>(st - model.styles.begin()), static_cast<int>(c)));
+          curves.push_back(model.template_of(model.first_set(static_cast<int>(st - model.styles.begin())), static_cast<int>(c)));
         }
     }
     figures = eval::plot_curves(dir + "/templates_rhumerus.png", labels, curves,
@@ -117,6 +120,9 @@ int run_eval(const EvalArgs& a) {
   s.band_radius = a.band;
   s.crucial_threshold = a.crucial_threshold;
   s.min_crucial_joints = a.min_crucial;
+  s.templates_per_style = a.templates;
+  s.center = a.center;
+  s.crucial_by = a.crucial_by == "out-of-fold" ? discriminator::CrucialBy::out_of_fold : discriminator::CrucialBy::training;
   std::vector<eval::Split> splits;
   if (a.dataset == "cmu") {
     splits = eval::random_splits(known, styles, a.repeats, a.seed);
@@ -126,7 +132,8 @@ int run_eval(const EvalArgs& a) {
   auto log = [](const std::string& msg) { std::fprintf(stderr, "%s\n", msg.c_str()); };
   eval::DiscriminatorReport rep = eval::evaluate_discriminator(known, unknown, styles, splits, s, log);
   rep.dataset = a.dataset;
-  if (a.dataset == "hdm05") rep.open_set = eval::leave_one_style_out(known, styles, {"bd", "bk", "dg", "mm"}, s, log);
+  if (a.dataset == "hdm05")
+    rep.open_set = eval::leave_one_style_out(known, styles, {"bd", "bk", "dg", "mm"}, s, log, &rep.decisions);
   std::filesystem::create_directories(a.out);
   nlohmann::json summary_json = nlohmann::json::parse(eval::report_json(rep));
   summary_json["what_the_splits_measure"] =
@@ -159,6 +166,7 @@ int run_eval(const EvalArgs& a) {
   const std::string summary = a.out + "/summary.json";
   write_file_atomic(summary, summary_json.dump(2) + "\n");
   std::printf("wrote %s\n", summary.c_str());
+  write_file_atomic(a.out + "/decisions.csv", eval::decisions_csv(rep.decisions));
   write_tables_and_figures(rep, a.out);
   return 0;
 }
@@ -224,6 +232,10 @@ void add_eval(CLI::App& app, Registry& registry) {
   ed->add_option("--repeats", a->repeats, "random splits for CMU (default 10)");
   ed->add_option("--template", a->method, "paper or dba")->check(CLI::IsMember({"paper", "dba"}));
   ed->add_option("--features", a->features, "euler or expmap")->check(CLI::IsMember({"euler", "expmap"}));
+  ed->add_option("--templates", a->templates, "template sets per style (1 = the paper's one)")->check(CLI::PositiveNumber);
+  ed->add_option("--crucial-by", a->crucial_by, "rank DOF for Alg. 2 on the training windows or held-out ones")
+      ->check(CLI::IsMember({"training", "out-of-fold"}));
+  ed->add_option("--center", a->center, "subtract each clip's mean pose (true/false)");
   ed->add_option("--window", a->window, "window frames");
   ed->add_option("--stride", a->stride, "stride frames");
   ed->add_option("--band", a->band, "DTW band radius (default 3)");

@@ -23,6 +23,7 @@ void Settings::validate() const {
   if (!(crucial_threshold > 0 && crucial_threshold <= 1)) throw Error("crucial threshold must be in (0, 1]");
   if (min_crucial_joints < 1) throw Error("min crucial joints must be >= 1");
   if (dba_iterations < 1) throw Error("DBA iterations must be >= 1");
+  if (templates_per_style < 1) throw Error("templates per style must be >= 1");
   if (calibration_folds < 2) throw Error("calibration folds must be >= 2");
   if (!(target_false_reject > 0 && target_false_reject < 1)) throw Error("target false-reject rate must be in (0, 1)");
 }
@@ -60,46 +61,103 @@ std::vector<Sample> cut_samples(const Clip& features, int clip_index, int style,
 
 std::string joint_of(const std::string& channel) { return channel.substr(0, channel.find('.')); }
 
-// Templates [style * channels + channel] from the given samples (styles with
-// no sample get an empty template).
-std::vector<std::vector<float>> build_templates(const std::vector<const Sample*>& samples, int styles, int channels,
-                                                const Settings& s) {
-  std::vector<std::vector<float>> out(static_cast<std::size_t>(styles) * static_cast<std::size_t>(channels));
+struct TemplateSets {
+  std::vector<std::vector<float>> templates;  // [set * channels + channel]
+  std::vector<int> style;                     // per set
+};
+// Non-owning view of template sets (a model's or a fold's).
+struct SetsView {
+  const std::vector<std::vector<float>>& templates;
+  const std::vector<int>& style;
+  SetsView(const std::vector<std::vector<float>>& t, const std::vector<int>& s) : templates(t), style(s) {}
+  SetsView(const TemplateSets& ts) : templates(ts.templates), style(ts.style) {}  // NOLINT: implicit on purpose
+};
+
+// Summed per-DOF DTW distance (each normalised by the two lengths) between
+// every pair of the given samples: n x n, row-major.
+std::vector<double> pairwise_distances(const std::vector<const Sample*>& group, int channels, const Settings& s) {
+  const std::size_t n = group.size();
+  std::vector<dtw::Pair> pairs;
+  pairs.reserve(n * (n - 1) / 2 * static_cast<std::size_t>(channels));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (int c = 0; c < channels; ++c)
+        pairs.push_back({group[i]->channel(c), group[i]->len, group[j]->channel(c), group[j]->len});
+  std::vector<float> d(pairs.size());
+  dtw::batch_distances(pairs, s.band(), d.data(), thread_count(s.threads));
+  std::vector<double> out(n * n, 0.0);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      double sum = 0;
+      const double norm = static_cast<double>(group[i]->len + group[j]->len);
+      for (int c = 0; c < channels; ++c) sum += d[k++] / norm;
+      out[i * n + j] = out[j * n + i] = sum;
+    }
+  return out;
+}
+
+// Template sets from the given samples: per style, its windows clustered
+// into up to templates_per_style groups, one template per group and DOF
+// (styles with no sample get no set).
+TemplateSets build_templates(const std::vector<const Sample*>& samples, int styles, int channels, const Settings& s) {
   std::vector<std::vector<const Sample*>> by_style(static_cast<std::size_t>(styles));
   for (const Sample* smp : samples) by_style[static_cast<std::size_t>(smp->style)].push_back(smp);
-  const int tasks = styles * channels;
+  struct Group {
+    int style;
+    std::vector<const Sample*> members;
+    int reference;  // the medoid's position in members (-1: the longest)
+  };
+  std::vector<Group> groups;
+  for (int st = 0; st < styles; ++st) {
+    const auto& all = by_style[static_cast<std::size_t>(st)];
+    if (all.empty()) continue;
+    const int k = std::min<int>(s.templates_per_style, static_cast<int>(all.size()));
+    if (k <= 1) {
+      groups.push_back({st, all, -1});
+      continue;
+    }
+    const int n = static_cast<int>(all.size());
+    const Clustering cl = k_medoids(pairwise_distances(all, channels, s), n, k);
+    for (std::size_t g = 0; g < cl.medoids.size(); ++g) {
+      Group grp{st, {}, -1};
+      for (int i = 0; i < n; ++i)
+        if (cl.cluster[static_cast<std::size_t>(i)] == static_cast<int>(g)) {
+          if (i == cl.medoids[g]) grp.reference = static_cast<int>(grp.members.size());
+          grp.members.push_back(all[static_cast<std::size_t>(i)]);
+        }
+      if (!grp.members.empty()) groups.push_back(std::move(grp));
+    }
+  }
+  TemplateSets out;
+  for (const Group& g : groups) out.style.push_back(g.style);
+  out.templates.resize(groups.size() * static_cast<std::size_t>(channels));
+  const int tasks = static_cast<int>(groups.size()) * channels;
 #pragma omp parallel for schedule(dynamic) num_threads(thread_count(s.threads))
   for (int task = 0; task < tasks; ++task) {
-    const int st = task / channels, c = task % channels;
-    const auto& group = by_style[static_cast<std::size_t>(st)];
-    if (group.empty()) continue;
+    const Group& g = groups[static_cast<std::size_t>(task / channels)];
+    const int c = task % channels;
     std::vector<std::vector<float>> seqs;
-    seqs.reserve(group.size());
-    for (const Sample* smp : group) seqs.emplace_back(smp->channel(c), smp->channel(c) + smp->len);
-    out[static_cast<std::size_t>(task)] = build_template(seqs, s.method, s.band(), s.dba_iterations);
+    seqs.reserve(g.members.size());
+    for (const Sample* smp : g.members) seqs.emplace_back(smp->channel(c), smp->channel(c) + smp->len);
+    out.templates[static_cast<std::size_t>(task)] = build_template(seqs, s.method, s.band(), s.dba_iterations, g.reference);
   }
   return out;
 }
 
-// Distances of one sample to every (style, channel-in-list) template:
-// out[k * styles + st] for channels[k].
-void sample_distances(const Sample& smp, const std::vector<std::vector<float>>& templates, int styles, int channels,
-                      const std::vector<int>& which, const dtw::Band& band, int threads, std::vector<dtw::Pair>& pairs,
-                      std::vector<float>& out) {
+// Distances of one sample to every (set, channel-in-list) template:
+// out[k * sets + set] for channels[k].
+void sample_distances(const Sample& smp, const SetsView& ts, int channels, const std::vector<int>& which,
+                      const dtw::Band& band, int threads, std::vector<dtw::Pair>& pairs, std::vector<float>& out) {
+  const std::size_t T = ts.style.size();
   pairs.clear();
   for (int c : which)
-    for (int st = 0; st < styles; ++st) {
-      const auto& t = templates[static_cast<std::size_t>(st) * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)];
-      pairs.push_back({smp.channel(c), smp.len, t.empty() ? smp.channel(c) : t.data(),
-                       t.empty() ? smp.len : static_cast<int>(t.size())});
+    for (std::size_t set = 0; set < T; ++set) {
+      const auto& t = ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)];
+      pairs.push_back({smp.channel(c), smp.len, t.data(), static_cast<int>(t.size())});
     }
   out.resize(pairs.size());
   dtw::batch_distances(pairs, band, out.data(), threads);
-  // Styles without a template can never be nearest.
-  for (std::size_t k = 0; k < which.size(); ++k)
-    for (int st = 0; st < styles; ++st)
-      if (templates[static_cast<std::size_t>(st) * static_cast<std::size_t>(channels) + static_cast<std::size_t>(which[k])].empty())
-        out[k * static_cast<std::size_t>(styles) + static_cast<std::size_t>(st)] = std::numeric_limits<float>::infinity();
 }
 
 struct ClipScore {
@@ -111,35 +169,42 @@ struct ClipScore {
   double distance = 0;     // mean per-cell distance to `best`
   double nearest_distance = 0;
   double nearest_agreement = 0;  // share of crucial-DOF votes for `nearest`
+  std::vector<double> style_distance;
 };
 
-ClipScore score_samples(const std::vector<const Sample*>& samples, const std::vector<std::vector<float>>& templates,
-                        int styles, int channels, const std::vector<int>& crucial, const dtw::Band& band, int threads) {
+ClipScore score_samples(const std::vector<const Sample*>& samples, const SetsView& ts, int styles, int channels,
+                        const std::vector<int>& crucial, const dtw::Band& band, int threads) {
   ClipScore cs;
-  cs.votes.assign(static_cast<std::size_t>(styles), 0);
-  std::vector<double> dist_sum(static_cast<std::size_t>(styles), 0.0);
+  const std::size_t S = static_cast<std::size_t>(styles), T = ts.style.size();
+  cs.votes.assign(S, 0);
+  std::vector<double> dist_sum(S, 0.0), set_dist(T), style_dist(S);
   std::vector<dtw::Pair> pairs;
   std::vector<float> d;
   for (const Sample* smp : samples) {
-    sample_distances(*smp, templates, styles, channels, crucial, band, threads, pairs, d);
+    sample_distances(*smp, ts, channels, crucial, band, threads, pairs, d);
     WindowVotes wv;
     wv.start = smp->start;
-    wv.votes.assign(static_cast<std::size_t>(styles), 0);
+    wv.votes.assign(S, 0);
+    std::fill(set_dist.begin(), set_dist.end(), 0.0);
     for (std::size_t k = 0; k < crucial.size(); ++k) {
-      int best = 0;
-      for (int st = 1; st < styles; ++st)
-        if (d[k * static_cast<std::size_t>(styles) + static_cast<std::size_t>(st)] <
-            d[k * static_cast<std::size_t>(styles) + static_cast<std::size_t>(best)])
-          best = st;
-      ++wv.votes[static_cast<std::size_t>(best)];
-      for (int st = 0; st < styles; ++st) {
-        const std::size_t idx = k * static_cast<std::size_t>(styles) + static_cast<std::size_t>(st);
-        const auto& t = templates[static_cast<std::size_t>(st) * static_cast<std::size_t>(channels) + static_cast<std::size_t>(crucial[k])];
-        dist_sum[static_cast<std::size_t>(st)] += d[idx] / static_cast<double>(smp->len + static_cast<int>(t.size()));
+      std::size_t best = 0;
+      for (std::size_t set = 1; set < T; ++set)
+        if (d[k * T + set] < d[k * T + best]) best = set;
+      ++wv.votes[static_cast<std::size_t>(ts.style[best])];
+      for (std::size_t set = 0; set < T; ++set) {
+        const auto& t = ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(crucial[k])];
+        set_dist[set] += d[k * T + set] / static_cast<double>(smp->len + static_cast<int>(t.size()));
       }
     }
+    // A style's distance in this window: its nearest template set.
+    std::fill(style_dist.begin(), style_dist.end(), std::numeric_limits<double>::infinity());
+    for (std::size_t set = 0; set < T; ++set) {
+      double& sd = style_dist[static_cast<std::size_t>(ts.style[set])];
+      sd = std::min(sd, set_dist[set]);
+    }
+    for (std::size_t st = 0; st < S; ++st) dist_sum[st] += style_dist[st];
     wv.style = static_cast<int>(std::max_element(wv.votes.begin(), wv.votes.end()) - wv.votes.begin());
-    for (int st = 0; st < styles; ++st) cs.votes[static_cast<std::size_t>(st)] += wv.votes[static_cast<std::size_t>(st)];
+    for (std::size_t st = 0; st < S; ++st) cs.votes[st] += wv.votes[st];
     cs.windows.push_back(std::move(wv));
   }
   cs.best = static_cast<int>(std::max_element(cs.votes.begin(), cs.votes.end()) - cs.votes.begin());
@@ -149,6 +214,8 @@ ClipScore score_samples(const std::vector<const Sample*>& samples, const std::ve
   cs.nearest = static_cast<int>(std::min_element(dist_sum.begin(), dist_sum.end()) - dist_sum.begin());
   cs.nearest_distance = denom > 0 ? dist_sum[static_cast<std::size_t>(cs.nearest)] / denom : 0;
   cs.nearest_agreement = denom > 0 ? cs.votes[static_cast<std::size_t>(cs.nearest)] / denom : 0;
+  cs.style_distance = dist_sum;
+  for (double& x : cs.style_distance) x = denom > 0 ? x / denom : 0;
   return cs;
 }
 
@@ -163,12 +230,95 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
+int Model::first_set(int style) const {
+  const auto it = std::find(template_style.begin(), template_style.end(), style);
+  return it == template_style.end() ? -1 : static_cast<int>(it - template_style.begin());
+}
+
+Clustering k_medoids(const std::vector<double>& dist, int n, int k, int max_iterations) {
+  if (n < 1 || k < 1) throw Error("k-medoids needs at least one item and one cluster");
+  if (dist.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n)) throw Error("k-medoids: distance matrix size");
+  k = std::min(k, n);
+  auto D = [&](int i, int j) { return dist[static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)]; };
+  // BUILD (PAM): the overall medoid, then greedily the item that lowers the
+  // total distance to the nearest medoid most.
+  std::vector<double> nearest(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<int> medoids;
+  std::vector<char> is_medoid(static_cast<std::size_t>(n), 0);
+  for (int m = 0; m < k; ++m) {
+    int pick = -1;
+    double best_gain = -1;
+    for (int c = 0; c < n; ++c) {
+      if (is_medoid[static_cast<std::size_t>(c)]) continue;
+      double gain = 0;
+      for (int i = 0; i < n; ++i) {
+        const double cur = nearest[static_cast<std::size_t>(i)];
+        const double dc = D(i, c);
+        gain += std::isinf(cur) ? -dc : std::max(0.0, cur - dc);
+      }
+      if (pick < 0 || gain > best_gain) {
+        pick = c;
+        best_gain = gain;
+      }
+    }
+    medoids.push_back(pick);
+    is_medoid[static_cast<std::size_t>(pick)] = 1;
+    for (int i = 0; i < n; ++i) nearest[static_cast<std::size_t>(i)] = std::min(nearest[static_cast<std::size_t>(i)], D(i, pick));
+  }
+  Clustering out;
+  out.cluster.assign(static_cast<std::size_t>(n), 0);
+  for (int iter = 0; iter < max_iterations; ++iter) {
+    std::sort(medoids.begin(), medoids.end());
+    for (int i = 0; i < n; ++i) {
+      int best = 0;
+      for (int g = 1; g < k; ++g)
+        if (D(i, medoids[static_cast<std::size_t>(g)]) < D(i, medoids[static_cast<std::size_t>(best)])) best = g;
+      out.cluster[static_cast<std::size_t>(i)] = best;
+    }
+    for (int g = 0; g < k; ++g) out.cluster[static_cast<std::size_t>(medoids[static_cast<std::size_t>(g)])] = g;
+    bool changed = false;
+    for (int g = 0; g < k; ++g) {
+      int best = medoids[static_cast<std::size_t>(g)];
+      double best_sum = std::numeric_limits<double>::infinity();
+      for (int c = 0; c < n; ++c) {
+        if (out.cluster[static_cast<std::size_t>(c)] != g) continue;
+        double sum = 0;
+        for (int i = 0; i < n; ++i)
+          if (out.cluster[static_cast<std::size_t>(i)] == g) sum += D(c, i);
+        if (sum < best_sum - 1e-12) {
+          best_sum = sum;
+          best = c;
+        }
+      }
+      if (best != medoids[static_cast<std::size_t>(g)]) {
+        medoids[static_cast<std::size_t>(g)] = best;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  // Final assignment to the (sorted) final medoids.
+  std::sort(medoids.begin(), medoids.end());
+  for (int i = 0; i < n; ++i) {
+    int best = 0;
+    for (int g = 1; g < k; ++g)
+      if (D(i, medoids[static_cast<std::size_t>(g)]) < D(i, medoids[static_cast<std::size_t>(best)])) best = g;
+    out.cluster[static_cast<std::size_t>(i)] = best;
+  }
+  for (int g = 0; g < k; ++g) out.cluster[static_cast<std::size_t>(medoids[static_cast<std::size_t>(g)])] = g;
+  out.medoids = medoids;
+  return out;
+}
+
 std::vector<float> build_template(const std::vector<std::vector<float>>& seqs, TemplateMethod method,
-                                  const dtw::Band& band, int iterations) {
+                                  const dtw::Band& band, int iterations, int reference) {
   if (seqs.empty()) throw Error("no sequences for a template");
+  if (reference >= static_cast<int>(seqs.size())) throw Error("template reference out of range");
   std::size_t ref = 0;
-  for (std::size_t i = 1; i < seqs.size(); ++i)
-    if (seqs[i].size() > seqs[ref].size()) ref = i;
+  if (reference >= 0) ref = static_cast<std::size_t>(reference);
+  else
+    for (std::size_t i = 1; i < seqs.size(); ++i)
+      if (seqs[i].size() > seqs[ref].size()) ref = i;
   std::vector<float> e = seqs[ref];
   const int n = static_cast<int>(e.size());
   dtw::Workspace ws;
@@ -218,6 +368,7 @@ std::vector<float> build_template(const std::vector<std::vector<float>>& seqs, T
 Clip model_features(const Model& model, const Clip& clip) {
   const bool other_rate = std::abs(clip.fps() - model.fps) > 1e-6;
   Clip f = features::extract(other_rate ? resample(clip, model.fps) : clip, model.settings.features);
+  if (model.settings.center) features::center_channels(f);
   if (f.channel_names() != model.channels) {
     std::vector<std::string> names = model.channels;
     f = select_channels(f, names);  // throws naming a missing channel
@@ -249,6 +400,7 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
     if (used.empty()) model.fps = tc.clip.fps();
     Clip c = std::abs(tc.clip.fps() - model.fps) > 1e-6 ? resample(tc.clip, model.fps) : tc.clip;
     feats.push_back(features::extract(c, settings.features));
+    if (settings.center) features::center_channels(feats.back());
     clip_style.push_back(it->second);
     used.push_back(&tc);
   }
@@ -273,30 +425,89 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
       " DOF from " + std::to_string(samples.size()) + " windows of " + std::to_string(feats.size()) + " clips");
   std::vector<const Sample*> all;
   for (const Sample& s : samples) all.push_back(&s);
-  model.templates = build_templates(all, S, C, settings);
+  {
+    TemplateSets ts = build_templates(all, S, C, settings);
+    model.templates = std::move(ts.templates);
+    model.template_style = std::move(ts.style);
+  }
+  const SetsView model_sets(model.templates, model.template_style);
 
-  // Alg. 2: per-DOF nearest-template accuracy on the training windows.
+  // Out-of-fold data for Alg. 2 (when asked) and the calibrated rule:
+  // templates rebuilt without the held-out clips.
+  // Folds hold out whole
+  // subjects when every style has clips of two or more subjects (so the
+  // limits see what a new performer looks like), else clips.
+  std::map<int, std::set<std::string>> style_subjects;
+  for (std::size_t i = 0; i < used.size(); ++i) style_subjects[clip_style[i]].insert(used[i]->subject);
+  bool by_subject = true;
+  for (const auto& [st, subj] : style_subjects) by_subject = by_subject && subj.size() >= 2;
+  std::vector<int> fold(feats.size());
+  int folds = settings.calibration_folds;
+  if (by_subject) {
+    std::map<std::string, int> subject_fold;
+    for (std::size_t i = 0; i < used.size(); ++i) subject_fold.emplace(used[i]->subject, 0);
+    int k = 0;
+    for (auto& [subj, f] : subject_fold) f = k++;
+    folds = k;
+    for (std::size_t i = 0; i < used.size(); ++i) fold[i] = subject_fold[used[i]->subject];
+  } else {
+    std::vector<int> order(feats.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937 rng(12345);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (std::size_t k = 0; k < order.size(); ++k)
+      fold[static_cast<std::size_t>(order[k])] = static_cast<int>(k % static_cast<std::size_t>(folds));
+  }
+  model.calibration = by_subject ? "folds by subject (" + std::to_string(folds) + ")"
+                                 : "folds by clip (" + std::to_string(folds) + ")";
+  say("calibration: " + model.calibration);
+  std::vector<TemplateSets> fold_sets(static_cast<std::size_t>(folds));
+  std::vector<std::vector<const Sample*>> fold_held(static_cast<std::size_t>(folds));
+  for (int k = 0; k < folds; ++k) {
+    std::vector<const Sample*> train_part;
+    for (const Sample& smp : samples)
+      (fold[static_cast<std::size_t>(smp.clip)] == k ? fold_held[static_cast<std::size_t>(k)] : train_part).push_back(&smp);
+    if (!fold_held[static_cast<std::size_t>(k)].empty()) fold_sets[static_cast<std::size_t>(k)] = build_templates(train_part, S, C, settings);
+  }
+
+  // Alg. 2: per-DOF nearest-template accuracy on the training windows
+  // (Eqs. 4-5), and the same on held-out windows against fold templates.
   say("crucial joints (Alg. 2)");
   std::vector<int> every(static_cast<std::size_t>(C));
   std::iota(every.begin(), every.end(), 0);
-  std::vector<long> correct(static_cast<std::size_t>(C), 0);
-  {
+  auto count_correct = [&](const std::vector<const Sample*>& which, const SetsView& sets, std::vector<long>& correct) {
     std::vector<dtw::Pair> pairs;
     std::vector<float> d;
-    for (const Sample& smp : samples) {
-      sample_distances(smp, model.templates, S, C, every, settings.band(), thread_count(settings.threads), pairs, d);
+    const std::size_t T = sets.style.size();
+    for (const Sample* smp : which) {
+      sample_distances(*smp, sets, C, every, settings.band(), thread_count(settings.threads), pairs, d);
       for (int c = 0; c < C; ++c) {
-        int best = 0;
-        for (int st = 1; st < S; ++st)
-          if (d[static_cast<std::size_t>(c * S + st)] < d[static_cast<std::size_t>(c * S + best)]) best = st;
-        if (best == smp.style) ++correct[static_cast<std::size_t>(c)];
+        std::size_t best = 0;
+        for (std::size_t set = 1; set < T; ++set)
+          if (d[static_cast<std::size_t>(c) * T + set] < d[static_cast<std::size_t>(c) * T + best]) best = set;
+        if (sets.style[best] == smp->style) ++correct[static_cast<std::size_t>(c)];
       }
     }
-  }
+  };
+  std::vector<long> correct(static_cast<std::size_t>(C), 0), correct_oof(static_cast<std::size_t>(C), 0);
+  count_correct(all, model_sets, correct);
+  long held_windows = 0;
+  if (settings.crucial_by == CrucialBy::out_of_fold)
+    for (int k = 0; k < folds; ++k) {
+      if (fold_held[static_cast<std::size_t>(k)].empty()) continue;
+      count_correct(fold_held[static_cast<std::size_t>(k)], fold_sets[static_cast<std::size_t>(k)], correct_oof);
+      held_windows += static_cast<long>(fold_held[static_cast<std::size_t>(k)].size());
+    }
   model.channel_accuracy.resize(static_cast<std::size_t>(C));
-  for (int c = 0; c < C; ++c)
+  model.channel_accuracy_oof.assign(held_windows > 0 ? static_cast<std::size_t>(C) : 0, 0.0);
+  for (int c = 0; c < C; ++c) {
     model.channel_accuracy[static_cast<std::size_t>(c)] =
         static_cast<double>(correct[static_cast<std::size_t>(c)]) / static_cast<double>(samples.size());
+    if (held_windows > 0)
+      model.channel_accuracy_oof[static_cast<std::size_t>(c)] =
+          static_cast<double>(correct_oof[static_cast<std::size_t>(c)]) / static_cast<double>(held_windows);
+  }
+  const std::vector<double>& ranking = held_windows > 0 ? model.channel_accuracy_oof : model.channel_accuracy;
   // A joint is crucial when all its DOF reach the threshold.
   std::vector<std::string> joints;
   std::map<std::string, std::pair<double, double>> joint_acc;  // worst, mean
@@ -307,8 +518,8 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
       joints.push_back(j);
       joint_acc[j] = {1.0, 0.0};
     }
-    joint_acc[j].first = std::min(joint_acc[j].first, model.channel_accuracy[static_cast<std::size_t>(c)]);
-    joint_acc[j].second += model.channel_accuracy[static_cast<std::size_t>(c)];
+    joint_acc[j].first = std::min(joint_acc[j].first, ranking[static_cast<std::size_t>(c)]);
+    joint_acc[j].second += ranking[static_cast<std::size_t>(c)];
     ++joint_n[j];
   }
   std::vector<std::string> crucial;
@@ -336,75 +547,38 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
       model.crucial_channels.push_back(c);
   say(model.crucial_rule);
 
-  // Calibrated rule: out-of-fold scores, templates rebuilt without the
-  // held-out clips (crucial DOF as chosen above). Folds hold out whole
-  // subjects when every style has clips of two or more subjects (so the
-  // limits see what a new performer looks like), else clips.
-  std::map<int, std::set<std::string>> style_subjects;
-  for (std::size_t i = 0; i < used.size(); ++i) style_subjects[clip_style[i]].insert(used[i]->subject);
-  bool by_subject = true;
-  for (const auto& [st, subj] : style_subjects) by_subject = by_subject && subj.size() >= 2;
-  std::vector<int> fold(feats.size());
-  int folds = settings.calibration_folds;
-  if (by_subject) {
-    std::map<std::string, int> subject_fold;
-    for (std::size_t i = 0; i < used.size(); ++i) subject_fold.emplace(used[i]->subject, 0);
-    int k = 0;
-    for (auto& [subj, f] : subject_fold) f = k++;
-    folds = k;
-    for (std::size_t i = 0; i < used.size(); ++i) fold[i] = subject_fold[used[i]->subject];
-  } else {
-    std::vector<int> order(feats.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::mt19937 rng(12345);
-    std::shuffle(order.begin(), order.end(), rng);
-    for (std::size_t k = 0; k < order.size(); ++k)
-      fold[static_cast<std::size_t>(order[k])] = static_cast<int>(k % static_cast<std::size_t>(folds));
-  }
-  model.calibration = by_subject ? "folds by subject (" + std::to_string(folds) + ")"
-                                 : "folds by clip (" + std::to_string(folds) + ")";
-  say("calibration: " + model.calibration);
-  std::vector<double> agreements;
-  std::vector<std::vector<double>> distances(static_cast<std::size_t>(S));
+  // Novelty score of a clip: the mean per-cell distance to its nearest
+  // style's templates divided by the share of crucial-DOF votes that style
+  // gets (far and contested = unknown). One limit, the (1 - target) quantile
+  // of the out-of-fold scores of correctly named clips, with a margin.
+  std::vector<double> scores;
   for (int k = 0; k < folds; ++k) {
-    std::vector<const Sample*> train_part;
     std::map<int, std::vector<const Sample*>> held;
-    for (const Sample& s : samples) {
-      if (fold[static_cast<std::size_t>(s.clip)] == k) held[s.clip].push_back(&s);
-      else train_part.push_back(&s);
-    }
-    if (held.empty()) continue;
-    const auto tmpl = build_templates(train_part, S, C, settings);
+    for (const Sample* smp : fold_held[static_cast<std::size_t>(k)]) held[smp->clip].push_back(smp);
     for (const auto& [clip, smps] : held) {
-      const ClipScore cs = score_samples(smps, tmpl, S, C, model.crucial_channels, settings.band(), thread_count(settings.threads));
+      const ClipScore cs = score_samples(smps, fold_sets[static_cast<std::size_t>(k)], S, C, model.crucial_channels,
+                                         settings.band(), thread_count(settings.threads));
       if (cs.nearest != clip_style[static_cast<std::size_t>(clip)]) continue;
-      agreements.push_back(cs.nearest_agreement);
-      distances[static_cast<std::size_t>(cs.nearest)].push_back(cs.nearest_distance);
+      scores.push_back(novelty(cs.nearest_distance, cs.nearest_agreement));
     }
   }
-  // Each test takes half the target false-reject rate.
-  const double q = settings.target_false_reject / 2;
-  // A 10 % margin on both limits: out-of-fold data is small and its
-  // quantiles sit on the edge (all agreements 1.0 would reject any dissent).
+  if (scores.empty()) throw Error("calibration: no out-of-fold clip was named correctly; more training clips are needed");
+  // One limit: the (1 - target) quantile of the out-of-fold novelty scores
+  // of correctly named clips, with a 10 % margin (out-of-fold data is small
+  // and its top quantile sits on the edge).
   constexpr double kMargin = 0.10;
-  model.agreement_threshold = (1 - kMargin) * quantile(agreements, q);
-  std::vector<double> pooled, medians(static_cast<std::size_t>(S), 0.0);
-  for (int st = 0; st < S; ++st) {
-    medians[static_cast<std::size_t>(st)] = quantile(distances[static_cast<std::size_t>(st)], 0.5);
-    for (double d : distances[static_cast<std::size_t>(st)])
-      if (medians[static_cast<std::size_t>(st)] > 0) pooled.push_back(d / medians[static_cast<std::size_t>(st)]);
-  }
-  const double scale = pooled.empty() ? 1.5 : quantile(pooled, 1 - q);
-  double fallback = 0;
-  for (double m : medians) fallback = std::max(fallback, m);
-  model.distance_limit.resize(static_cast<std::size_t>(S));
-  for (int st = 0; st < S; ++st) {
-    const double med = medians[static_cast<std::size_t>(st)] > 0 ? medians[static_cast<std::size_t>(st)] : fallback;
-    model.distance_limit[static_cast<std::size_t>(st)] = (1 + kMargin) * med * scale;
-  }
-  say("calibrated: agreement >= " + std::to_string(model.agreement_threshold) + ", distance <= " +
-      std::to_string(scale) + " x the style's out-of-fold median (" + std::to_string(agreements.size()) + " clips)");
+  model.novelty_limit = (1 + kMargin) * quantile(scores, 1 - settings.target_false_reject);
+  say("calibrated: novelty (distance / vote share) <= " + std::to_string(model.novelty_limit) + " (" +
+      std::to_string(scores.size()) + " out-of-fold clips)");
   return model;
+}
+
+double novelty(double distance, double agreement) { return distance / std::max(agreement, kMinAgreement); }
+
+double calibrated_vote_threshold(const Model& model, const Recognition& r) {
+  const double cells = static_cast<double>(model.crucial_channels.size()) * r.windows;
+  if (model.novelty_limit <= 0) return model.agreement_threshold * cells;
+  return std::max(kMinAgreement, r.nearest_distance / model.novelty_limit) * cells;
 }
 
 Recognition recognize(const Model& model, const Clip& clip, int threads) {
@@ -413,7 +587,8 @@ Recognition recognize(const Model& model, const Clip& clip, int threads) {
   std::vector<const Sample*> ptrs;
   for (const Sample& s : samples) ptrs.push_back(&s);
   const int S = static_cast<int>(model.styles.size());
-  const ClipScore cs = score_samples(ptrs, model.templates, S, static_cast<int>(model.channels.size()), model.crucial_channels,
+  const SetsView ts(model.templates, model.template_style);
+  const ClipScore cs = score_samples(ptrs, ts, S, static_cast<int>(model.channels.size()), model.crucial_channels,
                                      model.settings.band(), threads);
   Recognition r;
   r.votes = cs.votes;
@@ -427,8 +602,14 @@ Recognition recognize(const Model& model, const Clip& clip, int threads) {
   r.nearest = cs.nearest;
   r.nearest_distance = cs.nearest_distance;
   r.nearest_agreement = cs.nearest_agreement;
-  r.accepted_calibrated = r.nearest >= 0 && r.nearest_agreement >= model.agreement_threshold - 1e-12 &&
-                          r.nearest_distance <= model.distance_limit[static_cast<std::size_t>(r.nearest)];
+  r.style_distance = cs.style_distance;
+  r.novelty = novelty(r.nearest_distance, r.nearest_agreement);
+  if (model.novelty_limit > 0) {
+    r.accepted_calibrated = r.nearest >= 0 && r.novelty <= model.novelty_limit;
+  } else {  // a version-1 model file: its two limits
+    r.accepted_calibrated = r.nearest >= 0 && r.nearest_agreement >= model.agreement_threshold - 1e-12 &&
+                            r.nearest_distance <= model.distance_limit[static_cast<std::size_t>(r.nearest)];
+  }
   return r;
 }
 

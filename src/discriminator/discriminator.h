@@ -17,19 +17,31 @@ namespace motiongen::discriminator {
 
 enum class TemplateMethod { paper, dba };
 enum class Rule { paper, calibrated };
+// What ranks DOF for the crucial joints: Alg. 2's accuracy on the training
+// windows themselves (the paper), or on held-out windows against templates
+// built without their clip (the calibration folds).
+enum class CrucialBy { training, out_of_fold };
 std::string method_name(TemplateMethod m);
 std::string rule_name(Rule r);
 
 struct Settings {
-  int window = 120;             // frames per sample, at the clip's own rate (120 fps: 1 s)
-  int stride = 60;              // frames between window starts
+  int window = 240;             // frames per sample, at the clip's own rate (120 fps: 2 s; the paper's 1 s: 120)
+  int stride = 120;             // frames between window starts
   int band_radius = 3;          // Sakoe-Chiba radius (the paper's |t - q| <= 3)
   bool full_band = false;
   TemplateMethod method = TemplateMethod::paper;
   features::Kind features = features::Kind::euler;
+  bool center = false;          // subtract each clip's mean pose per channel before normalising
   double crucial_threshold = 0.995;  // Alg. 2 (the paper's 99.5 %)
+  CrucialBy crucial_by = CrucialBy::training;
   int min_crucial_joints = 17;  // fewer joints over the threshold: take this many best-ranked (the paper found 17)
   int dba_iterations = 10;
+  // Template sets per style: the style's training windows are clustered
+  // (k-medoids on the summed per-DOF DTW distance) and every cluster gets its
+  // own mean template per DOF (Alg. 1 or DBA over its members). 1 = the
+  // paper's one template per style; a style with fewer windows gets fewer.
+  // Defaults (2-s windows, 4 sets) are the best measured on CMU (README).
+  int templates_per_style = 4;
   int calibration_folds = 5;    // out-of-fold data for the calibrated rule (folds by clip)
   double target_false_reject = 0.05;
   int threads = 0;              // <= 0: all cores
@@ -50,26 +62,38 @@ struct Model {
   std::vector<std::string> styles;
   std::vector<std::string> channels;      // feature channel names
   features::Normalizer normalizer;
-  std::vector<std::vector<float>> templates;  // [style * channels + channel], each its own length
-  std::vector<double> channel_accuracy;   // Alg. 2, R per channel
+  std::vector<std::vector<float>> templates;  // [set * channels + channel], each its own length
+  std::vector<int> template_style;        // style of each template set (sets of one style are adjacent)
+  std::vector<double> channel_accuracy;   // Alg. 2, R per channel (training windows)
+  std::vector<double> channel_accuracy_oof;  // the same on held-out windows (crucial_by out_of_fold; else empty)
   std::vector<std::string> crucial_joints;
   std::vector<int> crucial_channels;
   std::string crucial_rule;               // "threshold" or how the fallback chose
-  double agreement_threshold = 0;         // calibrated: fraction of crucial DOF votes
-  std::vector<double> distance_limit;     // calibrated: per style
+  double novelty_limit = 0;               // calibrated: largest accepted novelty score
+  double agreement_threshold = 0;         // version-1 files only: fraction of crucial DOF votes
+  std::vector<double> distance_limit;     // version-1 files only: per style
   std::string calibration;                // how the out-of-fold data was split
   int training_clips = 0;
   int training_windows = 0;
 
-  const std::vector<float>& template_of(int style, int channel) const {
-    return templates[static_cast<std::size_t>(style) * channels.size() + static_cast<std::size_t>(channel)];
+  int sets() const { return static_cast<int>(template_style.size()); }
+  const std::vector<float>& template_of(int set, int channel) const {
+    return templates[static_cast<std::size_t>(set) * channels.size() + static_cast<std::size_t>(channel)];
   }
+  // The first template set of a style (-1 if none).
+  int first_set(int style) const;
   double paper_threshold_per_window() const { return 9.0 / 5.0 * static_cast<double>(crucial_joints.size()); }
   // (9/5) h votes can only be reached when there are that many crucial DOF.
   bool paper_rule_can_accept() const {
     return paper_threshold_per_window() <= static_cast<double>(crucial_channels.size()) + 1e-9;
   }
 };
+
+// The calibrated rule's score: mean per-cell distance to the nearest style's
+// templates over the share of crucial-DOF votes for it (shares below
+// kMinAgreement count as kMinAgreement).
+constexpr double kMinAgreement = 0.01;
+double novelty(double distance, double agreement);
 
 using Progress = std::function<void(const std::string&)>;
 
@@ -94,6 +118,8 @@ struct Recognition {
   int nearest = -1;              // style of the smallest mean crucial-DOF distance (calibrated rule)
   double nearest_distance = 0;
   double nearest_agreement = 0;  // share of crucial-DOF votes for `nearest`
+  double novelty = 0;            // nearest_distance / nearest_agreement (calibrated rule)
+  std::vector<double> style_distance;  // per style: mean per-cell distance of its nearest template set
   bool accepted_calibrated = false;
   std::vector<WindowVotes> window_votes;
   bool accepted(Rule r) const { return r == Rule::paper ? accepted_paper : accepted_calibrated; }
@@ -101,6 +127,11 @@ struct Recognition {
   // nearest templates (sum of crucial-DOF distances).
   int style(Rule r) const { return r == Rule::paper ? best : nearest; }
 };
+
+// The calibrated rule as a vote count, like the paper's threshold: the votes
+// the nearest style needs at its distance (version-1 models: the agreement
+// share times the crucial DOF and windows).
+double calibrated_vote_threshold(const Model& model, const Recognition& r);
 
 // Features of `clip` (AMC, full layout) against the model; resampled to the
 // model's rate when it differs.
@@ -114,9 +145,19 @@ void save(const Model& model, const std::string& path);
 Model load(const std::string& path);
 
 // Template building on one DOF (exposed for tests): sequences of any lengths;
-// the template takes the time axis of the first sequence of `length` frames
-// (or of the longest one).
+// the template takes the time axis of seqs[reference] (reference < 0: the
+// longest sequence).
 std::vector<float> build_template(const std::vector<std::vector<float>>& seqs, TemplateMethod method,
-                                  const dtw::Band& band, int iterations = 10);
+                                  const dtw::Band& band, int iterations = 10, int reference = -1);
+
+// k-medoids on a symmetric n x n distance matrix (row-major): cluster index
+// of every item (0..k-1, clusters numbered by their medoid's position) and
+// the medoids. Deterministic: farthest-first seeding from the overall
+// medoid, then alternating assignment and medoid update.
+struct Clustering {
+  std::vector<int> cluster;
+  std::vector<int> medoids;
+};
+Clustering k_medoids(const std::vector<double>& dist, int n, int k, int max_iterations = 50);
 
 }  // namespace motiongen::discriminator

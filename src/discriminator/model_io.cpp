@@ -11,7 +11,9 @@ namespace motiongen::discriminator {
 
 namespace {
 
-const ContainerKind kKind{"MOTIONGEN-DISC\n\0", 1, "discriminator model"};
+// Version 2 added template sets (several templates per style); version 1
+// files hold one set per style in style order.
+const ContainerKind kKind{"MOTIONGEN-DISC\n\0", 2, "discriminator model"};
 
 using nlohmann::json;
 
@@ -25,6 +27,9 @@ json settings_json(const Settings& s) {
           {"crucial_threshold", s.crucial_threshold},
           {"min_crucial_joints", s.min_crucial_joints},
           {"dba_iterations", s.dba_iterations},
+          {"templates_per_style", s.templates_per_style},
+          {"center", s.center},
+          {"crucial_by", s.crucial_by == CrucialBy::out_of_fold ? "out-of-fold" : "training"},
           {"calibration_folds", s.calibration_folds},
           {"target_false_reject", s.target_false_reject}};
 }
@@ -40,6 +45,9 @@ Settings settings_from(const json& j) {
   s.crucial_threshold = j.at("crucial_threshold").get<double>();
   s.min_crucial_joints = j.at("min_crucial_joints").get<int>();
   s.dba_iterations = j.at("dba_iterations").get<int>();
+  s.templates_per_style = j.value("templates_per_style", 1);
+  s.center = j.value("center", false);
+  s.crucial_by = j.value("crucial_by", std::string("training")) == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;
   s.calibration_folds = j.at("calibration_folds").get<int>();
   s.target_false_reject = j.at("target_false_reject").get<double>();
   s.validate();
@@ -57,12 +65,13 @@ void save(const Model& m, const std::string& path) {
   j["norm_min"] = m.normalizer.min;
   j["norm_max"] = m.normalizer.max;
   j["templates"] = m.templates;
+  j["template_style"] = m.template_style;
   j["channel_accuracy"] = m.channel_accuracy;
+  j["channel_accuracy_oof"] = m.channel_accuracy_oof;
   j["crucial_joints"] = m.crucial_joints;
   j["crucial_channels"] = m.crucial_channels;
   j["crucial_rule"] = m.crucial_rule;
-  j["agreement_threshold"] = m.agreement_threshold;
-  j["distance_limit"] = m.distance_limit;
+  j["novelty_limit"] = m.novelty_limit;
   j["calibration"] = m.calibration;
   j["training_clips"] = m.training_clips;
   j["training_windows"] = m.training_windows;
@@ -71,7 +80,8 @@ void save(const Model& m, const std::string& path) {
 }
 
 Model load(const std::string& path) {
-  const std::string payload = read_container(path, kKind);
+  std::uint32_t version = 0;
+  const std::string payload = read_container(path, kKind, &version);
   Model m;
   try {
     const json j = json::from_cbor(payload);
@@ -82,12 +92,22 @@ Model load(const std::string& path) {
     m.normalizer.min = j.at("norm_min").get<std::vector<float>>();
     m.normalizer.max = j.at("norm_max").get<std::vector<float>>();
     m.templates = j.at("templates").get<std::vector<std::vector<float>>>();
+    if (version >= 2) {
+      m.template_style = j.at("template_style").get<std::vector<int>>();
+    } else {
+      for (std::size_t st = 0; st < m.styles.size(); ++st) m.template_style.push_back(static_cast<int>(st));
+    }
     m.channel_accuracy = j.at("channel_accuracy").get<std::vector<double>>();
+    if (j.contains("channel_accuracy_oof")) m.channel_accuracy_oof = j.at("channel_accuracy_oof").get<std::vector<double>>();
     m.crucial_joints = j.at("crucial_joints").get<std::vector<std::string>>();
     m.crucial_channels = j.at("crucial_channels").get<std::vector<int>>();
     m.crucial_rule = j.at("crucial_rule").get<std::string>();
-    m.agreement_threshold = j.at("agreement_threshold").get<double>();
-    m.distance_limit = j.at("distance_limit").get<std::vector<double>>();
+    if (version >= 2) {
+      m.novelty_limit = j.at("novelty_limit").get<double>();
+    } else {
+      m.agreement_threshold = j.at("agreement_threshold").get<double>();
+      m.distance_limit = j.at("distance_limit").get<std::vector<double>>();
+    }
     m.calibration = j.at("calibration").get<std::string>();
     m.training_clips = j.at("training_clips").get<int>();
     m.training_windows = j.at("training_windows").get<int>();
@@ -95,9 +115,12 @@ Model load(const std::string& path) {
     throw Error(std::string("corrupt discriminator model: ") + e.what(), path);
   }
   const std::size_t S = m.styles.size(), C = m.channels.size();
-  bool ok = S >= 2 && C > 0 && m.templates.size() == S * C && m.normalizer.min.size() == C &&
-            m.normalizer.max.size() == C && m.distance_limit.size() == S && !m.crucial_channels.empty();
+  bool ok = S >= 2 && C > 0 && !m.template_style.empty() && m.templates.size() == m.template_style.size() * C && m.normalizer.min.size() == C &&
+            m.normalizer.max.size() == C && !m.crucial_channels.empty() &&
+            (version >= 2 ? m.novelty_limit > 0 : m.distance_limit.size() == S);
   for (int c : m.crucial_channels) ok = ok && c >= 0 && static_cast<std::size_t>(c) < C;
+  for (int st : m.template_style) ok = ok && st >= 0 && static_cast<std::size_t>(st) < S;
+  for (std::size_t st = 0; st < S; ++st) ok = ok && m.first_set(static_cast<int>(st)) >= 0;
   for (const auto& t : m.templates) ok = ok && !t.empty();
   if (!ok) throw Error("inconsistent discriminator model (sizes do not agree)", path);
   return m;

@@ -49,6 +49,11 @@ std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known, 
 
 namespace {
 
+Decision decision(const std::string& split, const DatasetClip& c, bool known, const d::Model& model, const d::Recognition& r) {
+  return {split, c.row->path, c.row->style, known, model.styles[static_cast<std::size_t>(r.nearest)], r.nearest_distance,
+          r.nearest_agreement, r.novelty, model.novelty_limit, r.accepted_calibrated};
+}
+
 // 1-NN-DTW on all feature DOF: every test window takes the label of its
 // nearest training window (sum of per-DOF banded DTW); a clip takes the
 // majority of its windows. It never rejects (closed set).
@@ -160,6 +165,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
       const DatasetClip& c = known[static_cast<std::size_t>(i)];
       const int truth = sidx[c.row->style];
       const d::Recognition r = d::recognize(model, c.clip, settings.threads);
+      rep.decisions.push_back(decision(sp.name, c, true, model, r));
       const bool acc[2] = {r.accepted_paper, r.accepted_calibrated};
       const int pred[2] = {sidx[model.styles[static_cast<std::size_t>(r.best)]],
                            sidx[model.styles[static_cast<std::size_t>(r.nearest)]]};
@@ -180,6 +186,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
     int unknown_rej[2] = {0, 0};
     for (const DatasetClip& u : unknown) {
       const d::Recognition r = d::recognize(model, u.clip, settings.threads);
+      rep.decisions.push_back(decision(sp.name, u, false, model, r));
       unknown_rej[0] += r.accepted_paper ? 0 : 1;
       unknown_rej[1] += r.accepted_calibrated ? 0 : 1;
     }
@@ -205,7 +212,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
 
 std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
                                             const std::vector<std::string>& subjects, const d::Settings& settings,
-                                            const Log& log) {
+                                            const Log& log, std::vector<Decision>* decisions) {
   std::vector<OpenSetRun> out;
   for (std::size_t k = 0; k < styles.size(); ++k) {
     OpenSetRun run;
@@ -224,13 +231,16 @@ std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& know
     if (unknown.empty() || test.empty()) continue;
     const d::Model model = d::train(train, trained, settings);
     int rej[2] = {0, 0}, fr[2] = {0, 0};
+    const std::string split = "open set, " + run.left_out + " left out";
     for (const DatasetClip* c : unknown) {
       const d::Recognition r = d::recognize(model, c->clip, settings.threads);
+      if (decisions) decisions->push_back(decision(split, *c, false, model, r));
       rej[0] += r.accepted_paper ? 0 : 1;
       rej[1] += r.accepted_calibrated ? 0 : 1;
     }
     for (const DatasetClip* c : test) {
       const d::Recognition r = d::recognize(model, c->clip, settings.threads);
+      if (decisions) decisions->push_back(decision(split, *c, true, model, r));
       fr[0] += r.accepted_paper ? 0 : 1;
       fr[1] += r.accepted_calibrated ? 0 : 1;
     }
@@ -291,6 +301,17 @@ std::string report_json(const DiscriminatorReport& r) {
   j["crucial_rule"] = r.crucial_rule;
   j["seconds"] = r.seconds;
   return j.dump(2);
+}
+
+std::string decisions_csv(const std::vector<Decision>& ds) {
+  std::string out = "split,file,style,known,nearest,distance,agreement,novelty,novelty_limit,accepted\n";
+  char buf[160];
+  for (const Decision& d : ds) {
+    std::snprintf(buf, sizeof buf, ",%s,\"%s\",%.6f,%.4f,%.6f,%.6f,%s\n", d.known ? "yes" : "no", d.nearest.c_str(), d.distance,
+                  d.agreement, d.novelty, d.novelty_limit, d.accepted ? "yes" : "no");
+    out += "\"" + d.split + "\"," + d.file + ",\"" + d.truth + "\"" + buf;
+  }
+  return out;
 }
 
 }  // namespace motiongen::eval

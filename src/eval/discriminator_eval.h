@@ -37,6 +37,16 @@ struct OpenSetRun {
   double false_reject_paper = 0, false_reject_calibrated = 0;
 };
 
+// One clip's calibrated-rule decision (for decisions.csv): what the
+// discriminator named, the scores behind it, and whether it was accepted.
+struct Decision {
+  std::string split, file, truth;  // truth: the clip's manifest style
+  bool known = true;               // its style is in the model
+  std::string nearest;
+  double distance = 0, agreement = 0, novelty = 0, novelty_limit = 0;
+  bool accepted = false;
+};
+
 struct DiscriminatorReport {
   std::string dataset;
   std::vector<std::string> styles;
@@ -46,14 +56,17 @@ struct DiscriminatorReport {
   std::string crucial_rule;
   discriminator::Model first_model;         // the first split's model (templates, Alg. 2 table)
   std::vector<OpenSetRun> open_set;  // leave-one-style-out runs (HDM05)
+  std::vector<Decision> decisions;   // every test and unknown clip of every split
   double seconds = 0;
 };
 
 // For each style in turn: train on the other styles without `subjects[k]`
 // (k cycles), test that subject's known clips and every clip of the left-out style.
+// Decisions are appended to `decisions` when it is given.
 std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
                                             const std::vector<std::string>& subjects,
-                                            const discriminator::Settings& settings, const Log& log);
+                                            const discriminator::Settings& settings, const Log& log,
+                                            std::vector<Decision>* decisions = nullptr);
 
 // Known clips (styles of the model) and unknown clips (styles not in it).
 DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known, const std::vector<DatasetClip>& unknown,
@@ -67,5 +80,6 @@ std::vector<Split> random_splits(const std::vector<DatasetClip>& known, const st
 std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& subjects);
 
 std::string report_json(const DiscriminatorReport& r);
+std::string decisions_csv(const std::vector<Decision>& d);
 
 }  // namespace motiongen::eval

@@ -155,4 +155,15 @@ void Normalizer::invert(Clip& clip) const {
   }
 }
 
+void center_channels(Clip& clip) {
+  const int n = clip.frames(), C = clip.channels();
+  if (n == 0) return;
+  std::vector<double> mean(static_cast<std::size_t>(C), 0.0);
+  for (int f = 0; f < n; ++f)
+    for (int c = 0; c < C; ++c) mean[static_cast<std::size_t>(c)] += clip.at(f, c);
+  for (double& m : mean) m /= n;
+  for (int f = 0; f < n; ++f)
+    for (int c = 0; c < C; ++c) clip.at(f, c) = static_cast<float>(clip.at(f, c) - mean[static_cast<std::size_t>(c)]);
+}
+
 }  // namespace motiongen::features

@@ -25,6 +25,10 @@ Kind kind_from_name(const std::string& s);  // throws Error
 // Feature clip (channel names like "lfemur.rx", or "lfemur.e0".."e2").
 Clip extract(const Clip& clip, Kind kind);
 
+// Subtracts each channel's mean over the clip (in place): what is left is the
+// motion about the performer's own mean pose.
+void center_channels(Clip& clip);
+
 // Min-max normalisation to [0, 1] per channel, ranges from training data.
 struct Normalizer {
   std::vector<float> min, max;

@@ -127,9 +127,10 @@ add_test(NAME cli.run_forced_style
          COMMAND ${EXPECT} 0 "\"forced_style\":\"walk\".*\"frames_generated\":120.*\"frames_written\":478.*\"output\":\"[^\"]*run1\\.amc\"" EMPTY
                  -- sh -c "rm -rf ${FIX}/runbank && mkdir -p ${FIX}/runbank && cp ${FIX}/walk.gen ${FIX}/runbank/ && ${MG} run ${CLIP} --discriminator ${FIX}/hdm.disc --bank ${FIX}/runbank --frames 120 --style walk -o ${FIX}/run1.amc --json && test -s ${FIX}/run1.json && ${MG} info ${FIX}/run1.amc | grep -q 'frames: *478'")
 set_tests_properties(cli.run_forced_style PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_model;cli_gen" LABELS "cli")
+# grab is not one of the model's styles (squat, hop, rotate).
 add_test(NAME cli.run_not_in_database
          COMMAND ${EXPECT} 0 "\"accepted\":false.*\"frames_generated\":0.*\"output\":null.*\"style\":null" EMPTY --absent ${FIX}/run2.amc
-                 -- sh -c "rm -rf ${FIX}/runbank2 && mkdir -p ${FIX}/runbank2 && cp ${FIX}/walk.gen ${FIX}/runbank2/ && ${MG} run ${CLIP} --discriminator ${FIX}/hdm.disc --bank ${FIX}/runbank2 --frames 120 -o ${FIX}/run2.amc --json")
+                 -- sh -c "rm -rf ${FIX}/runbank2 && mkdir -p ${FIX}/runbank2 && cp ${FIX}/walk.gen ${FIX}/runbank2/ && ${MG} run ${HDM}/grabHighR/HDM_mm_grabHighR_017_120.amc --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf --discriminator ${FIX}/hdm.disc --bank ${FIX}/runbank2 --frames 120 -o ${FIX}/run2.amc --json")
 set_tests_properties(cli.run_not_in_database PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_model;cli_gen" LABELS "cli")
 
 # The CMU-Mocap benchmark protocol through the CLI: zero-velocity rows without

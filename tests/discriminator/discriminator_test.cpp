@@ -7,7 +7,10 @@
 #include <fstream>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "mocap/asf.h"
+#include "mocap/container.h"
 #include "mocap/dataset.h"
 #include "mocap/error.h"
 #include "mocap/io.h"
@@ -120,7 +123,9 @@ TEST_F(RealData, ModelFileRoundTripAndCorruption) {
   EXPECT_EQ(a.channels, b.channels);
   EXPECT_EQ(a.templates, b.templates);
   EXPECT_EQ(a.crucial_channels, b.crucial_channels);
-  EXPECT_EQ(a.distance_limit, b.distance_limit);
+  EXPECT_EQ(a.template_style, b.template_style);
+  EXPECT_DOUBLE_EQ(a.novelty_limit, b.novelty_limit);
+  EXPECT_GT(a.novelty_limit, 0.0);
   const Recognition ra = recognize(a, training[0].clip), rb = recognize(b, training[0].clip);
   EXPECT_EQ(ra.votes, rb.votes);
 
@@ -184,12 +189,92 @@ TEST(Recognition, AStyleNotTrainedOnIsNotInTheDatabase) {
   }
 }
 
+TEST(KMedoids, RecoversSeparatedGroupsDeterministically) {
+  // Points on a line in three tight groups; distances |x_i - x_j|.
+  const std::vector<double> x = {0.0, 0.2, 0.1, 10.0, 10.3, 9.9, 10.1, 20.0, 20.2, 0.3};
+  const int n = static_cast<int>(x.size());
+  std::vector<double> d(static_cast<std::size_t>(n * n));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) d[static_cast<std::size_t>(i * n + j)] = std::abs(x[static_cast<std::size_t>(i)] - x[static_cast<std::size_t>(j)]);
+  const Clustering c = k_medoids(d, n, 3);
+  ASSERT_EQ(c.medoids.size(), 3u);
+  const std::vector<int> expect = {0, 0, 0, 1, 1, 1, 1, 2, 2, 0};  // numbered by medoid position
+  EXPECT_EQ(c.cluster, expect);
+  for (int g = 0; g < 3; ++g) EXPECT_EQ(c.cluster[static_cast<std::size_t>(c.medoids[static_cast<std::size_t>(g)])], g);
+  EXPECT_EQ(k_medoids(d, n, 3).cluster, c.cluster);
+  // More clusters than items: one each.
+  const Clustering all = k_medoids(std::vector<double>{0, 1, 1, 0}, 2, 5);
+  EXPECT_EQ(all.medoids.size(), 2u);
+  EXPECT_NE(all.cluster[0], all.cluster[1]);
+  EXPECT_THROW(k_medoids({0, 1}, 2, 2), Error);  // wrong matrix size
+}
+
+TEST(Recognition, TemplateSetsSeparateTwoModesOfOneStyle) {
+  // Style "a" comes in two different tempi; style "b" sits in between. One
+  // mean template per style blurs "a"'s two modes; two template sets per
+  // style keep them and name every clip right.
+  const auto sk = parse_asf(read_file(test::data_path("cmu/35/35.asf")));
+  std::mt19937 rng(5);
+  std::vector<TrainingClip> training;
+  for (int k = 0; k < 6; ++k) {
+    training.push_back({"a" + std::to_string(k), "s", "a", synthetic(sk, k % 2 ? 30 : 200, 30, rng)});
+    training.push_back({"b" + std::to_string(k), "s", "b", synthetic(sk, 60, 30, rng)});
+  }
+  Settings s;
+  s.calibration_folds = 3;
+  s.templates_per_style = 2;
+  const Model model = train(training, {"a", "b"}, s);
+  EXPECT_EQ(model.template_style, (std::vector<int>{0, 0, 1, 1}));
+  ASSERT_EQ(model.templates.size(), 4 * model.channels.size());
+  EXPECT_EQ(model.first_set(1), 2);
+  for (double period : {30.0, 200.0, 60.0}) {
+    const Recognition r = recognize(model, synthetic(sk, period, 30, rng));
+    EXPECT_EQ(model.styles[static_cast<std::size_t>(r.nearest)], period == 60.0 ? "b" : "a") << period;
+    EXPECT_EQ(r.style_distance.size(), 2u);
+  }
+}
+
+TEST_F(RealData, VersionOneModelFilesStillLoad) {
+  // A file written before template sets (container version 1: one template
+  // per style, agreement and per-style distance limits) loads and recognises
+  // with its own rule.
+  std::vector<TrainingClip> training;
+  for (const DatasetClip& c : *clips_)
+    if (c.row->subject == "bd") training.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+  Settings s;
+  s.calibration_folds = 2;
+  const Model a = discriminator::train(training, {"squat", "hop", "rotate", "grab"}, s);
+  const std::string path = ::testing::TempDir() + "/model_v2_to_v1.disc";
+  save(a, path);
+  const ContainerKind v1{"MOTIONGEN-DISC\n\0", 1, "discriminator model"};
+  const ContainerKind v2{"MOTIONGEN-DISC\n\0", 2, "discriminator model"};
+  const std::string payload = read_container(path, v2);
+  nlohmann::json j = nlohmann::json::from_cbor(payload);
+  j.erase("template_style");
+  j.erase("novelty_limit");
+  j["settings"].erase("templates_per_style");
+  j["agreement_threshold"] = 2.0;  // more than every vote: rejects everything
+  j["distance_limit"] = std::vector<double>(a.styles.size(), 1.0);
+  const std::vector<std::uint8_t> cbor = nlohmann::json::to_cbor(j);
+  write_container(path, v1, std::string(cbor.begin(), cbor.end()));
+  const Model b = load(path);
+  EXPECT_EQ(b.template_style, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(b.novelty_limit, 0.0);
+  const Recognition r = recognize(b, training[0].clip);
+  EXPECT_EQ(r.votes, recognize(a, training[0].clip).votes);
+  EXPECT_FALSE(r.accepted_calibrated);
+  EXPECT_DOUBLE_EQ(calibrated_vote_threshold(b, r), 2.0 * static_cast<double>(b.crucial_channels.size()) * r.windows);
+}
+
 TEST(Settings, Validate) {
   Settings s;
   s.window = 1;
   EXPECT_THROW(s.validate(), Error);
   s = Settings{};
   s.crucial_threshold = 1.5;
+  EXPECT_THROW(s.validate(), Error);
+  s = Settings{};
+  s.templates_per_style = 0;
   EXPECT_THROW(s.validate(), Error);
   EXPECT_NO_THROW(Settings{}.validate());
 }
