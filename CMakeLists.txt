@@ -69,7 +69,7 @@ if(NOT MOTIONGEN_FUZZ)
 
   # --- generator: the BOGRU on libtorch (the only place torch lives) ---
   find_package(Torch REQUIRED)
-  add_library(motiongen_generator src/generator/generator.cpp src/generator/sequence.cpp)
+  add_library(motiongen_generator src/generator/generator.cpp src/generator/fast_gru.cpp src/generator/sequence.cpp)
   target_link_libraries(motiongen_generator PUBLIC motiongen_features PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
   target_compile_options(motiongen_generator PRIVATE ${MOTIONGEN_WARNINGS})
 

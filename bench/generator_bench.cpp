@@ -1,6 +1,8 @@
 // Training-step time of the 2 x 240 BOGRU (batch 32 x 240 frames, 62
-// features) and batch-1 generation frames/s, next to the same model in Python
-// PyTorch (bench/generator_bench.py, Debian python3-torch) in the same run.
+// features) and batch-1 generation frames/s (the hand-written step that
+// generate() runs, and the libtorch module for reference), next to the same
+// model in Python PyTorch (bench/generator_bench.py, Debian python3-torch) in
+// the same run.
 // Goals: training step <= 1.0x Python's time; generation >= 1.2x Python's rate.
 //
 // usage: generator_bench [--threads N] [--reps N]
@@ -24,7 +26,10 @@ int main(int argc, char** argv) {
   generator::Settings s = generator::Settings::paper();
   s.threads = threads;
   const double step = generator::time_training_step(s, F, B, T, reps);
-  const double fps = generator::generation_frames_per_second(s, F, G);
+  // Generation on the hand-written batch-1 step (what generate() runs) and,
+  // for reference, on the libtorch module.
+  const double fps = generator::generation_frames_per_second(s, F, G, generator::Inference::fast);
+  const double torch_fps = generator::generation_frames_per_second(s, F, G, generator::Inference::libtorch);
   // Python reference in the same run.
   const std::string cmd = std::string("/usr/bin/python3 ") + MOTIONGEN_BENCH_DIR + "/generator_bench.py " +
                           std::to_string(F) + " " + std::to_string(H) + " " + std::to_string(L) + " " + std::to_string(B) +
@@ -48,5 +53,7 @@ int main(int argc, char** argv) {
   std::printf("generation, batch 1: motiongen %.0f frames/s, Python %.0f frames/s: %.2fx (goal >= 1.2x: %s); %.2f MFLOP/frame -> %.2f GFLOP/s\n",
               fps, py_fps, py_fps > 0 ? fps / py_fps : 0.0, py_fps > 0 && fps >= 1.2 * py_fps ? "met" : "NOT met", flops / 1e6,
               fps * flops / 1e9);
+  std::printf("generation, batch 1, libtorch path (reference): motiongen %.0f frames/s: %.2fx of Python\n", torch_fps,
+              py_fps > 0 ? torch_fps / py_fps : 0.0);
   return 0;
 }

@@ -14,6 +14,7 @@
 #include <malloc.h>
 
 #include "features/features.h"
+#include "generator/fast_gru.h"
 #include "mocap/container.h"
 #include "mocap/error.h"
 
@@ -88,6 +89,27 @@ struct NetImpl : torch::nn::Module {
 };
 TORCH_MODULE(Net);
 
+// The batch-1 inference copy of a module's weights (eval mode: no dropout).
+FastNet fast_net(Net& net, const Settings& s) {
+  torch::NoGradGuard ng;
+  auto named = net->named_parameters();
+  std::vector<torch::Tensor> keep;  // contiguous copies, alive until FastNet has copied them
+  const auto ptr = [&](const std::string& name) {
+    const torch::Tensor* t = named.find(name);
+    if (!t) throw Error("generator network has no tensor '" + name + "'");
+    keep.push_back(t->detach().to(torch::kFloat).contiguous());
+    return static_cast<const float*>(keep.back().data_ptr<float>());
+  };
+  std::vector<FastNet::LayerWeights> layers;
+  for (int l = 0; l < s.layers; ++l) {
+    const std::string k = std::to_string(l);
+    layers.push_back({ptr("gru.weight_ih_l" + k), ptr("gru.weight_hh_l" + k), ptr("gru.bias_ih_l" + k), ptr("gru.bias_hh_l" + k)});
+  }
+  const float* dw = ptr("dense.weight");
+  const float* db = ptr("dense.bias");
+  return FastNet(static_cast<int>(net->dense->weight.size(0)), s.hidden, layers, dw, db, net->residual, net->relu);
+}
+
 // Every `step`-th frame from `phase`, as a clip at fps / step.
 Clip subsample(const Clip& clip, int step, int phase) {
   std::vector<float> d;
@@ -127,6 +149,13 @@ struct Model::Impl {
   std::vector<std::string> names;
   features::Normalizer norm;
   mutable Net net{nullptr};  // forward() is not const in libtorch
+  FastNet fast;              // net's weights for batch-1 inference, set by freeze()
+  Inference inference = Inference::fast;
+  // The module is final (trained or loaded): eval mode, the fast copy made.
+  void freeze() {
+    net->eval();
+    fast = fast_net(net, settings);
+  }
 };
 
 Model::Model() : impl_(std::make_unique<Impl>()) {}
@@ -139,6 +168,8 @@ double Model::fps() const { return impl_->fps; }
 const std::vector<std::string>& Model::feature_names() const { return impl_->names; }
 const std::vector<float>& Model::feature_min() const { return impl_->norm.min; }
 const std::vector<float>& Model::feature_max() const { return impl_->norm.max; }
+void Model::set_inference(Inference inference) { impl_->inference = inference; }
+Inference Model::inference() const { return impl_->inference; }
 
 namespace {
 
@@ -440,7 +471,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
     auto params = m.net->parameters();
     for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(best[i]);
   }
-  m.net->eval();
+  m.freeze();
   if (report) {
     rep.val_clips = report->val_clips;
     *report = rep;
@@ -455,8 +486,9 @@ namespace {
 // context's own values: a new performer's pose may sit outside the training
 // range, and clamping it into the range would pull it away from where the
 // seed is) after a normalised context of T x F, predictions fed back in.
-std::vector<float> rollout(const Model::Impl& m, const float* context, int T, int steps, float margin = 0.0f,
-                           bool widen_to_context = false) {
+// The libtorch reference.
+std::vector<float> rollout_libtorch(const Model::Impl& m, const float* context, int T, int steps, float margin,
+                                    bool widen_to_context) {
   const int F = static_cast<int>(m.names.size());
   torch::NoGradGuard ng;
   torch::Tensor x = torch::from_blob(const_cast<float*>(context), {1, T, F}, torch::kFloat).clone();
@@ -481,6 +513,58 @@ std::vector<float> rollout(const Model::Impl& m, const float* context, int T, in
     h = next.second;
   }
   return out;
+}
+
+// The same on the hand-written batch-1 step: every buffer is sized before the
+// loop over frames, which allocates nothing.
+std::vector<float> rollout_fast(const Model::Impl& m, const float* context, int T, int steps, float margin,
+                                bool widen_to_context) {
+  const FastNet& net = m.fast;
+  const std::size_t F = m.names.size();
+  const auto row = [&](int t) { return context + static_cast<std::size_t>(t) * F; };
+  std::vector<float> mean(F, 0.0f), lo(F), hi(F), in(F), y(F);
+  if (m.settings.relative_to_seed_mean)
+    for (std::size_t c = 0; c < F; ++c) {
+      double sum = 0;
+      for (int t = 0; t < T; ++t) sum += row(t)[c];
+      mean[c] = static_cast<float>(sum / T);
+    }
+  const float low = -margin, high = static_cast<float>(1.0 + margin);
+  if (widen_to_context)
+    for (std::size_t c = 0; c < F; ++c) {
+      float a = row(0)[c], b = a;
+      for (int t = 1; t < T; ++t) a = std::min(a, row(t)[c]), b = std::max(b, row(t)[c]);
+      lo[c] = std::min(a, low);
+      hi[c] = std::max(b, high);
+    }
+  const bool clamp = !widen_to_context && std::isfinite(margin);
+  FastNet::State st = net.make_state();
+  for (int t = 0; t < T; ++t) {
+    for (std::size_t c = 0; c < F; ++c) in[c] = row(t)[c] - mean[c];
+    net.step(in.data(), st, t + 1 == T ? y.data() : nullptr);
+  }
+  std::vector<float> out(static_cast<std::size_t>(steps) * F);
+  for (int k = 0; k < steps; ++k) {
+    // Back to absolute normalised values, kept inside the allowed range.
+    float* abs = out.data() + static_cast<std::size_t>(k) * F;
+    for (std::size_t c = 0; c < F; ++c) {
+      float v = y[c] + mean[c];
+      if (widen_to_context) v = std::max(std::min(v, hi[c]), lo[c]);
+      else if (clamp) v = std::min(std::max(v, low), high);
+      abs[c] = v;
+    }
+    if (k + 1 == steps) break;
+    for (std::size_t c = 0; c < F; ++c) in[c] = abs[c] - mean[c];
+    net.step(in.data(), st, y.data());
+  }
+  return out;
+}
+
+// `steps` next frames on the model's inference path (see rollout_libtorch).
+std::vector<float> rollout(const Model::Impl& m, const float* context, int T, int steps, float margin = 0.0f,
+                           bool widen_to_context = false) {
+  if (m.inference == Inference::libtorch || m.fast.empty()) return rollout_libtorch(m, context, T, steps, margin, widen_to_context);
+  return rollout_fast(m, context, T, steps, margin, widen_to_context);
 }
 
 }  // namespace
@@ -627,13 +711,21 @@ Model Model::load(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("corrupt generator model: ") + e.what(), path);
   }
-  m.net->eval();
+  m.freeze();
   return model;
 }
 
 std::vector<float> Model::next_frame(const std::vector<float>& window, int frames) const {
   const int F = static_cast<int>(impl_->names.size());
   if (static_cast<int>(window.size()) != frames * F) throw Error("next_frame: input size does not match the features");
+  if (impl_->inference == Inference::fast && !impl_->fast.empty()) {
+    const FastNet& net = impl_->fast;
+    FastNet::State st = net.make_state();
+    std::vector<float> y(static_cast<std::size_t>(F));
+    for (int t = 0; t < frames; ++t)
+      net.step(window.data() + static_cast<std::ptrdiff_t>(t) * F, st, t + 1 == frames ? y.data() : nullptr);
+    return y;
+  }
   torch::NoGradGuard ng;
   torch::Tensor x = torch::from_blob(const_cast<float*>(window.data()), {1, frames, F}, torch::kFloat).clone();
   const torch::Tensor y = impl_->net->forward(x, torch::Tensor()).first.contiguous();
@@ -658,7 +750,7 @@ Model Model::from_parameters(const Settings& settings, const std::vector<std::st
     if (static_cast<long>(data.size()) != t->numel()) throw Error("tensor '" + name + "' has the wrong size");
     t->copy_(torch::from_blob(const_cast<float*>(data.data()), t->sizes(), torch::kFloat));
   }
-  m.net->eval();
+  m.freeze();
   return model;
 }
 
@@ -684,11 +776,26 @@ double time_training_step(const Settings& settings, int features, int batch, int
   return best;
 }
 
-double generation_frames_per_second(const Settings& settings, int features, int frames) {
+double generation_frames_per_second(const Settings& settings, int features, int frames, Inference inference) {
   torch::manual_seed(1);
   torch::set_num_threads(settings.threads);
   Net net(features, settings);
   net->eval();
+  if (inference == Inference::fast) {
+    const FastNet fast = fast_net(net, settings);
+    FastNet::State st = fast.make_state();
+    std::vector<float> x(static_cast<std::size_t>(features)), y(x.size());
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (float& v : x) v = u(rng);
+    fast.step(x.data(), st, y.data());
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < frames; ++k) {
+      std::swap(x, y);  // the output fed back in (swapping the buffers allocates nothing)
+      fast.step(x.data(), st, y.data());
+    }
+    return frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
   torch::NoGradGuard ng;
   torch::Tensor x = torch::rand({1, 1, features});
   auto [y, h] = net->forward(x, torch::Tensor());

@@ -76,6 +76,12 @@ struct TrainingSeries {
   Clip features;        // all series share one channel layout and rate
 };
 
+// How a model runs at batch 1 when it generates (generate, predict_series,
+// next_frame): `fast`, the hand-written GRU step on float arrays copied from
+// the trained weights (src/generator/fast_gru.h; the default); `libtorch`,
+// the torch module itself, the reference it is tested against.
+enum class Inference { fast, libtorch };
+
 struct EpochReport {
   int epoch = 0;
   double train_loss = 0, val_loss = 0;
@@ -104,6 +110,10 @@ class Model {
   // Training ranges of the features (min-max normalisation).
   const std::vector<float>& feature_min() const;
   const std::vector<float>& feature_max() const;
+
+  // Which path generation uses (not saved with the model; fast by default).
+  void set_inference(Inference inference);
+  Inference inference() const;
 
   // Continues `seed` (AMC, full layout; its last frames are the context) for
   // `frames` new frames at the seed's rate. Returns the new frames only, in the
@@ -184,9 +194,11 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
 // Timing helpers for bench/generator_bench (random data, `threads` torch
 // threads): seconds per training step (forward, backward, Adam) of a batch of
 // `batch` x `frames` x `features` with a one-step loss, and generated frames
-// per second at batch 1 (one GRU step per frame, state carried).
+// per second at batch 1 (one GRU step per frame, state carried) on the given
+// inference path.
 double time_training_step(const Settings& settings, int features, int batch, int frames, int reps);
-double generation_frames_per_second(const Settings& settings, int features, int frames);
+double generation_frames_per_second(const Settings& settings, int features, int frames,
+                                    Inference inference = Inference::fast);
 
 // Generator features of an AMC clip (frames x (rotational DOF + 3)) and back.
 Clip generator_features(const Clip& clip);

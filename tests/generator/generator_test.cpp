@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "mocap/amc.h"
 #include "mocap/asf.h"
@@ -35,11 +38,91 @@ TEST(GeneratorGolden, GruForwardEqualsPyTorch) {
     for (int k = 0; k < c["features"].get<int>(); ++k) names.push_back("f" + std::to_string(k));
     std::vector<std::pair<std::string, std::vector<float>>> tensors;
     for (const auto& [name, data] : c["tensors"].items()) tensors.emplace_back(name, data.get<std::vector<float>>());
-    const Model m = Model::from_parameters(s, names, tensors);
-    const auto got = m.next_frame(c["input"].get<std::vector<float>>(), c["frames"].get<int>());
-    const auto want = c["output"].get<std::vector<float>>();
+    Model m = Model::from_parameters(s, names, tensors);
+    EXPECT_EQ(m.inference(), Inference::fast);
+    for (const Inference inf : {Inference::fast, Inference::libtorch}) {
+      m.set_inference(inf);
+      const auto got = m.next_frame(c["input"].get<std::vector<float>>(), c["frames"].get<int>());
+      const auto want = c["output"].get<std::vector<float>>();
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t k = 0; k < got.size(); ++k)
+        EXPECT_NEAR(got[k], want[k], 1e-5) << "output " << k << (inf == Inference::fast ? " (fast)" : " (libtorch)");
+    }
+  }
+}
+
+// A model of random weights (uniform in +-1/sqrt(H), as torch initialises
+// them), all tensors given.
+Model random_model(const Settings& s, int features, unsigned seed) {
+  std::mt19937 rng(seed);
+  const float a = 1.0f / std::sqrt(static_cast<float>(s.hidden));
+  std::uniform_real_distribution<float> u(-a, a);
+  const auto tensor = [&](std::size_t n) {
+    std::vector<float> v(n);
+    for (float& x : v) x = u(rng);
+    return v;
+  };
+  const std::size_t F = static_cast<std::size_t>(features), H = static_cast<std::size_t>(s.hidden);
+  std::vector<std::pair<std::string, std::vector<float>>> tensors;
+  for (int l = 0; l < s.layers; ++l) {
+    const std::string k = std::to_string(l);
+    tensors.emplace_back("gru.weight_ih_l" + k, tensor(3 * H * (l == 0 ? F : H)));
+    tensors.emplace_back("gru.weight_hh_l" + k, tensor(3 * H * H));
+    tensors.emplace_back("gru.bias_ih_l" + k, tensor(3 * H));
+    tensors.emplace_back("gru.bias_hh_l" + k, tensor(3 * H));
+  }
+  tensors.emplace_back("dense.weight", tensor(F * H));
+  tensors.emplace_back("dense.bias", tensor(F));
+  std::vector<std::string> names;
+  for (int k = 0; k < features; ++k) names.push_back("f" + std::to_string(k));
+  return Model::from_parameters(s, names, tensors);
+}
+
+// The hand-written batch-1 step against the libtorch module: the raw next
+// frame of a context, and 50 autoregressive steps (state carried, outputs fed
+// back, no clamping; the seed-mean shift and ReLU as configured) agree within
+// 1e-5 (relative to the value where it exceeds 1).
+TEST(GeneratorFastPath, StepEqualsLibtorchForward) {
+  struct Case {
+    int layers, hidden, features;
+    bool paper, mean_shift;
+  };
+  for (const Case& c : {Case{1, 3, 4, false, true}, Case{2, 5, 7, true, false}, Case{3, 4, 2, false, false},
+                        Case{2, 240, 62, false, true}, Case{2, 240, 62, true, false}}) {
+    Settings s = c.paper ? Settings::paper() : Settings();
+    s.layers = c.layers;
+    s.hidden = c.hidden;
+    s.window = s.rate_step * 6;
+    s.relative_to_seed_mean = c.mean_shift;
+    Model m = random_model(s, c.features, static_cast<unsigned>(c.hidden * 10 + c.layers));
+    const int frames = 9, steps = 50;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    std::vector<float> w(static_cast<std::size_t>(frames * c.features));
+    for (float& v : w) v = u(rng);
+    const std::string what = std::to_string(c.layers) + "x" + std::to_string(c.hidden) + (c.paper ? " paper" : " residual");
+    m.set_inference(Inference::libtorch);
+    const auto want_next = m.next_frame(w, frames);
+    const auto want = m.predict_series(w.data(), frames, steps, std::numeric_limits<float>::infinity());
+    const auto want_clamped = m.predict_series(w.data(), frames, steps);
+    m.set_inference(Inference::fast);
+    const auto got_next = m.next_frame(w, frames);
+    const auto got = m.predict_series(w.data(), frames, steps, std::numeric_limits<float>::infinity());
+    const auto got_clamped = m.predict_series(w.data(), frames, steps);
+    ASSERT_EQ(got_next.size(), want_next.size());
+    for (std::size_t k = 0; k < got_next.size(); ++k) EXPECT_NEAR(got_next[k], want_next[k], 1e-5) << what << " output " << k;
     ASSERT_EQ(got.size(), want.size());
-    for (std::size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], want[k], 1e-5) << "output " << k;
+    ASSERT_EQ(got_clamped.size(), want_clamped.size());
+    double worst = 0;
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      const double tol = 1e-5 * std::max(1.0, std::abs(static_cast<double>(want[k])));
+      ASSERT_NEAR(got[k], want[k], tol) << what << " step " << k / static_cast<std::size_t>(c.features);
+      ASSERT_NEAR(got_clamped[k], want_clamped[k], 1e-5) << what << " clamped, step " << k / static_cast<std::size_t>(c.features);
+      worst = std::max(worst, std::abs(static_cast<double>(got[k]) - want[k]));
+    }
+    char diff[32];
+    std::snprintf(diff, sizeof diff, "%.3g", worst);
+    RecordProperty("max_abs_diff_" + std::to_string(c.layers) + "x" + std::to_string(c.hidden) + (c.paper ? "_paper" : "_residual"), diff);
   }
 }
 
@@ -141,6 +224,38 @@ TEST_F(TinyWalk, SameSeedSameWeightsAndSaveLoadRoundTrip) {
   EXPECT_THROW(Model::load(path + ".bad"), Error);
   write_file_atomic(path + ".bad", bytes.substr(0, 40));
   EXPECT_THROW(Model::load(path + ".bad"), Error);
+}
+
+// generate() of a trained model on the fast path against the libtorch path:
+// the same frames within 1e-3 (degrees for rotations, the skeleton's length
+// units for the root, which integrates the velocities over the frames).
+TEST_F(TinyWalk, FastGenerateEqualsLibtorchGenerate) {
+  Settings s = tiny();
+  s.layers = 2;
+  s.hidden = 24;
+  s.epochs = 1;
+  Model m = train(*clips_, "walk", s);
+  const Clip& seed = (*clips_)[1].clip;
+  const Clip fast = m.generate(seed, 400);
+  m.set_inference(Inference::libtorch);
+  const Clip ref = m.generate(seed, 400);
+  ASSERT_EQ(fast.frames(), ref.frames());
+  ASSERT_EQ(fast.channels(), ref.channels());
+  double worst = 0;
+  for (int f = 0; f < ref.frames(); ++f)
+    for (int c = 0; c < ref.channels(); ++c) {
+      ASSERT_NEAR(fast.at(f, c), ref.at(f, c), 1e-3) << ref.channel_names()[static_cast<std::size_t>(c)] << " frame " << f;
+      worst = std::max(worst, std::abs(static_cast<double>(fast.at(f, c)) - ref.at(f, c)));
+    }
+  char diff[32];
+  std::snprintf(diff, sizeof diff, "%.3g", worst);
+  RecordProperty("max_abs_diff", diff);
+  // The sequence and repair paths, which call generate(), agree as well.
+  const Clip rep_ref = repair(m, seed, {"lfemur"}, 100, 159);
+  m.set_inference(Inference::fast);
+  const Clip rep_fast = repair(m, seed, {"lfemur"}, 100, 159);
+  for (int f = 100; f <= 159; ++f)
+    for (int c = 0; c < seed.channels(); ++c) ASSERT_NEAR(rep_fast.at(f, c), rep_ref.at(f, c), 1e-3) << "frame " << f;
 }
 
 TEST_F(TinyWalk, BankSequenceAndRepair) {
