@@ -1,6 +1,7 @@
 // Time to recognise one 480-frame clip against all templates of a CMU model
 // (6 styles), one thread: feature extraction, normalisation, windows and the
-// DTW votes. Goal: <= 1 ms.
+// DTW votes, for the paper's configuration (1-s windows, one template per
+// style) and our default (2-s windows, template sets). Goal: <= 1 ms.
 //
 // usage: recognize_bench [DATA_DIR] [--reps N]
 #include <chrono>
@@ -27,10 +28,19 @@ int main(int argc, char** argv) {
   const auto clips = load_dataset(m, m.root, f);
   std::vector<discriminator::TrainingClip> train;
   for (const auto& c : clips) train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+  struct Config {
+    const char* name;
+    int window, stride, sets;
+  };
+  const discriminator::Settings defaults;
+  for (const Config& cfg : {Config{"paper", 120, 60, 1}, Config{"default", defaults.window, defaults.stride, defaults.templates_per_style}})
   for (const char* features : {"euler", "expmap"}) {
     discriminator::Settings s;
     s.features = features::kind_from_name(features);
     s.threads = 1;
+    s.window = cfg.window;
+    s.stride = cfg.stride;
+    s.templates_per_style = cfg.sets;
     const discriminator::Model model = discriminator::train(train, f.styles, s);
     // A 480-frame clip: the first 480 frames of the longest slow walk.
     const Clip* longest = &clips[0].clip;
@@ -46,9 +56,10 @@ int main(int argc, char** argv) {
       best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       votes += res.votes[0];
     }
-    std::printf("%-7s features: 480-frame clip, %zu styles x %zu crucial DOF, %d windows: %.3f ms (best of %d, one thread); goal <= 1 ms: %s\n",
-                features, model.styles.size(), model.crucial_channels.size(), (480 - s.window) / s.stride + 1, best * 1e3,
-                reps, best <= 1e-3 ? "met" : "NOT met");
+    std::printf("%-7s %-6s features: 480-frame clip, %d template sets (%zu styles) x %zu crucial DOF, %d windows of %d: %.3f ms "
+                "(best of %d, one thread); goal <= 1 ms: %s\n",
+                cfg.name, features, model.sets(), model.styles.size(), model.crucial_channels.size(), (480 - s.window) / s.stride + 1,
+                s.window, best * 1e3, reps, best <= 1e-3 ? "met" : "NOT met");
   }
   return 0;
 }

@@ -304,8 +304,12 @@ int run_reproduce(const ReproduceArgs& a) {
   };
   // Discriminator (Section 2): CMU random splits + leave-one-subject-out, HDM05 leave-one-actor-out + open set.
   for (const std::string ds : {"cmu", "hdm05"}) {
-    std::vector<std::pair<std::string, std::vector<std::string>>> variants = {{"paper", {}}};
-    if (c.disc_variants) variants.push_back({"expmap-dba", {"--features", "expmap", "--template", "dba"}});
+    // The paper's configuration (1-s windows, one template per style), our
+    // default (2-s windows, 4 template sets per style), and the flip-free
+    // features with DBA.
+    std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
+        {"paper", {"--window", "120", "--stride", "60", "--templates", "1"}}, {"default", {}}};
+    if (c.disc_variants) variants.push_back({"expmap-dba", {"--features", "expmap", "--template", "dba", "--templates", "1"}});
     for (const auto& [v, extra] : variants) {
       const std::string name = "disc-" + ds + "-" + v, out = ctx.dir + "/" + name;
       Job j{name, "discriminator evaluation, " + ds + " (" + v + ")",

@@ -72,15 +72,21 @@ void discriminator_section(eval::Report& r, const Results& res, const ReproduceC
   r.heading("Discriminator (Section 2, Algorithms 1-3)");
   r.paragraph("Mean spatial-temporal templates per style and DOF (Alg. 1), crucial joints (Alg. 2), voting with \"not in the "
               "database\" (Alg. 3, the paper's 9/5·h rule and our calibrated rule), next to an RBF-SVM and 1-NN-DTW run on the "
-              "same splits. The paper reports 99.7 % accuracy (Section 2.3) and SVM below 80 % on similar motions (Fig. 7).");
+              "same splits. The paper reports 99.7 % accuracy (Section 2.3) and SVM below 80 % on similar motions (Fig. 7). "
+              "Configurations: the paper's (1-s windows, one template per style and DOF); ours (2-s windows, four template "
+              "sets per style: k-medoids clusters of the style's windows, each with its own Alg. 1 template); expmap + DBA "
+              "(flip-free rotations, DBA templates, 2-s windows, one template per style).");
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> cats;
   std::vector<std::vector<double>> bars(4);
   for (const std::string ds : {"cmu", "hdm05"})
-    for (const std::string v : {"paper", "expmap-dba"}) {
+    for (const std::string v : {"paper", "default", "expmap-dba"}) {
       const json j = res.get("disc-" + ds + "-" + v);
       if (j.is_null()) continue;
-      const std::string label = (ds == "cmu" ? "CMU, " : "HDM05, ") + std::string(v == "paper" ? "Euler + Alg. 1" : "expmap + DBA") +
+      const std::string what = v == "paper"     ? "the paper's: Euler + Alg. 1, one template"
+                               : v == "default" ? "ours: Euler + Alg. 1, 4 template sets"
+                                                : "expmap + DBA, one template";
+      const std::string label = (ds == "cmu" ? "CMU, " : "HDM05, ") + what +
                                 (ds == "cmu" ? " (random splits by trial)" : " (leave one actor out)");
       auto acc = [&](const char* m) { return pm(100 * at(j, {m, "accuracy", "mean"}), 100 * at(j, {m, "accuracy", "sd"})); };
       rows.push_back({label, acc("discriminator_paper"), acc("discriminator_calibrated"),
@@ -104,14 +110,17 @@ void discriminator_section(eval::Report& r, const Results& res, const ReproduceC
       r.figure(rel(ctx.dir, png), "Fig. 7: recognition accuracy of the discriminator and the baselines");
   }
   const json cmu = res.get("disc-cmu-paper");
+  const json cmu_ours = res.get("disc-cmu-default");
+  for (const auto& [name, run] : {std::pair<std::string, json>{"the paper's configuration", cmu}, {"ours", cmu_ours}}) {
+    if (run.is_null()) continue;
+    const json loso = run.value("leave_one_subject_out", json());
+    if (loso.is_null()) continue;
+    auto a = [&](const char* m) { return pm(100 * at(loso, {m, "accuracy", "mean"}), 100 * at(loso, {m, "accuracy", "sd"})); };
+    r.table({"CMU leave one subject out, " + name, "calibrated %", "closed set %", "1-NN-DTW %", "RBF-SVM %"},
+            {{"new performers", a("discriminator_calibrated"), a("discriminator_closed_set"), a("nn_dtw"), a("svm")}},
+            "CMU styles are tied to subjects (run only from subject 09), so a held-out subject often has styles no one else shows.");
+  }
   if (!cmu.is_null()) {
-    const json loso = cmu.value("leave_one_subject_out", json());
-    if (!loso.is_null()) {
-      auto a = [&](const char* m) { return pm(100 * at(loso, {m, "accuracy", "mean"}), 100 * at(loso, {m, "accuracy", "sd"})); };
-      r.table({"CMU leave one subject out", "calibrated %", "closed set %", "1-NN-DTW %", "RBF-SVM %"},
-              {{"new performers", a("discriminator_calibrated"), a("discriminator_closed_set"), a("nn_dtw"), a("svm")}},
-              "CMU styles are tied to subjects (run only from subject 09), so a held-out subject often has styles no one else shows.");
-    }
     std::string ours;
     for (const auto& c : cmu.value("crucial_joints", json::array())) ours += (ours.empty() ? "" : ", ") + c.get<std::string>();
     r.table({"", "crucial joints"}, {{"paper (Table 2)", kPaperCrucial}, {"ours, CMU", ours}, {"rule", cmu.value("crucial_rule", "")}},
@@ -119,11 +128,14 @@ void discriminator_section(eval::Report& r, const Results& res, const ReproduceC
     const std::string dir = ctx.dir + "/disc-cmu-paper/";
     if (fs::exists(dir + "templates_rhumerus.png"))
       r.figure(rel(ctx.dir, dir + "templates_rhumerus.png"), "Fig. 5: mean templates of r-humerus (CMU)");
-    if (fs::exists(dir + "confusion_discriminator_calibrated.png"))
-      r.figure(rel(ctx.dir, dir + "confusion_discriminator_calibrated.png"), "Fig. 6a: confusion matrix, CMU (calibrated rule)");
   }
-  const std::string hd = ctx.dir + "/disc-hdm05-paper/confusion_discriminator_calibrated.png";
-  if (fs::exists(hd)) r.figure(rel(ctx.dir, hd), "Fig. 6b: confusion matrix, HDM05 (calibrated rule)");
+  for (const std::string v : {"paper", "default"})
+    for (const std::string ds : {"cmu", "hdm05"}) {
+      const std::string png = ctx.dir + "/disc-" + ds + "-" + v + "/confusion_discriminator_calibrated.png";
+      if (fs::exists(png))
+        r.figure(rel(ctx.dir, png), std::string("Fig. 6: confusion matrix, ") + (ds == "cmu" ? "CMU" : "HDM05") +
+                                        " (calibrated rule, " + (v == "paper" ? "the paper's configuration" : "ours") + ")");
+    }
 }
 
 // Rows "method: RMSE deg / MSE" of one eval generator JSON per horizon.

@@ -243,6 +243,7 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
     if (c.row->subject == "bd") training.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
   Settings s;
   s.calibration_folds = 2;
+  s.templates_per_style = 1;  // version 1 had one template per style
   const Model a = discriminator::train(training, {"squat", "hop", "rotate", "grab"}, s);
   const std::string path = ::testing::TempDir() + "/model_v2_to_v1.disc";
   save(a, path);
