@@ -44,9 +44,11 @@ void run_group(const float* A, const float* B, int n, int m, const int* wlo, con
       const float* bj = B + static_cast<std::ptrdiff_t>(j) * L;
       float* cj = c + static_cast<std::ptrdiff_t>(j) * L;
       const float* pj = p + static_cast<std::ptrdiff_t>(j) * L;
+      // min(p[j], p[j-1]) first: only min + add then depend on c[j-1]
+      // (the same value as min(min(c[j-1], p[j]), p[j-1]): no NaN here).
       for (int l = 0; l < L; ++l) {
-        const float best = std::min(std::min(cj[l - L], pj[l]), pj[l - L]);
-        cj[l] = best + std::fabs(ai[l] - bj[l]);
+        const float up = std::min(pj[l], pj[l - L]);
+        cj[l] = std::min(cj[l - L], up) + std::fabs(ai[l] - bj[l]);
       }
     }
     // Cells the next row may read beyond this row's end must be +inf.
