@@ -24,7 +24,7 @@ namespace d = discriminator;
 struct TrainArgs {
   std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler";
   int window = discriminator::Settings{}.window, stride = discriminator::Settings{}.stride, threads = 0, band = 3, templates = discriminator::Settings{}.templates_per_style;
-  bool full_band = false;
+  bool full_band = false, center = false;
   double threshold = 0.995;
   std::string crucial_by = "training";
 };
@@ -50,6 +50,7 @@ int run_train(const TrainArgs& a) {
   s.features = features::kind_from_name(a.features);
   s.crucial_threshold = a.threshold;
   s.templates_per_style = a.templates;
+  s.center = a.center;
   s.crucial_by = a.crucial_by == "out-of-fold" ? d::CrucialBy::out_of_fold : d::CrucialBy::training;
   s.threads = a.threads;
   const d::Model model = d::train(train, f.styles, s, [](const std::string& msg) {
@@ -137,6 +138,12 @@ int run_recognize(const RecognizeArgs& a) {
                          {"distance", r.nearest_distance},
                          {"novelty", r.novelty},
                          {"max_novelty", model.novelty_limit}};
+      if (model.legacy_rule) {  // a version-1 model decides with these
+        j["calibrated"].erase("novelty");
+        j["calibrated"].erase("max_novelty");
+        j["calibrated"]["min_agreement"] = model.agreement_threshold;
+        j["calibrated"]["max_distance"] = model.distance_limit[static_cast<std::size_t>(r.nearest)];
+      }
       nlohmann::json wins = nlohmann::json::array();
       for (const auto& w : r.window_votes) {
         nlohmann::json wv = nlohmann::json::object();
@@ -213,6 +220,7 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   train->add_option("--features", t->features, "euler (the paper's 59 DOF) or expmap")->check(CLI::IsMember({"euler", "expmap"}));
   train->add_option("--templates", t->templates, "template sets per style (clusters of its windows; 1 = the paper's one)")
       ->check(CLI::PositiveNumber);
+  train->add_flag("--center", t->center, "subtract each clip's mean pose per DOF before normalising");
   train->add_option("--window", t->window, "window length in frames (default 240)")->check(CLI::PositiveNumber);
   train->add_option("--stride", t->stride, "frames between windows (default 120)")->check(CLI::PositiveNumber);
   train->add_option("--band", t->band, "DTW band radius in frames (default 3)")->check(CLI::NonNegativeNumber);

@@ -161,6 +161,7 @@ int run_eval(const EvalArgs& a) {
       eval::DiscriminatorReport loso = eval::evaluate_discriminator(subset, {}, multi, loso_splits, s, log);
       loso.dataset = "cmu";
       summary_json["leave_one_subject_out"] = nlohmann::json::parse(eval::report_json(loso));
+      rep.decisions.insert(rep.decisions.end(), loso.decisions.begin(), loso.decisions.end());
     }
   }
   const std::string summary = a.out + "/summary.json";
@@ -235,7 +236,7 @@ void add_eval(CLI::App& app, Registry& registry) {
   ed->add_option("--templates", a->templates, "template sets per style (1 = the paper's one)")->check(CLI::PositiveNumber);
   ed->add_option("--crucial-by", a->crucial_by, "rank DOF for Alg. 2 on the training windows or held-out ones")
       ->check(CLI::IsMember({"training", "out-of-fold"}));
-  ed->add_option("--center", a->center, "subtract each clip's mean pose (true/false)");
+  ed->add_flag("--center", a->center, "subtract each clip's mean pose per DOF before normalising");
   ed->add_option("--window", a->window, "window frames");
   ed->add_option("--stride", a->stride, "stride frames");
   ed->add_option("--band", a->band, "DTW band radius (default 3)");

@@ -279,7 +279,10 @@ Clustering k_medoids(const std::vector<double>& dist, int n, int k, int max_iter
     bool changed = false;
     for (int g = 0; g < k; ++g) {
       int best = medoids[static_cast<std::size_t>(g)];
-      double best_sum = std::numeric_limits<double>::infinity();
+      // Start from the current medoid, so a tie keeps it (no drift, no extra rounds).
+      double best_sum = 0;
+      for (int i = 0; i < n; ++i)
+        if (out.cluster[static_cast<std::size_t>(i)] == g) best_sum += D(best, i);
       for (int c = 0; c < n; ++c) {
         if (out.cluster[static_cast<std::size_t>(c)] != g) continue;
         double sum = 0;
@@ -567,7 +570,8 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   // of correctly named clips, with a 10 % margin (out-of-fold data is small
   // and its top quantile sits on the edge).
   constexpr double kMargin = 0.10;
-  model.novelty_limit = (1 + kMargin) * quantile(scores, 1 - settings.target_false_reject);
+  // (Out-of-fold scores of 0, e.g. identical clips, still give a usable limit.)
+  model.novelty_limit = std::max(1e-12, (1 + kMargin) * quantile(scores, 1 - settings.target_false_reject));
   say("calibrated: novelty (distance / vote share) <= " + std::to_string(model.novelty_limit) + " (" +
       std::to_string(scores.size()) + " out-of-fold clips)");
   return model;
@@ -577,13 +581,17 @@ double novelty(double distance, double agreement) { return distance / std::max(a
 
 double calibrated_vote_threshold(const Model& model, const Recognition& r) {
   const double cells = static_cast<double>(model.crucial_channels.size()) * r.windows;
-  if (model.novelty_limit <= 0) return model.agreement_threshold * cells;
-  return std::max(kMinAgreement, r.nearest_distance / model.novelty_limit) * cells;
+  if (model.legacy_rule) return model.agreement_threshold * cells;
+  // Accepted iff distance / max(share, kMinAgreement) <= limit: any vote
+  // count does when distance / limit <= kMinAgreement.
+  const double share = r.nearest_distance / model.novelty_limit;
+  return share <= kMinAgreement ? 0.0 : share * cells;
 }
 
 Recognition recognize(const Model& model, const Clip& clip, int threads) {
   const Clip f = model_features(model, clip);
   const std::vector<Sample> samples = cut_samples(f, 0, -1, model.settings);
+  if (samples.empty()) throw Error("the clip has no frames to recognise");
   std::vector<const Sample*> ptrs;
   for (const Sample& s : samples) ptrs.push_back(&s);
   const int S = static_cast<int>(model.styles.size());
@@ -604,7 +612,7 @@ Recognition recognize(const Model& model, const Clip& clip, int threads) {
   r.nearest_agreement = cs.nearest_agreement;
   r.style_distance = cs.style_distance;
   r.novelty = novelty(r.nearest_distance, r.nearest_agreement);
-  if (model.novelty_limit > 0) {
+  if (!model.legacy_rule) {
     r.accepted_calibrated = r.nearest >= 0 && r.novelty <= model.novelty_limit;
   } else {  // a version-1 model file: its two limits
     r.accepted_calibrated = r.nearest >= 0 && r.nearest_agreement >= model.agreement_threshold - 1e-12 &&

@@ -63,13 +63,14 @@ struct Model {
   std::vector<std::string> channels;      // feature channel names
   features::Normalizer normalizer;
   std::vector<std::vector<float>> templates;  // [set * channels + channel], each its own length
-  std::vector<int> template_style;        // style of each template set (sets of one style are adjacent)
+  std::vector<int> template_style;        // style of each template set
   std::vector<double> channel_accuracy;   // Alg. 2, R per channel (training windows)
   std::vector<double> channel_accuracy_oof;  // the same on held-out windows (crucial_by out_of_fold; else empty)
   std::vector<std::string> crucial_joints;
   std::vector<int> crucial_channels;
   std::string crucial_rule;               // "threshold" or how the fallback chose
-  double novelty_limit = 0;               // calibrated: largest accepted novelty score
+  double novelty_limit = 0;               // calibrated: largest accepted novelty score (finite, > 0)
+  bool legacy_rule = false;               // a version-1 file: agreement + per-style distance limits
   double agreement_threshold = 0;         // version-1 files only: fraction of crucial DOF votes
   std::vector<double> distance_limit;     // version-1 files only: per style
   std::string calibration;                // how the out-of-fold data was split
@@ -152,8 +153,9 @@ std::vector<float> build_template(const std::vector<std::vector<float>>& seqs, T
 
 // k-medoids on a symmetric n x n distance matrix (row-major): cluster index
 // of every item (0..k-1, clusters numbered by their medoid's position) and
-// the medoids. Deterministic: farthest-first seeding from the overall
-// medoid, then alternating assignment and medoid update.
+// the medoids. Deterministic: PAM's greedy BUILD (the overall medoid, then
+// the item that lowers the total distance most), then alternating assignment
+// and medoid update (not PAM's swap phase).
 struct Clustering {
   std::vector<int> cluster;
   std::vector<int> medoids;

@@ -1,6 +1,7 @@
 // Discriminator model files: the container of mocap/container.h holding a
 // CBOR document (settings, styles, normalisation, templates, crucial DOF,
 // thresholds).
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "discriminator/discriminator.h"
@@ -47,7 +48,9 @@ Settings settings_from(const json& j) {
   s.dba_iterations = j.at("dba_iterations").get<int>();
   s.templates_per_style = j.value("templates_per_style", 1);
   s.center = j.value("center", false);
-  s.crucial_by = j.value("crucial_by", std::string("training")) == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;
+  const std::string by = j.value("crucial_by", std::string("training"));
+  if (by != "training" && by != "out-of-fold") throw Error("unknown crucial_by '" + by + "'");
+  s.crucial_by = by == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;
   s.calibration_folds = j.at("calibration_folds").get<int>();
   s.target_false_reject = j.at("target_false_reject").get<double>();
   s.validate();
@@ -105,6 +108,7 @@ Model load(const std::string& path) {
     if (version >= 2) {
       m.novelty_limit = j.at("novelty_limit").get<double>();
     } else {
+      m.legacy_rule = true;
       m.agreement_threshold = j.at("agreement_threshold").get<double>();
       m.distance_limit = j.at("distance_limit").get<std::vector<double>>();
     }
@@ -117,7 +121,8 @@ Model load(const std::string& path) {
   const std::size_t S = m.styles.size(), C = m.channels.size();
   bool ok = S >= 2 && C > 0 && !m.template_style.empty() && m.templates.size() == m.template_style.size() * C && m.normalizer.min.size() == C &&
             m.normalizer.max.size() == C && !m.crucial_channels.empty() &&
-            (version >= 2 ? m.novelty_limit > 0 : m.distance_limit.size() == S);
+            m.channel_accuracy.size() == C && (m.channel_accuracy_oof.empty() || m.channel_accuracy_oof.size() == C) &&
+            (version >= 2 ? std::isfinite(m.novelty_limit) && m.novelty_limit > 0 : m.distance_limit.size() == S);
   for (int c : m.crucial_channels) ok = ok && c >= 0 && static_cast<std::size_t>(c) < C;
   for (int st : m.template_style) ok = ok && st >= 0 && static_cast<std::size_t>(st) < S;
   for (std::size_t st = 0; st < S; ++st) ok = ok && m.first_set(static_cast<int>(st)) >= 0;

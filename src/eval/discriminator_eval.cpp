@@ -165,7 +165,8 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
       const DatasetClip& c = known[static_cast<std::size_t>(i)];
       const int truth = sidx[c.row->style];
       const d::Recognition r = d::recognize(model, c.clip, settings.threads);
-      rep.decisions.push_back(decision(sp.name, c, true, model, r));
+      rep.decisions.push_back(
+          decision(sp.name, c, std::find(present.begin(), present.end(), c.row->style) != present.end(), model, r));
       const bool acc[2] = {r.accepted_paper, r.accepted_calibrated};
       const int pred[2] = {sidx[model.styles[static_cast<std::size_t>(r.best)]],
                            sidx[model.styles[static_cast<std::size_t>(r.nearest)]]};
@@ -303,13 +304,21 @@ std::string report_json(const DiscriminatorReport& r) {
   return j.dump(2);
 }
 
+namespace {
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+}  // namespace
+
 std::string decisions_csv(const std::vector<Decision>& ds) {
   std::string out = "split,file,style,known,nearest,distance,agreement,novelty,novelty_limit,accepted\n";
   char buf[160];
   for (const Decision& d : ds) {
-    std::snprintf(buf, sizeof buf, ",%s,\"%s\",%.6f,%.4f,%.6f,%.6f,%s\n", d.known ? "yes" : "no", d.nearest.c_str(), d.distance,
+    std::snprintf(buf, sizeof buf, ",%s,%s,%.6f,%.4f,%.6f,%.6f,%s\n", d.known ? "yes" : "no", quoted(d.nearest).c_str(), d.distance,
                   d.agreement, d.novelty, d.novelty_limit, d.accepted ? "yes" : "no");
-    out += "\"" + d.split + "\"," + d.file + ",\"" + d.truth + "\"" + buf;
+    out += quoted(d.split) + "," + quoted(d.file) + "," + quoted(d.truth) + buf;
   }
   return out;
 }

@@ -185,7 +185,7 @@ TEST(Recognition, AStyleNotTrainedOnIsNotInTheDatabase) {
     EXPECT_EQ(model.styles[static_cast<std::size_t>(fast.best)], "fast");
     EXPECT_TRUE(slow.accepted_calibrated && fast.accepted_calibrated);  // known styles are accepted
     const Recognition other = recognize(model, synthetic(sk, 75, 90, rng));
-    EXPECT_FALSE(other.accepted_calibrated) << "agreement " << other.agreement << " distance " << other.distance;
+    EXPECT_FALSE(other.accepted_calibrated) << "novelty " << other.novelty << " limit " << model.novelty_limit;
   }
 }
 
@@ -222,8 +222,16 @@ TEST(Recognition, TemplateSetsSeparateTwoModesOfOneStyle) {
   }
   Settings s;
   s.calibration_folds = 3;
+  s.templates_per_style = 1;
+  const Model one = train(training, {"a", "b"}, s);
   s.templates_per_style = 2;
   const Model model = train(training, {"a", "b"}, s);
+  // With one template per style, "a"'s two tempi blur: a fast "a" clip is
+  // farther from its own style than with two sets.
+  std::mt19937 probe_rng(11);
+  const Clip fast_a = synthetic(sk, 30, 30, probe_rng);
+  const Recognition r1 = recognize(one, fast_a), r2 = recognize(model, fast_a);
+  EXPECT_LT(r2.style_distance[0], 0.8 * r1.style_distance[0]) << r1.style_distance[0] << " vs " << r2.style_distance[0];
   EXPECT_EQ(model.template_style, (std::vector<int>{0, 0, 1, 1}));
   ASSERT_EQ(model.templates.size(), 4 * model.channels.size());
   EXPECT_EQ(model.first_set(1), 2);
@@ -254,17 +262,31 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
   j.erase("template_style");
   j.erase("novelty_limit");
   j["settings"].erase("templates_per_style");
-  j["agreement_threshold"] = 2.0;  // more than every vote: rejects everything
-  j["distance_limit"] = std::vector<double>(a.styles.size(), 1.0);
-  const std::vector<std::uint8_t> cbor = nlohmann::json::to_cbor(j);
-  write_container(path, v1, std::string(cbor.begin(), cbor.end()));
-  const Model b = load(path);
-  EXPECT_EQ(b.template_style, (std::vector<int>{0, 1, 2, 3}));
-  EXPECT_EQ(b.novelty_limit, 0.0);
-  const Recognition r = recognize(b, training[0].clip);
+  auto write_v1 = [&](double agreement, double distance) {
+    j["agreement_threshold"] = agreement;
+    j["distance_limit"] = std::vector<double>(a.styles.size(), distance);
+    const std::vector<std::uint8_t> cbor = nlohmann::json::to_cbor(j);
+    write_container(path, v1, std::string(cbor.begin(), cbor.end()));
+    return load(path);
+  };
+  // Both of the old limits decide: neither binds -> accepted; either binds -> rejected.
+  const Model open = write_v1(0.0, 1e9);
+  EXPECT_TRUE(open.legacy_rule);
+  EXPECT_EQ(open.template_style, (std::vector<int>{0, 1, 2, 3}));
+  const Recognition r = recognize(open, training[0].clip);
   EXPECT_EQ(r.votes, recognize(a, training[0].clip).votes);
-  EXPECT_FALSE(r.accepted_calibrated);
+  EXPECT_TRUE(r.accepted_calibrated);
+  EXPECT_FALSE(recognize(write_v1(2.0, 1e9), training[0].clip).accepted_calibrated);  // more than every vote
+  EXPECT_FALSE(recognize(write_v1(0.0, 1e-9), training[0].clip).accepted_calibrated);  // beyond the distance limit
+  const Model b = write_v1(2.0, 1e9);
   EXPECT_DOUBLE_EQ(calibrated_vote_threshold(b, r), 2.0 * static_cast<double>(b.crucial_channels.size()) * r.windows);
+  // A version-2 file with a novelty limit that is not finite and positive is refused.
+  save(a, path);
+  nlohmann::json j2 = nlohmann::json::from_cbor(read_container(path, v2));
+  j2["novelty_limit"] = 0.0;
+  const std::vector<std::uint8_t> bad = nlohmann::json::to_cbor(j2);
+  write_container(path, v2, std::string(bad.begin(), bad.end()));
+  EXPECT_THROW(load(path), Error);
 }
 
 TEST(Settings, Validate) {
