@@ -250,6 +250,9 @@ void add_eval(CLI::App& app, Registry& registry) {
   eg->add_option("--manifest", g->manifest, "MANIFEST.tsv")->required();
   eg->add_option("--style", g->style, "style of the clips to evaluate")->required();
   eg->add_option("--trials", g->trials, "only these trials (e.g. 91_10,91_27); default: every clip of the style");
+  eg->add_option("--database-trials", g->database,
+                 "trials the nearest-neighbour baseline searches (default: the style's clips not in --trials, i.e. the "
+                 "training side; without --trials every other clip)");
   eg->add_option("--seed-frames", g->seed_frames, "seed frames (default 240)")->check(CLI::PositiveNumber);
   eg->add_option("--horizons", g->horizons, "frame counts, comma-separated (default 100,200,400)");
   eg->add_flag("--json", g->json, "one JSON object");

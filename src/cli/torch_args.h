@@ -28,7 +28,7 @@ struct RepairArgs {
 };
 
 struct GenEvalArgs {
-  std::string model, manifest, style, trials, horizons = "100,200,400";
+  std::string model, manifest, style, trials, database, horizons = "100,200,400";
   int seed_frames = 240;
   bool json = false;
 };
@@ -60,7 +60,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, fra
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, epochs, batch,
                                    window_stride, max_train_files, dropout, lr, max_minutes, clip_grad, json, no_model, log, norm, zero_init, velocity_inputs, no_clamp,
                                    clamp_margin)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, horizons, seed_frames, json)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, database, horizons, seed_frames, json)
 
 // Runs a torch command ("generator_train", "generate", "repair",
 // "eval_generator", "benchmark_cmu_mocap", "run") in the torch module; returns the exit status.

@@ -194,10 +194,21 @@ int run_eval_generator(const GenEvalArgs& a) {
   auto all = load_dataset(m, m.root, f);
   if (all.empty()) throw Error("no AMC clip of style '" + a.style + "'", a.manifest);
   const auto trials = split_list(a.trials);
-  std::vector<DatasetClip> test;
-  for (const auto& c : all)
-    if (trials.empty() || std::find(trials.begin(), trials.end(), trial_id(*c.row)) != trials.end())
-      test.push_back(c);
+  std::vector<DatasetClip> test, database;
+  const auto db_trials = split_list(a.database);
+  auto listed = [](const std::vector<std::string>& l, const ManifestRow& r) {
+    return std::find(l.begin(), l.end(), trial_id(r)) != l.end();
+  };
+  for (const auto& c : all) {
+    if (trials.empty() || listed(trials, *c.row)) test.push_back(c);
+    // The nearest-neighbour baseline searches the training side: the listed
+    // database trials, else every clip that is not a test clip (never the
+    // clip being predicted, and never another held-out clip).
+    if (!db_trials.empty() ? listed(db_trials, *c.row) : (trials.empty() || !listed(trials, *c.row))) database.push_back(c);
+  }
+  if (test.empty()) throw Error("no clip of style '" + a.style + "' among --trials " + a.trials, a.manifest);
+  if (database.empty() || (trials.empty() && database.size() < 2))
+    throw Error("no clip of style '" + a.style + "' is left for the nearest-neighbour baseline (use --database-trials)", a.manifest);
   eval::GeneratorEvalSettings s;
   s.seed_frames = a.seed_frames;
   s.horizons.clear();
@@ -207,7 +218,8 @@ int run_eval_generator(const GenEvalArgs& a) {
     s.horizons.push_back(v);
   }
   if (s.horizons.empty()) throw Error("--horizons needs at least one frame count");
-  const eval::GeneratorReport rep = eval::evaluate_generator(model, test, all, s);
+  eval::GeneratorReport rep = eval::evaluate_generator(model, test, database, s);
+  for (const auto& c : database) rep.database.push_back(trial_id(*c.row));
   if (a.json) {
     std::printf("%s\n", eval::generator_report_json(rep).c_str());
     return 0;

@@ -181,6 +181,7 @@ std::string generator_report_json(const GeneratorReport& r) {
   j["style"] = r.style;
   j["clips_used"] = r.clips_used;
   j["horizons"] = r.horizons;
+  if (!r.database.empty()) j["nearest_neighbour_database"] = r.database;
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   for (const MethodErrors& m : r.methods) {
     nlohmann::json mse = nlohmann::json::array(), rmse = nlohmann::json::array();

@@ -34,6 +34,7 @@ struct GeneratorReport {
   std::vector<int> horizons;
   std::vector<int> clips_used;               // per horizon
   std::vector<MethodErrors> methods;         // model, zero_velocity, constant_velocity, seed_mean, nearest_neighbour
+  std::vector<std::string> database;         // trials the nearest-neighbour baseline searched (set by the caller)
   std::vector<ClipErrors> clips;
 };
 

@@ -96,6 +96,14 @@ cli_gen_test(generate_too_many_seed_frames 2 - "^motiongen: error: .*--seed-fram
 cli_gen_test(eval_generator_json 0 "^.\"clips_used.:\\[[0-9]+,[0-9]+\\].*nearest_neighbour.*zero_velocity" EMPTY
              -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk
                 --trials 35_01,35_02 --seed-frames 120 --horizons 30,60 --json)
+# The nearest-neighbour baseline searches the training side only: the style's
+# clips not among --trials, or the --database-trials given.
+cli_gen_test(eval_generator_nn_database 0 "nearest_neighbour_database.:\\[.02_01.,.02_02.,.35_03.,.35_04.,.35_05.,.35_06.,.35_07.,.35_08.,.35_09.,.35_10.,.35_11.\\]" EMPTY
+             -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk
+                --trials 35_01,35_02 --seed-frames 120 --horizons 30 --json)
+cli_gen_test(eval_generator_nn_database_given 0 "nearest_neighbour_database.:\\[.35_04.,.35_05.\\]" EMPTY
+             -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk
+                --trials 35_01 --database-trials 35_04,35_05 --seed-frames 120 --horizons 30 --json)
 cli_gen_test(eval_generator_bad_horizon 2 - "^motiongen: error: --horizons takes positive frame counts"
              -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10,x)
 cli_gen_test(generate_bank_sequence 0 "^wrote [^ ]*seq\\.amc \\(200 seed frames \\+ 150 generated, walk 100 -> walk 50, 120 fps\\)" EMPTY
