@@ -24,6 +24,7 @@ void Settings::validate() const {
   if (min_crucial_joints < 1) throw Error("min crucial joints must be >= 1");
   if (dba_iterations < 1) throw Error("DBA iterations must be >= 1");
   if (templates_per_style < 1) throw Error("templates per style must be >= 1");
+  if (max_clustered_windows < 2) throw Error("max clustered windows must be >= 2");
   if (calibration_folds < 2) throw Error("calibration folds must be >= 2");
   if (!(target_false_reject > 0 && target_false_reject < 1)) throw Error("target false-reject rate must be in (0, 1)");
 }
@@ -74,28 +75,38 @@ struct SetsView {
 };
 
 // Summed per-DOF DTW distance (each normalised by the two lengths) between
-// every pair of the given samples: n x n, row-major.
-std::vector<double> pairwise_distances(const std::vector<const Sample*>& group, int channels, const Settings& s) {
-  const std::size_t n = group.size();
+// every a[i] and b[j]: a.size() x b.size(), row-major (`symmetric`: b is a,
+// only j > i is computed and mirrored; the diagonal is 0). Rows go to the DTW
+// batch a block at a time, so memory stays bounded whatever the counts.
+std::vector<double> cross_distances(const std::vector<const Sample*>& a, const std::vector<const Sample*>& b, int channels,
+                                    const Settings& s, bool symmetric = false) {
+  const std::size_t na = a.size(), nb = b.size();
+  std::vector<double> out(na * nb, 0.0);
+  const std::size_t per_row = nb * static_cast<std::size_t>(channels);
+  const std::size_t block = std::max<std::size_t>(1, (std::size_t{1} << 18) / std::max<std::size_t>(1, per_row));
   std::vector<dtw::Pair> pairs;
-  pairs.reserve(n * (n - 1) / 2 * static_cast<std::size_t>(channels));
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      for (int c = 0; c < channels; ++c)
-        pairs.push_back({group[i]->channel(c), group[i]->len, group[j]->channel(c), group[j]->len});
-  std::vector<float> d(pairs.size());
-  dtw::batch_distances(pairs, s.band(), d.data(), thread_count(s.threads));
-  std::vector<double> out(n * n, 0.0);
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      double sum = 0;
-      const double norm = static_cast<double>(group[i]->len + group[j]->len);
-      for (int c = 0; c < channels; ++c) sum += d[k++] / norm;
-      out[i * n + j] = out[j * n + i] = sum;
-    }
+  std::vector<float> d;
+  for (std::size_t i0 = 0; i0 < na; i0 += block) {
+    const std::size_t i1 = std::min(na, i0 + block);
+    pairs.clear();
+    for (std::size_t i = i0; i < i1; ++i)
+      for (std::size_t j = symmetric ? i + 1 : 0; j < nb; ++j)
+        for (int c = 0; c < channels; ++c) pairs.push_back({a[i]->channel(c), a[i]->len, b[j]->channel(c), b[j]->len});
+    d.resize(pairs.size());
+    dtw::batch_distances(pairs, s.band(), d.data(), thread_count(s.threads));
+    std::size_t k = 0;
+    for (std::size_t i = i0; i < i1; ++i)
+      for (std::size_t j = symmetric ? i + 1 : 0; j < nb; ++j) {
+        double sum = 0;
+        const double norm = static_cast<double>(a[i]->len + b[j]->len);
+        for (int c = 0; c < channels; ++c) sum += d[k++] / norm;
+        out[i * nb + j] = sum;
+        if (symmetric) out[j * nb + i] = sum;
+      }
+  }
   return out;
 }
+
 
 // Template sets from the given samples: per style, its windows clustered
 // into up to templates_per_style groups, one template per group and DOF
@@ -118,12 +129,42 @@ TemplateSets build_templates(const std::vector<const Sample*>& samples, int styl
       continue;
     }
     const int n = static_cast<int>(all.size());
-    const Clustering cl = k_medoids(pairwise_distances(all, channels, s), n, k);
+    std::vector<int> pick;  // positions in `all` that are clustered
+    const std::size_t cap = static_cast<std::size_t>(std::max(s.max_clustered_windows, k));
+    if (all.size() <= cap) {
+      pick.resize(all.size());
+      std::iota(pick.begin(), pick.end(), 0);
+    } else {
+      for (std::size_t q = 0; q < cap; ++q) pick.push_back(static_cast<int>(q * all.size() / cap));
+    }
+    std::vector<const Sample*> sub;
+    for (int p : pick) sub.push_back(all[static_cast<std::size_t>(p)]);
+    const Clustering cl = k_medoids(cross_distances(sub, sub, channels, s, true), static_cast<int>(sub.size()), k);
+    std::vector<int> cluster(static_cast<std::size_t>(n), -1), medoid_at(cl.medoids.size());
+    for (std::size_t q = 0; q < pick.size(); ++q) cluster[static_cast<std::size_t>(pick[q])] = cl.cluster[q];
+    for (std::size_t g = 0; g < cl.medoids.size(); ++g) medoid_at[g] = pick[static_cast<std::size_t>(cl.medoids[g])];
+    if (pick.size() < all.size()) {
+      std::vector<const Sample*> rest, medoids;
+      std::vector<int> rest_at;
+      for (int i = 0; i < n; ++i)
+        if (cluster[static_cast<std::size_t>(i)] < 0) {
+          rest.push_back(all[static_cast<std::size_t>(i)]);
+          rest_at.push_back(i);
+        }
+      for (int m : medoid_at) medoids.push_back(all[static_cast<std::size_t>(m)]);
+      const std::vector<double> dm = cross_distances(rest, medoids, channels, s);
+      for (std::size_t r = 0; r < rest.size(); ++r) {
+        std::size_t best = 0;
+        for (std::size_t g = 1; g < medoids.size(); ++g)
+          if (dm[r * medoids.size() + g] < dm[r * medoids.size() + best]) best = g;
+        cluster[static_cast<std::size_t>(rest_at[r])] = static_cast<int>(best);
+      }
+    }
     for (std::size_t g = 0; g < cl.medoids.size(); ++g) {
       Group grp{st, {}, -1};
       for (int i = 0; i < n; ++i)
-        if (cl.cluster[static_cast<std::size_t>(i)] == static_cast<int>(g)) {
-          if (i == cl.medoids[g]) grp.reference = static_cast<int>(grp.members.size());
+        if (cluster[static_cast<std::size_t>(i)] == static_cast<int>(g)) {
+          if (i == medoid_at[g]) grp.reference = static_cast<int>(grp.members.size());
           grp.members.push_back(all[static_cast<std::size_t>(i)]);
         }
       if (!grp.members.empty()) groups.push_back(std::move(grp));

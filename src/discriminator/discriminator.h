@@ -42,6 +42,9 @@ struct Settings {
   // paper's one template per style; a style with fewer windows gets fewer.
   // Defaults (2-s windows, 4 sets) are the best measured on CMU (README).
   int templates_per_style = 4;
+  // At most this many windows of one style are clustered (evenly spaced, to
+  // bound the pairwise DTW cost); every other window joins its nearest medoid.
+  int max_clustered_windows = 600;
   int calibration_folds = 5;    // out-of-fold data for the calibrated rule (folds by clip)
   double target_false_reject = 0.05;
   int threads = 0;              // <= 0: all cores

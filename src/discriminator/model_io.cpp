@@ -30,6 +30,7 @@ json settings_json(const Settings& s) {
           {"dba_iterations", s.dba_iterations},
           {"templates_per_style", s.templates_per_style},
           {"center", s.center},
+          {"max_clustered_windows", s.max_clustered_windows},
           {"crucial_by", s.crucial_by == CrucialBy::out_of_fold ? "out-of-fold" : "training"},
           {"calibration_folds", s.calibration_folds},
           {"target_false_reject", s.target_false_reject}};
@@ -48,6 +49,7 @@ Settings settings_from(const json& j) {
   s.dba_iterations = j.at("dba_iterations").get<int>();
   s.templates_per_style = j.value("templates_per_style", 1);
   s.center = j.value("center", false);
+  s.max_clustered_windows = j.value("max_clustered_windows", 600);
   const std::string by = j.value("crucial_by", std::string("training"));
   if (by != "training" && by != "out-of-fold") throw Error("unknown crucial_by '" + by + "'");
   s.crucial_by = by == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;

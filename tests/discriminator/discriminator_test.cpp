@@ -242,6 +242,29 @@ TEST(Recognition, TemplateSetsSeparateTwoModesOfOneStyle) {
   }
 }
 
+TEST(Recognition, ManyWindowsPerStyleAreClusteredFromAnEvenSample) {
+  // 148 windows per style, of which 40 are clustered directly; the rest join
+  // their nearest medoid, and the model still names both styles.
+  const auto sk = parse_asf(read_file(test::data_path("cmu/35/35.asf")));
+  std::mt19937 rng(7);
+  std::vector<TrainingClip> training;
+  for (int k = 0; k < 4; ++k) {
+    training.push_back({"a" + std::to_string(k), "s", "slow", synthetic(sk, 120, 30, rng)});
+    training.push_back({"b" + std::to_string(k), "s", "fast", synthetic(sk, 40, 30, rng)});
+  }
+  Settings s;
+  s.window = 60;
+  s.stride = 5;
+  s.max_clustered_windows = 40;
+  s.calibration_folds = 2;
+  s.templates_per_style = 3;
+  const Model model = train(training, {"slow", "fast"}, s);
+  EXPECT_EQ(model.training_windows, 2 * 4 * 37);
+  EXPECT_EQ(model.template_style, (std::vector<int>{0, 0, 0, 1, 1, 1}));
+  EXPECT_EQ(model.styles[static_cast<std::size_t>(recognize(model, synthetic(sk, 120, 30, rng)).nearest)], "slow");
+  EXPECT_EQ(model.styles[static_cast<std::size_t>(recognize(model, synthetic(sk, 40, 30, rng)).nearest)], "fast");
+}
+
 TEST_F(RealData, VersionOneModelFilesStillLoad) {
   // A file written before template sets (container version 1: one template
   // per style, agreement and per-style distance limits) loads and recognises
