@@ -187,6 +187,12 @@ int run_show(const ShowArgs& a) {
   nlohmann::json acc = nlohmann::json::object();
   for (std::size_t c = 0; c < m.channels.size(); ++c) acc[m.channels[c]] = m.channel_accuracy[c];
   j["dof_accuracy"] = acc;
+  const bool oof = !m.channel_accuracy_oof.empty();
+  if (oof) {  // what ranked the crucial joints (--crucial-by out-of-fold)
+    nlohmann::json held = nlohmann::json::object();
+    for (std::size_t c = 0; c < m.channels.size(); ++c) held[m.channels[c]] = m.channel_accuracy_oof[c];
+    j["dof_accuracy_out_of_fold"] = held;
+  }
   if (a.json) {
     std::cout << j.dump() << "\n";
     return 0;
@@ -194,10 +200,14 @@ int run_show(const ShowArgs& a) {
   std::printf("styles: %zu, training: %d clips / %d windows, features %s, templates %s\n", m.styles.size(),
               m.training_clips, m.training_windows, features::kind_name(m.settings.features).c_str(),
               d::method_name(m.settings.method).c_str());
-  std::printf("%-16s %8s %s\n", "DOF", "Alg.2 R", "");
+  std::printf("%-16s %8s%s %s\n", "DOF", "Alg.2 R", oof ? " held-out R (ranks)" : "", "");
   for (std::size_t c = 0; c < m.channels.size(); ++c) {
     const bool crucial = std::find(m.crucial_channels.begin(), m.crucial_channels.end(), static_cast<int>(c)) != m.crucial_channels.end();
-    std::printf("%-16s %8.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], crucial ? "crucial" : "");
+    if (oof)
+      std::printf("%-16s %8.3f %18.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], m.channel_accuracy_oof[c],
+                  crucial ? "crucial" : "");
+    else
+      std::printf("%-16s %8.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], crucial ? "crucial" : "");
   }
   std::printf("crucial joints: %s\n", m.crucial_rule.c_str());
   return 0;

@@ -68,13 +68,16 @@ void write_tables_and_figures(const eval::DiscriminatorReport& rep, const std::s
                                    rep.dataset + ": " + m.name + " (rows sum to 1)") && figures;
   }
   const discriminator::Model& model = rep.first_model;
-  std::string table = "joint,dof,alg2_accuracy,crucial\n";
+  // alg2_accuracy on the training windows (the paper's); held_out_accuracy
+  // when --crucial-by out-of-fold ranked the DOF with it.
+  const bool oof = !model.channel_accuracy_oof.empty();
+  std::string table = std::string("joint,dof,alg2_accuracy,") + (oof ? "held_out_accuracy," : "") + "crucial\n";
   for (std::size_t c = 0; c < model.channels.size(); ++c) {
     const std::string& ch = model.channels[c];
     const std::string joint = ch.substr(0, ch.find('.'));
     const bool crucial = std::find(model.crucial_joints.begin(), model.crucial_joints.end(), joint) != model.crucial_joints.end();
     table += joint + "," + ch.substr(ch.find('.') + 1) + "," + std::to_string(model.channel_accuracy[c]) + "," +
-             (crucial ? "yes" : "no") + "\n";
+             (oof ? std::to_string(model.channel_accuracy_oof[c]) + "," : "") + (crucial ? "yes" : "no") + "\n";
   }
   write_file_atomic(dir + "/crucial_joints.csv", table);
   if (rep.dataset == "cmu") {

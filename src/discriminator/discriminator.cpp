@@ -585,6 +585,9 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
                          " best-ranked joints (by mean DOF accuracy, then worst DOF)";
     crucial.assign(ranked.begin(), ranked.begin() + std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(settings.min_crucial_joints)));
   }
+  if (settings.crucial_by == CrucialBy::out_of_fold)
+    model.crucial_rule += held_windows > 0 ? " (accuracy on held-out windows)"
+                                           : " (accuracy on the training windows: no window was held out)";
   model.crucial_joints = crucial;
   for (int c = 0; c < C; ++c)
     if (std::find(crucial.begin(), crucial.end(), joint_of(model.channels[static_cast<std::size_t>(c)])) != crucial.end())
