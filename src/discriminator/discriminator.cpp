@@ -308,7 +308,9 @@ Clustering k_medoids(const std::vector<double>& dist, int n, int k, int max_iter
   }
   Clustering out;
   out.cluster.assign(static_cast<std::size_t>(n), 0);
-  for (int iter = 0; iter < max_iterations; ++iter) {
+  // Every item to its nearest medoid (sorted, so clusters are numbered by
+  // their medoid's position); a medoid always keeps its own cluster.
+  auto assign = [&] {
     std::sort(medoids.begin(), medoids.end());
     for (int i = 0; i < n; ++i) {
       int best = 0;
@@ -317,6 +319,9 @@ Clustering k_medoids(const std::vector<double>& dist, int n, int k, int max_iter
       out.cluster[static_cast<std::size_t>(i)] = best;
     }
     for (int g = 0; g < k; ++g) out.cluster[static_cast<std::size_t>(medoids[static_cast<std::size_t>(g)])] = g;
+  };
+  for (int iter = 0; iter < max_iterations; ++iter) {
+    assign();
     bool changed = false;
     for (int g = 0; g < k; ++g) {
       int best = medoids[static_cast<std::size_t>(g)];
@@ -341,15 +346,7 @@ Clustering k_medoids(const std::vector<double>& dist, int n, int k, int max_iter
     }
     if (!changed) break;
   }
-  // Final assignment to the (sorted) final medoids.
-  std::sort(medoids.begin(), medoids.end());
-  for (int i = 0; i < n; ++i) {
-    int best = 0;
-    for (int g = 1; g < k; ++g)
-      if (D(i, medoids[static_cast<std::size_t>(g)]) < D(i, medoids[static_cast<std::size_t>(best)])) best = g;
-    out.cluster[static_cast<std::size_t>(i)] = best;
-  }
-  for (int g = 0; g < k; ++g) out.cluster[static_cast<std::size_t>(medoids[static_cast<std::size_t>(g)])] = g;
+  assign();  // to the final medoids
   out.medoids = medoids;
   return out;
 }
