@@ -167,14 +167,20 @@ Clip synthetic(const std::shared_ptr<const Skeleton>& sk, double period, double 
   return c;
 }
 
-TEST(Recognition, AStyleNotTrainedOnIsNotInTheDatabase) {
-  const auto sk = parse_asf(read_file(test::data_path("cmu/35/35.asf")));
-  std::mt19937 rng(3);
+// n clips each of style "slow" (period 120 frames) and "fast" (period 40).
+std::vector<TrainingClip> slow_and_fast(const std::shared_ptr<const Skeleton>& sk, int n, std::mt19937& rng) {
   std::vector<TrainingClip> training;
-  for (int k = 0; k < 8; ++k) {
+  for (int k = 0; k < n; ++k) {
     training.push_back({"a" + std::to_string(k), "s", "slow", synthetic(sk, 120, 30, rng)});
     training.push_back({"b" + std::to_string(k), "s", "fast", synthetic(sk, 40, 30, rng)});
   }
+  return training;
+}
+
+TEST(Recognition, AStyleNotTrainedOnIsNotInTheDatabase) {
+  const auto sk = parse_asf(read_file(test::data_path("cmu/35/35.asf")));
+  std::mt19937 rng(3);
+  const std::vector<TrainingClip> training = slow_and_fast(sk, 8, rng);
   Settings s;
   s.calibration_folds = 4;
   const Model model = train(training, {"slow", "fast"}, s);
@@ -247,11 +253,7 @@ TEST(Recognition, ManyWindowsPerStyleAreClusteredFromAnEvenSample) {
   // their nearest medoid, and the model still names both styles.
   const auto sk = parse_asf(read_file(test::data_path("cmu/35/35.asf")));
   std::mt19937 rng(7);
-  std::vector<TrainingClip> training;
-  for (int k = 0; k < 4; ++k) {
-    training.push_back({"a" + std::to_string(k), "s", "slow", synthetic(sk, 120, 30, rng)});
-    training.push_back({"b" + std::to_string(k), "s", "fast", synthetic(sk, 40, 30, rng)});
-  }
+  const std::vector<TrainingClip> training = slow_and_fast(sk, 4, rng);
   Settings s;
   s.window = 60;
   s.stride = 5;
