@@ -25,6 +25,7 @@ endfunction()
 motiongen_tests(mocap LIBS motiongen_mocap SOURCES
   mocap/amc_test.cpp mocap/asf_test.cpp mocap/bvh_test.cpp mocap/clip_test.cpp mocap/convert_test.cpp
   mocap/fk_golden_test.cpp mocap/math_test.cpp mocap/shared_data_test.cpp mocap/text_test.cpp)
+motiongen_tests(features LIBS motiongen_features SOURCES features/features_test.cpp)
 motiongen_tests(dtw LIBS motiongen_dtw SOURCES dtw/dtw_test.cpp)
 motiongen_tests(discriminator LIBS motiongen_discriminator SOURCES discriminator/discriminator_test.cpp)
 motiongen_tests(generator LIBS motiongen_generator SOURCES generator/generator_test.cpp TIMEOUT 120)

@@ -28,6 +28,9 @@ void add_generator(CLI::App& app, Registry& registry) {
   train->add_option("--rate-step", t->rate_step, "model runs at the clip's fps / N (default: 4 residual, 1 paper)")->check(CLI::PositiveNumber);
   train->add_option("--relative-mean", t->relative_mean, "1: inputs relative to the window's mean pose (residual), 0: absolute (paper)")
       ->check(CLI::IsMember({0, 1}));
+  train->add_option("--root-frame", t->root_frame,
+                    "root features: heading (pitch, roll, heading change, velocity in the heading's axes) or world (AMC root angles, world velocity; paper)")
+      ->check(CLI::IsMember({"world", "heading"}));
   train->add_option("--clip-grad", t->clip_grad, "gradient-norm clipping, 0 = off (default: 1 residual, 0 paper)")->check(CLI::NonNegativeNumber);
   train->add_option("--epochs", t->epochs, "epochs (default 30)")->check(CLI::PositiveNumber);
   train->add_option("--batch", t->batch, "batch size (default 32)")->check(CLI::PositiveNumber);

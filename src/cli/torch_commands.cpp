@@ -75,6 +75,7 @@ int run_train(const TrainArgs& a) {
   if (a.rate_step > 0) s.rate_step = a.rate_step;
   if (a.relative_mean >= 0) s.relative_to_seed_mean = a.relative_mean != 0;
   if (a.clip_grad >= 0) s.clip_grad = a.clip_grad;
+  if (!a.root_frame.empty()) s.root = g::root_frame_from_name(a.root_frame);
   s.checkpoint = a.out + ".ckpt";
   g::TrainReport rep;
   const bool tty = stderr_is_terminal();
@@ -88,10 +89,10 @@ int run_train(const TrainArgs& a) {
   }, a.resume);
   model.save(a.out);
   std::printf("style %s: %zu clips (%zu for validation), %d training windows, %s arch %dx%d, window %d frames, "
-              "rollout %d, rate step %d, %s, clip %g\n",
+              "rollout %d, rate step %d, %s, clip %g, root frame %s\n",
               a.style.c_str(), clips.size(), rep.val_clips.size(), rep.train_windows, g::arch_name(s.arch).c_str(),
               s.layers, s.hidden, s.window, s.rollout, s.rate_step, s.relative_to_seed_mean ? "relative to the window mean" : "absolute",
-              s.clip_grad);
+              s.clip_grad, g::root_frame_name(s.root).c_str());
   const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
   std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
               best.train_loss, best.val_loss, rep.stopped_by_budget ? " (stopped by --max-minutes)" : "");

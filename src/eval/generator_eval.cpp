@@ -71,19 +71,17 @@ Clip nearest_neighbour(const Clip& seed, const ManifestRow* self, const std::vec
 }  // namespace
 
 std::vector<double> normalised_scales(const generator::Model& model, const Clip& clip) {
-  const auto& names = model.feature_names();
   const int C = clip.channels();
   std::vector<double> scale(static_cast<std::size_t>(C), 0.0);
   for (int c = 0; c < C; ++c) {
     std::string n = clip.channel_names()[static_cast<std::size_t>(c)];
     if (n == "root.ty") n = "root.height";
-    const auto it = std::find(names.begin(), names.end(), n);
-    if (it == names.end()) continue;
-    const std::size_t k = static_cast<std::size_t>(it - names.begin());
+    float lo = 0, hi = 0;
+    if (!model.training_range(n, &lo, &hi)) continue;
     // Non-constant channels only: a rotation must span at least 1 degree in
     // training (CMU fingers and clavicles are nearly constant, and a tiny
     // range would let a fraction of a degree dominate the normalised error).
-    const double span = model.feature_max()[k] - model.feature_min()[k];
+    const double span = static_cast<double>(hi) - lo;
     const double floor = is_rotation_channel(clip.channel_names()[static_cast<std::size_t>(c)]) ? 1.0 : 0.01;
     if (span >= floor) scale[static_cast<std::size_t>(c)] = 1.0 / span;
   }

@@ -166,4 +166,52 @@ void center_channels(Clip& clip) {
     for (int c = 0; c < C; ++c) clip.at(f, c) = static_cast<float>(clip.at(f, c) - mean[static_cast<std::size_t>(c)]);
 }
 
+RootHeading::RootHeading(const Skeleton& skeleton) : convention_(skeleton.convention()) {
+  if (skeleton.bone_count() == 0) throw Error("the skeleton has no root");
+  const Bone& root = skeleton.bone(0);
+  int n = 0;
+  for (std::size_t d = 0; d < root.dofs.size(); ++d) {
+    if (!is_rotation(root.dofs[d])) continue;
+    if (n == 3) break;
+    channel_[static_cast<std::size_t>(n)] = root.first_channel + static_cast<int>(d);
+    axis_[static_cast<std::size_t>(n)] = dof_axis(root.dofs[d]);
+    ++n;
+  }
+  if (n != 3 || axis_[0] == axis_[1] || axis_[1] == axis_[2] || axis_[0] == axis_[2])
+    throw Error("the root '" + root.name + "' needs three rotational DOF about different axes for heading-relative features");
+  if (convention_ == Convention::acclaim) {
+    c_ = root.axis_matrix;
+    c_inv_ = root.axis_matrix_inv;
+  }
+}
+
+std::array<double, 3> RootHeading::split(const float* row, AngleUnit unit, double near_heading) const {
+  const double to_rad = unit == AngleUnit::degrees ? deg2rad(1.0) : 1.0;
+  // Acclaim: the first DOF is applied first (rightmost factor); BVH: the first
+  // channel is the leftmost factor.
+  Mat3 r = Mat3::identity();
+  for (int k = 0; k < 3; ++k) {
+    const Mat3 a = axis_rotation(axis_[static_cast<std::size_t>(k)], row[channel_[static_cast<std::size_t>(k)]] * to_rad);
+    r = convention_ == Convention::acclaim ? a * r : r * a;
+  }
+  const Mat3 g = convention_ == Convention::acclaim ? c_ * r * c_inv_ : r;
+  return euler_from_matrix(g, {1, 0, 2}, {near_heading, 0.0, 0.0});
+}
+
+void RootHeading::compose(const std::array<double, 3>& hpr, float* row, AngleUnit unit) const {
+  const double to_deg = unit == AngleUnit::degrees ? 1.0 : rad2deg(1.0);
+  const Mat3 g = axis_rotation(1, deg2rad(hpr[0])) * axis_rotation(0, deg2rad(hpr[1])) * axis_rotation(2, deg2rad(hpr[2]));
+  const Mat3 r = convention_ == Convention::acclaim ? c_inv_ * g * c_ : g;
+  // Euler order of the factors, leftmost first.
+  std::array<int, 3> axes = axis_, ch = channel_;
+  if (convention_ == Convention::acclaim) {
+    std::swap(axes[0], axes[2]);
+    std::swap(ch[0], ch[2]);
+  }
+  std::array<double, 3> near;
+  for (int k = 0; k < 3; ++k) near[static_cast<std::size_t>(k)] = row[ch[static_cast<std::size_t>(k)]] * to_deg;
+  const std::array<double, 3> e = euler_from_matrix(r, axes, near);
+  for (int k = 0; k < 3; ++k) row[ch[static_cast<std::size_t>(k)]] = static_cast<float>(e[static_cast<std::size_t>(k)] / to_deg);
+}
+
 }  // namespace motiongen::features

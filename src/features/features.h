@@ -11,6 +11,7 @@
 //    vanish in this representation.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,30 @@ struct Normalizer {
   void fit(const std::vector<const Clip*>& clips);
   void apply(Clip& clip) const;    // in place; constant channels map to 0.5
   void invert(Clip& clip) const;   // back to feature units
+};
+
+// The root's world rotation split into heading (about the vertical: Y is up
+// in ASF/AMC and BVH), pitch and roll, G = R_y(heading) R_x(pitch) R_z(roll),
+// degrees. For an upright body (|pitch| < 90) the split is unique and free of
+// the coupling of Euler root angles with heading: a CMU walker who turns round
+// has his AMC root rx and rz jump from about 0 to about 180, while his pitch
+// and roll stay small. Needs a root with three rotational DOF.
+class RootHeading {
+ public:
+  explicit RootHeading(const Skeleton& skeleton);  // throws Error
+  // Heading, pitch and roll of one frame (`row`: the full channel layout, in
+  // `unit`); the heading is taken by whole turns nearest `near_heading`.
+  std::array<double, 3> split(const float* row, AngleUnit unit, double near_heading = 0) const;
+  // Writes the root's rotation channels of `row` for this heading, pitch and
+  // roll: of the two Euler solutions (and their whole-turn equivalents), the
+  // one nearest the row's current values.
+  void compose(const std::array<double, 3>& heading_pitch_roll, float* row, AngleUnit unit) const;
+
+ private:
+  Convention convention_;
+  Mat3 c_, c_inv_;               // Acclaim root orientation C (identity for BVH)
+  std::array<int, 3> channel_{}; // the root's rotation channels, in DOF order
+  std::array<int, 3> axis_{};    // their axes
 };
 
 }  // namespace motiongen::features

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -19,6 +20,13 @@
 #include "mocap/error.h"
 
 namespace motiongen::generator {
+
+std::string root_frame_name(RootFrame r) { return r == RootFrame::world ? "world" : "heading"; }
+RootFrame root_frame_from_name(const std::string& s) {
+  if (s == "world") return RootFrame::world;
+  if (s == "heading") return RootFrame::heading;
+  throw Error("unknown root frame '" + s + "' (world or heading)");
+}
 
 std::string arch_name(Arch a) { return a == Arch::paper ? "paper" : "residual"; }
 Arch arch_from_name(const std::string& s) {
@@ -120,13 +128,14 @@ Clip subsample(const Clip& clip, int step, int phase) {
 
 }  // namespace
 
-Clip generator_features(const Clip& clip) {
+Clip generator_features(const Clip& clip, RootFrame root) {
   const Clip rot = features::extract(clip, features::Kind::euler);
   const int tx = clip.find_channel("root.tx"), ty = clip.find_channel("root.ty"), tz = clip.find_channel("root.tz");
   if (tx < 0 || ty < 0 || tz < 0) throw Error("generator features need the root's tx ty tz channels");
   std::vector<std::string> names = rot.channel_names();
-  names.push_back("root.vx");
-  names.push_back("root.vz");
+  const bool heading = root == RootFrame::heading;
+  names.push_back(heading ? "root.heading_vx" : "root.vx");
+  names.push_back(heading ? "root.heading_vz" : "root.vz");
   names.push_back("root.height");
   const std::size_t F = names.size();
   std::vector<float> d(static_cast<std::size_t>(clip.frames()) * F);
@@ -139,6 +148,31 @@ Clip generator_features(const Clip& clip) {
     out[F - 2] = clip.at(b, tz) - clip.at(a, tz);
     out[F - 1] = clip.at(f, ty);
   }
+  if (heading && clip.frames() > 0) {
+    const features::RootHeading split(*clip.skeleton());
+    const int rx = rot.find_channel("root.rx"), ry = rot.find_channel("root.ry"), rz = rot.find_channel("root.rz");
+    if (rx < 0 || ry < 0 || rz < 0) throw Error("heading-relative features need the root's rx ry rz channels");
+    names[static_cast<std::size_t>(rx)] = "root.pitch";
+    names[static_cast<std::size_t>(ry)] = "root.heading_rate";
+    names[static_cast<std::size_t>(rz)] = "root.roll";
+    const double unit = clip.angle_unit() == AngleUnit::degrees ? 1.0 : deg2rad(1.0);  // split() gives degrees
+    std::vector<std::array<double, 3>> hpr(static_cast<std::size_t>(clip.frames()));
+    for (int f = 0; f < clip.frames(); ++f)
+      hpr[static_cast<std::size_t>(f)] = split.split(clip.row(f), clip.angle_unit(), f ? hpr[static_cast<std::size_t>(f - 1)][0] : 0.0);
+    for (int f = 0; f < clip.frames(); ++f) {
+      float* out = d.data() + static_cast<std::size_t>(f) * F;
+      const int a = f == 0 ? 0 : f - 1, b = f == 0 ? std::min(1, clip.frames() - 1) : f;
+      const auto& h = hpr[static_cast<std::size_t>(f)];
+      out[rx] = static_cast<float>(h[1] * unit);
+      out[rz] = static_cast<float>(h[2] * unit);
+      out[ry] = static_cast<float>((hpr[static_cast<std::size_t>(b)][0] - hpr[static_cast<std::size_t>(a)][0]) * unit);
+      // The velocity in the heading's axes: R_y(-heading) v.
+      const double c = std::cos(deg2rad(h[0])), sn = std::sin(deg2rad(h[0]));
+      const double vx = out[F - 3], vz = out[F - 2];
+      out[F - 3] = static_cast<float>(c * vx - sn * vz);
+      out[F - 2] = static_cast<float>(sn * vx + c * vz);
+    }
+  }
   return Clip(clip.skeleton(), names, clip.fps(), std::move(d), clip.angle_unit());
 }
 
@@ -148,6 +182,10 @@ struct Model::Impl {
   double fps = 120;
   std::vector<std::string> names;
   features::Normalizer norm;
+  // RootFrame::heading: the world-frame root features' training ranges (see
+  // Model::training_range).
+  std::vector<std::string> reference_names;
+  std::vector<float> reference_min, reference_max;
   mutable Net net{nullptr};  // forward() is not const in libtorch
   FastNet fast;              // net's weights for batch-1 inference, set by freeze()
   Inference inference = Inference::fast;
@@ -168,6 +206,23 @@ double Model::fps() const { return impl_->fps; }
 const std::vector<std::string>& Model::feature_names() const { return impl_->names; }
 const std::vector<float>& Model::feature_min() const { return impl_->norm.min; }
 const std::vector<float>& Model::feature_max() const { return impl_->norm.max; }
+bool Model::training_range(const std::string& name, float* min, float* max) const {
+  const Impl& m = *impl_;
+  for (std::size_t k = 0; k < m.names.size(); ++k)
+    if (m.names[k] == name) {
+      *min = m.norm.min[k];
+      *max = m.norm.max[k];
+      return true;
+    }
+  for (std::size_t k = 0; k < m.reference_names.size(); ++k)
+    if (m.reference_names[k] == name) {
+      *min = m.reference_min[k];
+      *max = m.reference_max[k];
+      return true;
+    }
+  return false;
+}
+
 void Model::set_inference(Inference inference) { impl_->inference = inference; }
 Inference Model::inference() const { return impl_->inference; }
 
@@ -260,10 +315,33 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   for (const TrainingClip& c : clips) {
     if (std::abs(c.clip.fps() - fps) > 1e-6) throw Error("training clips at different frame rates");
     for (int phase = 0; phase < s.rate_step; ++phase)
-      series.push_back({c.id, generator_features(subsample(c.clip, s.rate_step, phase))});
+      series.push_back({c.id, generator_features(subsample(c.clip, s.rate_step, phase), s.root)});
   }
+  TrainReport local;
+  if (!report) report = &local;
   Model model = train_series(series, style, s, report, progress, resume);
-  model.impl()->fps = fps;
+  Model::Impl& m = *model.impl();
+  m.fps = fps;
+  if (s.root != RootFrame::world) {
+    // The world-frame root features' ranges over the same training part, for
+    // errors normalised like a world-frame model's.
+    std::vector<Clip> world;
+    for (const TrainingClip& c : clips) {
+      if (std::find(report->val_clips.begin(), report->val_clips.end(), c.id) != report->val_clips.end()) continue;
+      for (int phase = 0; phase < s.rate_step; ++phase) world.push_back(generator_features(subsample(c.clip, s.rate_step, phase)));
+    }
+    std::vector<const Clip*> ptrs;
+    for (const Clip& w : world) ptrs.push_back(&w);
+    features::Normalizer ref;
+    ref.fit(ptrs);
+    const std::vector<std::string>& wn = world.front().channel_names();
+    for (std::size_t k = 0; k < wn.size(); ++k) {
+      if (std::find(m.names.begin(), m.names.end(), wn[k]) != m.names.end()) continue;
+      m.reference_names.push_back(wn[k]);
+      m.reference_min.push_back(ref.min[k]);
+      m.reference_max.push_back(ref.max[k]);
+    }
+  }
   return model;
 }
 
@@ -582,7 +660,7 @@ Clip Model::generate(const Clip& seed, int frames) const {
   const int last = seed.frames() - 1;
   const int T = std::min(s.model_window(), last / step + 1);
   Clip ctx = subsample(seed, step, last - (T - 1) * step);
-  Clip feats = generator_features(ctx);
+  Clip feats = generator_features(ctx, s.root);
   if (feats.channel_names() != m.names) throw Error("the seed clip's channels do not match the model's features");
   m.norm.apply(feats);
   const int F = feats.channels();
@@ -597,19 +675,51 @@ Clip Model::generate(const Clip& seed, int frames) const {
   // integrated from the seed's last position (velocities per model frame).
   Clip result = Clip::zeros(seed.skeleton(), seed.fps(), frames);
   const int tx = seed.find_channel("root.tx"), ty = seed.find_channel("root.ty"), tz = seed.find_channel("root.tz");
-  const int vx = gen.find_channel("root.vx"), vz = gen.find_channel("root.vz"), hy = gen.find_channel("root.height");
+  const bool heading = s.root == RootFrame::heading;
+  const int vx = gen.find_channel(heading ? "root.heading_vx" : "root.vx");
+  const int vz = gen.find_channel(heading ? "root.heading_vz" : "root.vz"), hy = gen.find_channel("root.height");
   std::vector<int> map(static_cast<std::size_t>(result.channels()), -1);
   for (int c = 0; c < result.channels(); ++c) map[static_cast<std::size_t>(c)] = gen.find_channel(result.channel_names()[static_cast<std::size_t>(c)]);
   double px = seed.at(last, tx), pz = seed.at(last, tz);
+  // Heading: integrated from the seed's last frame, the root's angles composed
+  // nearest the previous frame's.
+  std::optional<features::RootHeading> split;
+  int pitch = -1, rate = -1, roll = -1;
+  std::array<double, 3> hpr{};
+  std::vector<float> previous(seed.row(last), seed.row(last) + seed.channels());
+  const double unit = seed.angle_unit() == AngleUnit::degrees ? 1.0 : rad2deg(1.0);  // to degrees
+  if (heading) {
+    split.emplace(*seed.skeleton());
+    hpr = split->split(seed.row(last), seed.angle_unit());
+    pitch = gen.find_channel("root.pitch");
+    rate = gen.find_channel("root.heading_rate");
+    roll = gen.find_channel("root.roll");
+  }
   for (int f = 0; f < frames; ++f) {
     const int g = std::min(gen.frames() - 1, f + 1);
+    float* row = result.row(f);
     for (int c = 0; c < result.channels(); ++c)
-      if (map[static_cast<std::size_t>(c)] >= 0) result.at(f, c) = gen.at(g, map[static_cast<std::size_t>(c)]);
-    px += gen.at(g, vx) / step;
-    pz += gen.at(g, vz) / step;
-    result.at(f, tx) = static_cast<float>(px);
-    result.at(f, tz) = static_cast<float>(pz);
-    result.at(f, ty) = gen.at(g, hy);
+      if (map[static_cast<std::size_t>(c)] >= 0) row[c] = gen.at(g, map[static_cast<std::size_t>(c)]);
+    double dx = gen.at(g, vx) / step, dz = gen.at(g, vz) / step;
+    if (heading) {
+      hpr[0] += gen.at(g, rate) * unit / step;
+      hpr[1] = gen.at(g, pitch) * unit;
+      hpr[2] = gen.at(g, roll) * unit;
+      std::copy(previous.begin(), previous.end(), row);  // the root's angles continue the previous frame's
+      for (int c = 0; c < result.channels(); ++c)
+        if (map[static_cast<std::size_t>(c)] >= 0) row[c] = gen.at(g, map[static_cast<std::size_t>(c)]);
+      split->compose(hpr, row, seed.angle_unit());
+      const double co = std::cos(deg2rad(hpr[0])), sn = std::sin(deg2rad(hpr[0]));
+      const double hx = dx, hz = dz;
+      dx = co * hx + sn * hz;
+      dz = -sn * hx + co * hz;
+    }
+    px += dx;
+    pz += dz;
+    row[tx] = static_cast<float>(px);
+    row[tz] = static_cast<float>(pz);
+    row[ty] = gen.at(g, hy);
+    previous.assign(row, row + result.channels());
   }
   // Whole-turn shifts so each rotation continues the seed's last value.
   const double turn = full_turn(seed);
@@ -644,12 +754,15 @@ void Model::save(const std::string& path) const {
                    {"relative_to_seed_mean", s.relative_to_seed_mean}, {"relu_output", s.relu_output},
                    {"clip_grad", s.clip_grad}, {"epochs", s.epochs}, {"batch", s.batch}, {"lr", s.lr},
                    {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride},
-                   {"uniform_scale", s.uniform_scale}, {"zero_init_output", s.zero_init_output}};
+                   {"uniform_scale", s.uniform_scale}, {"zero_init_output", s.zero_init_output},
+                   {"root", root_frame_name(s.root)}};
   j["style"] = m.style;
   j["fps"] = m.fps;
   j["features"] = m.names;
   j["norm_min"] = m.norm.min;
   j["norm_max"] = m.norm.max;
+  if (!m.reference_names.empty())
+    j["reference_ranges"] = {{"names", m.reference_names}, {"min", m.reference_min}, {"max", m.reference_max}};
   nlohmann::json params = nlohmann::json::array();
   for (const auto& p : m.net->named_parameters()) {
     const torch::Tensor t = p.value().detach().contiguous();
@@ -688,12 +801,23 @@ Model Model::load(const std::string& path) {
     s.window_stride = js.at("window_stride").get<int>();
     s.uniform_scale = js.value("uniform_scale", false);  // absent in older files
     s.zero_init_output = js.value("zero_init_output", false);
+    s.root = root_frame_from_name(js.value("root", std::string("world")));
     s.validate();
     m.style = j.at("style").get<std::string>();
     m.fps = j.at("fps").get<double>();
     m.names = j.at("features").get<std::vector<std::string>>();
     m.norm.min = j.at("norm_min").get<std::vector<float>>();
     m.norm.max = j.at("norm_max").get<std::vector<float>>();
+    if (m.norm.min.size() != m.names.size() || m.norm.max.size() != m.names.size())
+      throw Error("generator model's normalisation does not match its features", path);
+    if (j.contains("reference_ranges")) {
+      const auto& r = j.at("reference_ranges");
+      m.reference_names = r.at("names").get<std::vector<std::string>>();
+      m.reference_min = r.at("min").get<std::vector<float>>();
+      m.reference_max = r.at("max").get<std::vector<float>>();
+      if (m.reference_min.size() != m.reference_names.size() || m.reference_max.size() != m.reference_names.size())
+        throw Error("generator model's reference ranges do not match their names", path);
+    }
     m.net = Net(static_cast<int>(m.names.size()), s);
     auto named = m.net->named_parameters();
     const auto& params = j.at("parameters");

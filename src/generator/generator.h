@@ -16,7 +16,9 @@
 //
 // Features: the 59 rotational DOF (median-shifted Euler angles) plus the
 // root's horizontal velocity (x, z per model frame) and height, so that a
-// generated walk moves forward in the written file.
+// generated walk moves forward in the written file. With RootFrame::heading
+// the root's three angles become pitch, heading change per model frame and
+// roll, and its velocity is taken in the heading's axes (see RootFrame).
 #pragma once
 
 #include <functional>
@@ -31,6 +33,17 @@ namespace motiongen::generator {
 enum class Arch { paper, residual };
 std::string arch_name(Arch a);
 Arch arch_from_name(const std::string& s);  // throws Error
+
+// How the root enters the features. world: the AMC root angles and the
+// horizontal velocity in world axes (the paper's features). heading: the
+// root's rotation split as R_y(heading) R_x(pitch) R_z(roll)
+// (features::RootHeading): pitch, roll and the heading's change per model
+// frame, with the horizontal velocity in the heading's axes, so the model
+// never sees which way the performer faces, and a turn does not flip the
+// root's tilt angles by 180 degrees as AMC Euler angles do.
+enum class RootFrame { world, heading };
+std::string root_frame_name(RootFrame r);
+RootFrame root_frame_from_name(const std::string& s);  // throws Error
 
 struct Settings {
   Arch arch = Arch::residual;
@@ -58,6 +71,7 @@ struct Settings {
   // Residual only (ignored by paper): start training from a zero output layer
   // (the untrained model is zero-velocity; only its deviations are learnt).
   bool zero_init_output = false;
+  RootFrame root = RootFrame::world;  // paper: world
   std::string checkpoint;     // written (atomically) after every epoch; "" for none
   void validate() const;      // throws Error
   static Settings paper();    // the paper's architecture and settings
@@ -110,6 +124,12 @@ class Model {
   // Training ranges of the features (min-max normalisation).
   const std::vector<float>& feature_min() const;
   const std::vector<float>& feature_max() const;
+  // The training range of a clip-side feature by name: a feature of the model
+  // ("lfemur.rx", "root.height"), or, for a model whose root features are not
+  // the clip's (RootFrame::heading), the range of the world-frame feature
+  // ("root.rx") over the same training clips, so that errors normalised by it
+  // compare with a world-frame model's. False when unknown.
+  bool training_range(const std::string& name, float* min, float* max) const;
 
   // Which path generation uses (not saved with the model; fast by default).
   void set_inference(Inference inference);
@@ -200,7 +220,7 @@ double time_training_step(const Settings& settings, int features, int batch, int
 double generation_frames_per_second(const Settings& settings, int features, int frames,
                                     Inference inference = Inference::fast);
 
-// Generator features of an AMC clip (frames x (rotational DOF + 3)) and back.
-Clip generator_features(const Clip& clip);
+// Generator features of an AMC clip (frames x (rotational DOF + 3)).
+Clip generator_features(const Clip& clip, RootFrame root = RootFrame::world);
 
 }  // namespace motiongen::generator

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "features/features.h"
 #include "mocap/amc.h"
 #include "mocap/asf.h"
 #include "mocap/bvh.h"
@@ -414,6 +415,77 @@ TEST(GeneratorSeries, TrainsPredictsAndRoundTrips) {
   auto bad = series;
   bad[1].features = Clip(nullptr, {"a", "b"}, 25.0, std::vector<float>(20, 0.0f));
   EXPECT_THROW(train_series(bad, "sines", tiny_series()), Error);
+}
+
+// The clip turned by `degrees` about the vertical: the root's heading and
+// its horizontal position rotated, everything else as it was.
+Clip turned(const Clip& clip, double degrees) {
+  Clip out = clip;
+  const features::RootHeading split(*clip.skeleton());
+  const int tx = clip.find_channel("root.tx"), tz = clip.find_channel("root.tz");
+  const double c = std::cos(deg2rad(degrees)), sn = std::sin(deg2rad(degrees));
+  for (int f = 0; f < clip.frames(); ++f) {
+    auto h = split.split(clip.row(f), clip.angle_unit());
+    h[0] += degrees;
+    split.compose(h, out.row(f), clip.angle_unit());
+    const double x = clip.at(f, tx), z = clip.at(f, tz);
+    out.at(f, tx) = static_cast<float>(c * x + sn * z);
+    out.at(f, tz) = static_cast<float>(-sn * x + c * z);
+  }
+  return out;
+}
+
+TEST_F(TinyWalk, HeadingFrameFeaturesAndGenerationDoNotDependOnWhichWayThePerformerFaces) {
+  const Clip& seed = (*clips_)[0].clip;
+  const Clip seed_turned = turned(seed, 100);
+  // Features: the same whichever way the walker faces.
+  const Clip fa = generator_features(seed, RootFrame::heading), fb = generator_features(seed_turned, RootFrame::heading);
+  ASSERT_EQ(fa.channel_names(), fb.channel_names());
+  EXPECT_EQ(fa.find_channel("root.rx"), -1);
+  EXPECT_GE(fa.find_channel("root.heading_rate"), 0);
+  for (int f = 0; f < fa.frames(); ++f)
+    for (int c = 0; c < fa.channels(); ++c) ASSERT_NEAR(fa.at(f, c), fb.at(f, c), 2e-3) << fa.channel_names()[static_cast<std::size_t>(c)];
+  // ... while the world-frame features differ.
+  const Clip wa = generator_features(seed), wb = generator_features(seed_turned);
+  EXPECT_GT(std::abs(wa.at(10, wa.find_channel("root.vz")) - wb.at(10, wb.find_channel("root.vz"))), 1e-3);
+
+  Settings s = tiny();
+  s.root = RootFrame::heading;
+  TrainReport rep;
+  const Model m = train(*clips_, "walk", s, &rep);
+  EXPECT_EQ(m.settings().root, RootFrame::heading);
+  // Generation from the turned seed is the generation from the seed, turned.
+  const Clip ga = m.generate(seed, 300), gb = m.generate(seed_turned, 300);
+  const Clip ga_turned = turned(ga, 100);
+  const features::RootHeading split(*seed.skeleton());
+  for (int f = 0; f < ga.frames(); f += 13) {
+    const auto ha = split.split(ga_turned.row(f), ga.angle_unit()), hb = split.split(gb.row(f), gb.angle_unit());
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::remainder(ha[static_cast<std::size_t>(k)] - hb[static_cast<std::size_t>(k)], 360.0), 0, 1e-2) << f;
+    for (int c = 0; c < ga.channels(); ++c) {
+      const std::string& n = ga.channel_names()[static_cast<std::size_t>(c)];
+      if (n == "root.rx" || n == "root.ry" || n == "root.rz") continue;
+      ASSERT_NEAR(ga_turned.at(f, c), gb.at(f, c), 2e-2) << n << " frame " << f;
+    }
+  }
+  // The root's angles continue the seed's without a jump.
+  for (const char* n : {"root.rx", "root.ry", "root.rz"}) {
+    const int c = seed.find_channel(n);
+    EXPECT_LT(std::abs(ga.at(0, c) - seed.at(seed.frames() - 1, c)), 5.0) << n;
+  }
+  // Saved and loaded with its root frame; errors on the AMC root angles are
+  // normalised by the world-frame ranges of the same training clips.
+  const std::string path = ::testing::TempDir() + "/walk-heading.gen";
+  m.save(path);
+  const Model l = Model::load(path);
+  EXPECT_EQ(l.settings().root, RootFrame::heading);
+  EXPECT_EQ(l.generate(seed, 50).data(), m.generate(seed, 50).data());
+  float lo = 0, hi = 0;
+  ASSERT_TRUE(l.training_range("root.rx", &lo, &hi));
+  EXPECT_LT(lo, hi);
+  ASSERT_TRUE(l.training_range("root.pitch", &lo, &hi));
+  EXPECT_LT(hi - lo, 40.0f);
+  EXPECT_FALSE(train(*clips_, "walk", tiny()).training_range("root.pitch", &lo, &hi));
+  EXPECT_THROW(root_frame_from_name("local"), Error);
 }
 
 TEST(GeneratorSettings, Validate) {

@@ -1,0 +1,90 @@
+#include "features/features.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mocap/error.h"
+#include "mocap/motion_file.h"
+#include "support/test_data.h"
+
+namespace motiongen::features {
+namespace {
+
+// The root's world rotation from its AMC channels (CMU: order rx ry rz, so
+// R = Rz Ry Rx, orientation 0 0 0).
+Mat3 cmu_root_rotation(const Clip& clip, int f) {
+  const double rx = deg2rad(clip.at(f, clip.find_channel("root.rx")));
+  const double ry = deg2rad(clip.at(f, clip.find_channel("root.ry")));
+  const double rz = deg2rad(clip.at(f, clip.find_channel("root.rz")));
+  return axis_rotation(2, rz) * axis_rotation(1, ry) * axis_rotation(0, rx);
+}
+
+double max_abs_difference(const Mat3& a, const Mat3& b) {
+  double d = 0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(a.m[r][c] - b.m[r][c]));
+  return d;
+}
+
+// 91_10 is a long slow walk with turns: its AMC root rx and rz jump between
+// about 0 and about +-180 as the walker turns round.
+class RootHeadingData : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    LoadOptions o;
+    o.asf = test::data_path("cmu/35/35.asf");
+    clip_ = new Clip(load_motion(test::data_path("cmu/91/91_10.amc"), o));
+  }
+  static void TearDownTestSuite() {
+    delete clip_;
+    clip_ = nullptr;
+  }
+  static Clip* clip_;
+};
+Clip* RootHeadingData::clip_ = nullptr;
+
+TEST_F(RootHeadingData, SplitIsTheRootRotationWithSmallTiltWhereEulerAnglesFlip) {
+  const Clip& clip = *clip_;
+  const RootHeading split(*clip.skeleton());
+  const int rx = clip.find_channel("root.rx");
+  int flipped = 0;
+  double max_tilt = 0, max_step = 0, previous = 0;
+  for (int f = 0; f < clip.frames(); ++f) {
+    const auto h = split.split(clip.row(f), clip.angle_unit(), previous);
+    const Mat3 g = axis_rotation(1, deg2rad(h[0])) * axis_rotation(0, deg2rad(h[1])) * axis_rotation(2, deg2rad(h[2]));
+    ASSERT_LT(max_abs_difference(g, cmu_root_rotation(clip, f)), 1e-9) << "frame " << f;
+    if (std::abs(std::remainder(clip.at(f, rx), 360.0)) > 150) ++flipped;
+    max_tilt = std::max({max_tilt, std::abs(h[1]), std::abs(h[2])});
+    if (f > 0) max_step = std::max(max_step, std::abs(h[0] - previous));
+    previous = h[0];
+  }
+  EXPECT_GT(flipped, clip.frames() / 4);  // the data really has the coupling
+  EXPECT_LT(max_tilt, 30.0);               // an upright walker: small pitch and roll
+  EXPECT_LT(max_step, 10.0);               // the heading is continuous
+}
+
+TEST_F(RootHeadingData, ComposeRestoresTheAmcAnglesNearTheGivenOnes) {
+  const Clip& clip = *clip_;
+  const RootHeading split(*clip.skeleton());
+  const int ch[3] = {clip.find_channel("root.rx"), clip.find_channel("root.ry"), clip.find_channel("root.rz")};
+  for (int f = 1; f < clip.frames(); f += 7) {
+    const auto h = split.split(clip.row(f), clip.angle_unit());
+    // Start from the previous frame's values: compose must land on this frame's.
+    std::vector<float> row(clip.row(f - 1), clip.row(f - 1) + clip.channels());
+    split.compose(h, row.data(), clip.angle_unit());
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(row[static_cast<std::size_t>(ch[k])], clip.at(f, ch[k]), 1e-3) << "frame " << f;
+  }
+}
+
+TEST(RootHeading, ARootWithoutThreeRotationsIsRefused) {
+  RawSkeleton raw;
+  raw.has_root = true;
+  raw.root.name = "root";
+  raw.root.dofs = {"TX", "TY", "TZ", "RY"};
+  const auto sk = SkeletonBuilder::build(raw);
+  EXPECT_THROW(RootHeading{*sk}, Error);
+}
+
+}  // namespace
+}  // namespace motiongen::features
