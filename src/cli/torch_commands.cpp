@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +32,20 @@
 
 namespace motiongen::cli {
 namespace {
+
+// A whole number or decimal given to `option` (throws Error for "10x", "").
+double parse_number(const std::string& text, const std::string& option) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v)) throw Error(option + " takes numbers, not '" + text + "'");
+  return v;
+}
+
 
 namespace g = generator;
 
@@ -76,6 +91,10 @@ int run_train(const TrainArgs& a) {
   if (a.relative_mean >= 0) s.relative_to_seed_mean = a.relative_mean != 0;
   if (a.clip_grad >= 0) s.clip_grad = a.clip_grad;
   if (!a.root_frame.empty()) s.root = g::root_frame_from_name(a.root_frame);
+  if (!a.tempo.empty()) {
+    s.tempo.clear();
+    for (const std::string& t : split_list(a.tempo)) s.tempo.push_back(parse_number(t, "--tempo"));
+  }
   s.checkpoint = a.out + ".ckpt";
   g::TrainReport rep;
   const bool tty = stderr_is_terminal();
@@ -89,10 +108,10 @@ int run_train(const TrainArgs& a) {
   }, a.resume);
   model.save(a.out);
   std::printf("style %s: %zu clips (%zu for validation), %d training windows, %s arch %dx%d, window %d frames, "
-              "rollout %d, rate step %d, %s, clip %g, root frame %s\n",
+              "rollout %d, rate step %d, %s, clip %g, root frame %s, tempo %s\n",
               a.style.c_str(), clips.size(), rep.val_clips.size(), rep.train_windows, g::arch_name(s.arch).c_str(),
               s.layers, s.hidden, s.window, s.rollout, s.rate_step, s.relative_to_seed_mean ? "relative to the window mean" : "absolute",
-              s.clip_grad, g::root_frame_name(s.root).c_str());
+              s.clip_grad, g::root_frame_name(s.root).c_str(), nlohmann::json(s.tempo).dump().c_str());
   const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
   std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
               best.train_loss, best.val_loss, rep.stopped_by_budget ? " (stopped by --max-minutes)" : "");
@@ -214,9 +233,9 @@ int run_eval_generator(const GenEvalArgs& a) {
   s.seed_frames = a.seed_frames;
   s.horizons.clear();
   for (const std::string& h : split_list(a.horizons)) {
-    const int v = std::atoi(h.c_str());
-    if (v <= 0) throw Error("--horizons takes positive frame counts, not '" + h + "'");
-    s.horizons.push_back(v);
+    const double v = parse_number(h, "--horizons");
+    if (v <= 0 || v != std::floor(v) || v > 1e7) throw Error("--horizons takes positive frame counts, not '" + h + "'");
+    s.horizons.push_back(static_cast<int>(v));
   }
   if (s.horizons.empty()) throw Error("--horizons needs at least one frame count");
   eval::GeneratorReport rep = eval::evaluate_generator(model, test, database, s);

@@ -43,6 +43,9 @@ void Settings::validate() const {
   if (!(lr > 0) || weight_decay < 0) throw Error("learning rate must be positive and weight decay >= 0");
   if (threads < 1) throw Error("threads must be >= 1");
   if (window_stride < 1) throw Error("window stride must be >= 1");
+  if (tempo.empty()) throw Error("at least one training tempo is needed (1 = as recorded)");
+  for (double t : tempo)
+    if (!(t >= 0.25 && t <= 4)) throw Error("training tempo must be in [0.25, 4]");
 }
 
 Settings Settings::paper() {
@@ -314,8 +317,16 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   std::vector<TrainingSeries> series;
   for (const TrainingClip& c : clips) {
     if (std::abs(c.clip.fps() - fps) > 1e-6) throw Error("training clips at different frame rates");
-    for (int phase = 0; phase < s.rate_step; ++phase)
-      series.push_back({c.id, generator_features(subsample(c.clip, s.rate_step, phase), s.root)});
+    for (double tempo : s.tempo) {
+      // Played `tempo` times as fast: the same frames taken as a clip at
+      // fps * tempo, resampled back to fps.
+      const Clip played = tempo == 1.0 ? c.clip
+                                       : resample(Clip(c.clip.skeleton(), c.clip.channel_names(), fps * tempo, c.clip.data(),
+                                                       c.clip.angle_unit()),
+                                                  fps);
+      for (int phase = 0; phase < s.rate_step; ++phase)
+        series.push_back({c.id, generator_features(subsample(played, s.rate_step, phase), s.root)});
+    }
   }
   TrainReport local;
   if (!report) report = &local;
@@ -755,7 +766,7 @@ void Model::save(const std::string& path) const {
                    {"clip_grad", s.clip_grad}, {"epochs", s.epochs}, {"batch", s.batch}, {"lr", s.lr},
                    {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride},
                    {"uniform_scale", s.uniform_scale}, {"zero_init_output", s.zero_init_output},
-                   {"root", root_frame_name(s.root)}};
+                   {"root", root_frame_name(s.root)}, {"tempo", s.tempo}};
   j["style"] = m.style;
   j["fps"] = m.fps;
   j["features"] = m.names;
@@ -802,6 +813,7 @@ Model Model::load(const std::string& path) {
     s.uniform_scale = js.value("uniform_scale", false);  // absent in older files
     s.zero_init_output = js.value("zero_init_output", false);
     s.root = root_frame_from_name(js.value("root", std::string("world")));
+    s.tempo = js.value("tempo", std::vector<double>{1.0});
     s.validate();
     m.style = j.at("style").get<std::string>();
     m.fps = j.at("fps").get<double>();

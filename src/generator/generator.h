@@ -72,6 +72,10 @@ struct Settings {
   // (the untrained model is zero-velocity; only its deviations are learnt).
   bool zero_init_output = false;
   RootFrame root = RootFrame::world;  // paper: world
+  // Training copies of every clip played at these speeds (resampled in time;
+  // 1 = as recorded), so that a new performer's tempo is within what the model
+  // saw. Copies keep their clip's id (the validation split stays by trial).
+  std::vector<double> tempo = {1.0};
   std::string checkpoint;     // written (atomically) after every epoch; "" for none
   void validate() const;      // throws Error
   static Settings paper();    // the paper's architecture and settings
