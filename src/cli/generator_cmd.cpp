@@ -32,6 +32,8 @@ void add_generator(CLI::App& app, Registry& registry) {
                     "root features: heading (pitch, roll, heading change, velocity in the heading's axes) or world (AMC root angles, world velocity; paper)")
       ->check(CLI::IsMember({"world", "heading"}));
   train->add_option("--tempo", t->tempo, "training copies of each clip played at these speeds, e.g. 0.8,1,1.25 (default: 1)");
+  train->add_option("--mirror", t->mirror, "1: also train on every clip mirrored left for right, 0: not (default: 0)")
+      ->check(CLI::IsMember({0, 1}));
   train->add_option("--clip-grad", t->clip_grad, "gradient-norm clipping, 0 = off (default: 1 residual, 0 paper)")->check(CLI::NonNegativeNumber);
   train->add_option("--epochs", t->epochs, "epochs (default 30)")->check(CLI::PositiveNumber);
   train->add_option("--batch", t->batch, "batch size (default 32)")->check(CLI::PositiveNumber);

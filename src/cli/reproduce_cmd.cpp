@@ -387,6 +387,14 @@ int run_reproduce(const ReproduceArgs& a) {
       jobs.back().args.insert(jobs.back().args.end(), extra.begin(), extra.end());
       gen_eval("goal-walk-" + tag, "ablation: held-out walks, " + tag, M + "walk-" + tag + ".gen", ctx.manifest, "walk", walk_test, 120, "50,100,200", "ablation-" + tag);
     }
+  // The two ingredients aimed at new performers, on the slow walks of new subjects.
+  if (!slow_parts.empty() && !slow_test.empty())
+    for (const auto& [tag, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+             {"world-root", {"--root-frame", "world"}}, {"no-tempo", {"--tempo", "1"}}}) {
+      train("ablation-slow-" + tag, "ablation: slow walk residual, " + tag, DM, "slow walk", slow_parts, M + "slow-walk-" + tag + ".gen", "residual", S, bm, 2, H, 0);
+      jobs.back().args.insert(jobs.back().args.end(), extra.begin(), extra.end());
+      gen_eval("goal-slow-" + tag, "ablation: slow walks of other subjects, " + tag, M + "slow-walk-" + tag + ".gen", ctx.manifest, "slow walk", slow_test, 120, "50,100,200", "ablation-slow-" + tag);
+    }
   // Table 4: the last 30 % of the long takes.
   if (!slow_parts.empty()) {
     const auto tp = parts_of({"91_10", "91_27", "104_35"}, "test");

@@ -204,13 +204,11 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
   rollout_table(r, res.get("goal-walk-residual"), "walk (residual)", "Held-out walks (35_01-03, subject 02), seed 120 frames.");
   rollout_table(r, res.get("goal-walk-paper"), "walk (paper)", "The same clips, the paper's architecture.");
   rollout_table(r, res.get("goal-slow-residual"), "slow walk (residual)", "Slow walks of subjects 07 and 08 (model: long takes of 91, 104).");
-  // Ablation.
-  {
+  // Ablation: the recipe with one ingredient switched off, model errors per horizon.
+  const auto ablation = [&](const std::vector<std::pair<std::string, std::string>>& runs, const std::string& what,
+                            const std::string& caption) {
     std::vector<std::vector<std::string>> ab;
-    for (const auto& [name, label] : std::vector<std::pair<std::string, std::string>>{
-             {"goal-walk-residual", "residual recipe (all on)"}, {"goal-walk-no-rollout", "without the rollout loss (1 step)"},
-             {"goal-walk-full-rate", "at 120 fps (no 30 fps model)"}, {"goal-walk-absolute", "absolute inputs (not relative to the window mean)"},
-             {"goal-walk-no-clipping", "without gradient clipping"}, {"goal-walk-paper", "paper architecture"}}) {
+    for (const auto& [name, label] : runs) {
       const json j = res.get(name);
       if (j.is_null()) continue;
       std::vector<std::string> row = {label};
@@ -218,10 +216,15 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
         row.push_back(cell(num(j["model"]["rmse_deg"][i]), 2) + " / " + cell(num(j["model"]["mse"][i]), 4));
       ab.push_back(row);
     }
-    if (!ab.empty())
-      r.table({"walk model", "h=50 RMSE deg / MSE", "h=100", "h=200"}, ab,
-              "What each ingredient is worth: the residual recipe with one switched off, same budget and seed, held-out walks.");
-  }
+    if (ab.size() > 1) r.table({what, "h=50 RMSE deg / MSE", "h=100", "h=200"}, ab, caption);
+  };
+  ablation({{"goal-walk-residual", "residual recipe (all on)"}, {"goal-walk-no-rollout", "without the rollout loss (1 step)"},
+            {"goal-walk-full-rate", "at 120 fps (no 30 fps model)"}, {"goal-walk-absolute", "absolute inputs (not relative to the window mean)"},
+            {"goal-walk-no-clipping", "without gradient clipping"}, {"goal-walk-paper", "paper architecture"}},
+           "walk model", "What each ingredient is worth: the residual recipe with one switched off, same budget and seed, held-out walks.");
+  ablation({{"goal-slow-residual", "residual recipe (all on)"}, {"goal-slow-world-root", "world-frame root (AMC root angles, world velocity)"},
+            {"goal-slow-no-tempo", "without the tempo copies (as recorded only)"}, {"goal-slow-paper", "paper architecture"}},
+           "slow-walk model", "The ingredients aimed at new performers, on the slow walks of subjects 07 and 08: the recipe with one switched off.");
   // Table 4.
   r.heading("Table 4: prediction error at 100/200/400 frames (long takes split in time)", 3);
   r.paragraph("The long takes 91_10, 91_27, 104_35 (slow walk) and 03_03, 03_04 (uneven terrain) split in time: the first 70 % "

@@ -91,6 +91,7 @@ int run_train(const TrainArgs& a) {
   if (a.relative_mean >= 0) s.relative_to_seed_mean = a.relative_mean != 0;
   if (a.clip_grad >= 0) s.clip_grad = a.clip_grad;
   if (!a.root_frame.empty()) s.root = g::root_frame_from_name(a.root_frame);
+  if (a.mirror >= 0) s.mirror = a.mirror != 0;
   if (!a.tempo.empty()) {
     s.tempo.clear();
     for (const std::string& t : split_list(a.tempo)) s.tempo.push_back(parse_number(t, "--tempo"));
@@ -107,11 +108,14 @@ int run_train(const TrainArgs& a) {
     if (e.epoch == total) std::fprintf(stderr, "\n");
   }, a.resume);
   model.save(a.out);
-  std::printf("style %s: %zu clips (%zu for validation), %d training windows, %s arch %dx%d, window %d frames, "
-              "rollout %d, rate step %d, %s, clip %g, root frame %s, tempo %s\n",
-              a.style.c_str(), clips.size(), rep.val_clips.size(), rep.train_windows, g::arch_name(s.arch).c_str(),
+  std::string val;
+  for (const std::string& v : rep.val_clips) val += (val.empty() ? ": " : ", ") + v;
+  std::printf("style %s: %zu clips (%zu for validation%s), %d training windows, %s arch %dx%d, window %d frames, "
+              "rollout %d, rate step %d, %s, clip %g, root frame %s, tempo %s%s\n",
+              a.style.c_str(), clips.size(), rep.val_clips.size(), val.c_str(), rep.train_windows, g::arch_name(s.arch).c_str(),
               s.layers, s.hidden, s.window, s.rollout, s.rate_step, s.relative_to_seed_mean ? "relative to the window mean" : "absolute",
-              s.clip_grad, g::root_frame_name(s.root).c_str(), nlohmann::json(s.tempo).dump().c_str());
+              s.clip_grad, g::root_frame_name(s.root).c_str(), nlohmann::json(s.tempo).dump().c_str(),
+              s.mirror ? ", mirrored copies" : "");
   const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
   std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
               best.train_loss, best.val_loss, rep.stopped_by_budget ? " (stopped by --max-minutes)" : "");
@@ -361,6 +365,8 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
     g::Settings s = a.arch == "paper" ? g::Settings::paper() : g::Settings{};
     s.window = eval::kObserved;
     s.rate_step = 1;
+    s.root = g::RootFrame::world;  // the benchmark's own features: no AMC root, no tempo copies
+    s.tempo = {1.0};
     if (s.arch == g::Arch::residual) s.rollout = eval::kPredicted;
     s.layers = a.layers;
     s.hidden = a.hidden;

@@ -17,6 +17,7 @@
 #include "features/features.h"
 #include "generator/fast_gru.h"
 #include "mocap/container.h"
+#include "mocap/convert.h"
 #include "mocap/error.h"
 
 namespace motiongen::generator {
@@ -131,7 +132,17 @@ Clip subsample(const Clip& clip, int step, int phase) {
 
 }  // namespace
 
-Clip generator_features(const Clip& clip, RootFrame root) {
+namespace {
+
+// The running mean of the heading (RootFrame::heading): an exponential mean
+// with a time constant of one second, at the features' rate.
+constexpr double kHeadingSeconds = 1.0;
+double heading_alpha(double fps) { return 1.0 - std::exp(-1.0 / (fps * kHeadingSeconds)); }
+
+// Generator features; for RootFrame::heading also the running mean heading
+// before each frame (`mean_before`, degrees) and after the last one
+// (`mean_after`).
+Clip features_of(const Clip& clip, RootFrame root, std::vector<double>* mean_before = nullptr, double* mean_after = nullptr) {
   const Clip rot = features::extract(clip, features::Kind::euler);
   const int tx = clip.find_channel("root.tx"), ty = clip.find_channel("root.ty"), tz = clip.find_channel("root.tz");
   if (tx < 0 || ty < 0 || tz < 0) throw Error("generator features need the root's tx ty tz channels");
@@ -152,32 +163,46 @@ Clip generator_features(const Clip& clip, RootFrame root) {
     out[F - 1] = clip.at(f, ty);
   }
   if (heading && clip.frames() > 0) {
+    // Pitch and roll; the heading as its offset from its running mean (bounded,
+    // and what the model predicts: errors move the mean only by alpha times
+    // the offset's error, not by the whole error every frame, as a predicted
+    // rate of turn would); the velocity in the running mean heading's axes.
     const features::RootHeading split(*clip.skeleton());
     const int rx = rot.find_channel("root.rx"), ry = rot.find_channel("root.ry"), rz = rot.find_channel("root.rz");
     if (rx < 0 || ry < 0 || rz < 0) throw Error("heading-relative features need the root's rx ry rz channels");
     names[static_cast<std::size_t>(rx)] = "root.pitch";
-    names[static_cast<std::size_t>(ry)] = "root.heading_rate";
+    names[static_cast<std::size_t>(ry)] = "root.heading_offset";
     names[static_cast<std::size_t>(rz)] = "root.roll";
     const double unit = clip.angle_unit() == AngleUnit::degrees ? 1.0 : deg2rad(1.0);  // split() gives degrees
+    const double alpha = heading_alpha(clip.fps());
     std::vector<std::array<double, 3>> hpr(static_cast<std::size_t>(clip.frames()));
     for (int f = 0; f < clip.frames(); ++f)
       hpr[static_cast<std::size_t>(f)] = split.split(clip.row(f), clip.angle_unit(), f ? hpr[static_cast<std::size_t>(f - 1)][0] : 0.0);
+    if (mean_before) mean_before->resize(static_cast<std::size_t>(clip.frames()));
+    double mean = hpr[0][0];
     for (int f = 0; f < clip.frames(); ++f) {
       float* out = d.data() + static_cast<std::size_t>(f) * F;
-      const int a = f == 0 ? 0 : f - 1, b = f == 0 ? std::min(1, clip.frames() - 1) : f;
       const auto& h = hpr[static_cast<std::size_t>(f)];
+      if (mean_before) (*mean_before)[static_cast<std::size_t>(f)] = mean;
       out[rx] = static_cast<float>(h[1] * unit);
       out[rz] = static_cast<float>(h[2] * unit);
-      out[ry] = static_cast<float>((hpr[static_cast<std::size_t>(b)][0] - hpr[static_cast<std::size_t>(a)][0]) * unit);
-      // The velocity in the heading's axes: R_y(-heading) v.
-      const double c = std::cos(deg2rad(h[0])), sn = std::sin(deg2rad(h[0]));
+      const double offset = h[0] - mean;
+      out[ry] = static_cast<float>(offset * unit);
+      // The velocity in the mean heading's axes: R_y(-mean) v.
+      const double c = std::cos(deg2rad(mean)), sn = std::sin(deg2rad(mean));
       const double vx = out[F - 3], vz = out[F - 2];
       out[F - 3] = static_cast<float>(c * vx - sn * vz);
       out[F - 2] = static_cast<float>(sn * vx + c * vz);
+      mean += alpha * offset;
     }
+    if (mean_after) *mean_after = mean;
   }
   return Clip(clip.skeleton(), names, clip.fps(), std::move(d), clip.angle_unit());
 }
+
+}  // namespace
+
+Clip generator_features(const Clip& clip, RootFrame root) { return features_of(clip, root); }
 
 struct Model::Impl {
   Settings settings;
@@ -317,15 +342,20 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   std::vector<TrainingSeries> series;
   for (const TrainingClip& c : clips) {
     if (std::abs(c.clip.fps() - fps) > 1e-6) throw Error("training clips at different frame rates");
-    for (double tempo : s.tempo) {
-      // Played `tempo` times as fast: the same frames taken as a clip at
-      // fps * tempo, resampled back to fps.
-      const Clip played = tempo == 1.0 ? c.clip
-                                       : resample(Clip(c.clip.skeleton(), c.clip.channel_names(), fps * tempo, c.clip.data(),
-                                                       c.clip.angle_unit()),
-                                                  fps);
-      for (int phase = 0; phase < s.rate_step; ++phase)
-        series.push_back({c.id, generator_features(subsample(played, s.rate_step, phase), s.root)});
+    std::vector<Clip> mirrored;
+    if (s.mirror) mirrored.push_back(mirror_left_right(c.clip));
+    for (const Clip* source : std::initializer_list<const Clip*>{&c.clip, mirrored.empty() ? nullptr : &mirrored[0]}) {
+      if (!source) continue;
+      for (double tempo : s.tempo) {
+        // Played `tempo` times as fast: the same frames taken as a clip at
+        // fps * tempo, resampled back to fps.
+        const Clip played = tempo == 1.0 ? *source
+                                         : resample(Clip(source->skeleton(), source->channel_names(), fps * tempo, source->data(),
+                                                         source->angle_unit()),
+                                                    fps);
+        for (int phase = 0; phase < s.rate_step; ++phase)
+          series.push_back({c.id, generator_features(subsample(played, s.rate_step, phase), s.root)});
+      }
     }
   }
   TrainReport local;
@@ -670,63 +700,71 @@ Clip Model::generate(const Clip& seed, int frames) const {
   // Context: model-rate frames ending at the seed's last frame.
   const int last = seed.frames() - 1;
   const int T = std::min(s.model_window(), last / step + 1);
-  Clip ctx = subsample(seed, step, last - (T - 1) * step);
-  Clip feats = generator_features(ctx, s.root);
+  const bool heading = s.root == RootFrame::heading;
+  // The heading's running mean needs the seed's whole past: heading features
+  // are made over every model-rate frame of the seed (the last T feed the model).
+  Clip ctx = subsample(seed, step, heading ? last % step : last - (T - 1) * step);
+  std::vector<double> mean_before;
+  double mean_after = 0;
+  Clip feats = features_of(ctx, s.root, &mean_before, &mean_after);
   if (feats.channel_names() != m.names) throw Error("the seed clip's channels do not match the model's features");
   m.norm.apply(feats);
   const int F = feats.channels();
+  const int first = feats.frames() - T;
   const int steps = (frames + step - 1) / step;
-  std::vector<float> out(feats.row(T - 1), feats.row(T - 1) + F);
-  const std::vector<float> pred = rollout(m, feats.data().data(), T, steps, 0.0f, true);
+  std::vector<float> out(feats.row(first + T - 1), feats.row(first + T - 1) + F);
+  const std::vector<float> pred = rollout(m, feats.row(first), T, steps, 0.0f, true);
   out.insert(out.end(), pred.begin(), pred.end());
   Clip gen(seed.skeleton(), m.names, seed.fps() / step, std::move(out), seed.angle_unit());
   m.norm.invert(gen);
+  const int vx = gen.find_channel(heading ? "root.heading_vx" : "root.vx");
+  const int vz = gen.find_channel(heading ? "root.heading_vz" : "root.vz"), hy = gen.find_channel("root.height");
+  const int offset = heading ? gen.find_channel("root.heading_offset") : -1;
+  const double unit = seed.angle_unit() == AngleUnit::degrees ? 1.0 : rad2deg(1.0);  // to degrees
+  if (heading) {
+    // At the model's rate, as in training: the heading from its running mean
+    // and offset, the velocity back to world axes. Row 0 is the seed's last
+    // model frame. (The channels then hold the heading and world velocity.)
+    const double alpha = heading_alpha(gen.fps());
+    double mean = mean_before.back();
+    for (int k = 0; k < gen.frames(); ++k) {
+      if (k == 1) mean = mean_after;
+      const double o = gen.at(k, offset) * unit;
+      const double c = std::cos(deg2rad(mean)), sn = std::sin(deg2rad(mean));
+      const double hx = gen.at(k, vx), hz = gen.at(k, vz);
+      gen.at(k, offset) = static_cast<float>((mean + o) / unit);
+      gen.at(k, vx) = static_cast<float>(c * hx + sn * hz);
+      gen.at(k, vz) = static_cast<float>(-sn * hx + c * hz);
+      if (k >= 1) mean += alpha * o;
+    }
+  }
   if (step > 1) gen = resample(gen, seed.fps());
   // Features back to the seed's channels: rotations by name, the root
   // integrated from the seed's last position (velocities per model frame).
   Clip result = Clip::zeros(seed.skeleton(), seed.fps(), frames);
   const int tx = seed.find_channel("root.tx"), ty = seed.find_channel("root.ty"), tz = seed.find_channel("root.tz");
-  const bool heading = s.root == RootFrame::heading;
-  const int vx = gen.find_channel(heading ? "root.heading_vx" : "root.vx");
-  const int vz = gen.find_channel(heading ? "root.heading_vz" : "root.vz"), hy = gen.find_channel("root.height");
   std::vector<int> map(static_cast<std::size_t>(result.channels()), -1);
   for (int c = 0; c < result.channels(); ++c) map[static_cast<std::size_t>(c)] = gen.find_channel(result.channel_names()[static_cast<std::size_t>(c)]);
   double px = seed.at(last, tx), pz = seed.at(last, tz);
-  // Heading: integrated from the seed's last frame, the root's angles composed
-  // nearest the previous frame's.
+  // Heading: the root's angles composed from heading, pitch and roll, the
+  // Euler solution nearest the previous frame's.
   std::optional<features::RootHeading> split;
-  int pitch = -1, rate = -1, roll = -1;
-  std::array<double, 3> hpr{};
+  int pitch = -1, roll = -1;
   std::vector<float> previous(seed.row(last), seed.row(last) + seed.channels());
-  const double unit = seed.angle_unit() == AngleUnit::degrees ? 1.0 : rad2deg(1.0);  // to degrees
   if (heading) {
     split.emplace(*seed.skeleton());
-    hpr = split->split(seed.row(last), seed.angle_unit());
     pitch = gen.find_channel("root.pitch");
-    rate = gen.find_channel("root.heading_rate");
     roll = gen.find_channel("root.roll");
   }
   for (int f = 0; f < frames; ++f) {
     const int g = std::min(gen.frames() - 1, f + 1);
     float* row = result.row(f);
+    if (heading) std::copy(previous.begin(), previous.end(), row);  // the root's angles continue the previous frame's
     for (int c = 0; c < result.channels(); ++c)
       if (map[static_cast<std::size_t>(c)] >= 0) row[c] = gen.at(g, map[static_cast<std::size_t>(c)]);
-    double dx = gen.at(g, vx) / step, dz = gen.at(g, vz) / step;
-    if (heading) {
-      hpr[0] += gen.at(g, rate) * unit / step;
-      hpr[1] = gen.at(g, pitch) * unit;
-      hpr[2] = gen.at(g, roll) * unit;
-      std::copy(previous.begin(), previous.end(), row);  // the root's angles continue the previous frame's
-      for (int c = 0; c < result.channels(); ++c)
-        if (map[static_cast<std::size_t>(c)] >= 0) row[c] = gen.at(g, map[static_cast<std::size_t>(c)]);
-      split->compose(hpr, row, seed.angle_unit());
-      const double co = std::cos(deg2rad(hpr[0])), sn = std::sin(deg2rad(hpr[0]));
-      const double hx = dx, hz = dz;
-      dx = co * hx + sn * hz;
-      dz = -sn * hx + co * hz;
-    }
-    px += dx;
-    pz += dz;
+    if (heading) split->compose({gen.at(g, offset) * unit, gen.at(g, pitch) * unit, gen.at(g, roll) * unit}, row, seed.angle_unit());
+    px += gen.at(g, vx) / step;
+    pz += gen.at(g, vz) / step;
     row[tx] = static_cast<float>(px);
     row[tz] = static_cast<float>(pz);
     row[ty] = gen.at(g, hy);
@@ -766,7 +804,7 @@ void Model::save(const std::string& path) const {
                    {"clip_grad", s.clip_grad}, {"epochs", s.epochs}, {"batch", s.batch}, {"lr", s.lr},
                    {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride},
                    {"uniform_scale", s.uniform_scale}, {"zero_init_output", s.zero_init_output},
-                   {"root", root_frame_name(s.root)}, {"tempo", s.tempo}};
+                   {"root", root_frame_name(s.root)}, {"tempo", s.tempo}, {"mirror", s.mirror}};
   j["style"] = m.style;
   j["fps"] = m.fps;
   j["features"] = m.names;
@@ -814,6 +852,7 @@ Model Model::load(const std::string& path) {
     s.zero_init_output = js.value("zero_init_output", false);
     s.root = root_frame_from_name(js.value("root", std::string("world")));
     s.tempo = js.value("tempo", std::vector<double>{1.0});
+    s.mirror = js.value("mirror", false);
     s.validate();
     m.style = j.at("style").get<std::string>();
     m.fps = j.at("fps").get<double>();

@@ -76,6 +76,10 @@ struct Settings {
   // 1 = as recorded), so that a new performer's tempo is within what the model
   // saw. Copies keep their clip's id (the validation split stays by trial).
   std::vector<double> tempo = {1.0};
+  // Also train on every clip mirrored left for right (mocap's
+  // mirror_left_right), so that a performer's asymmetries and a take's turns
+  // to one side do not become the style's.
+  bool mirror = false;
   std::string checkpoint;     // written (atomically) after every epoch; "" for none
   void validate() const;      // throws Error
   static Settings paper();    // the paper's architecture and settings

@@ -1,6 +1,7 @@
 #include "mocap/convert.h"
 
 #include <algorithm>
+#include <cmath>
 #include <unordered_set>
 
 #include "mocap/error.h"
@@ -273,6 +274,48 @@ Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr) 
     }
   }
   return Clip(asf_ptr, asf.channel_names(), bvh.fps(), std::move(values), asf.units().angle);
+}
+
+Clip mirror_left_right(const Clip& clip) {
+  if (!clip.skeleton() || !clip.has_full_layout()) throw Error("mirroring needs a clip with its skeleton's full channel layout");
+  const Skeleton& sk = *clip.skeleton();
+  if (sk.convention() != Convention::acclaim) throw Error("mirroring supports ASF/AMC skeletons only");
+  Mat3 m;
+  m.m[0][0] = -1;
+  // Source channel and sign of every output channel.
+  std::vector<int> source(static_cast<std::size_t>(clip.channels()));
+  std::vector<float> sign(static_cast<std::size_t>(clip.channels()));
+  for (int b = 0; b < sk.bone_count(); ++b) {
+    const Bone& bone = sk.bone(b);
+    std::string partner_name = bone.name;
+    if (partner_name.size() > 1 && (partner_name[0] == 'l' || partner_name[0] == 'r')) {
+      const std::string other = (partner_name[0] == 'l' ? "r" : "l") + partner_name.substr(1);
+      if (sk.find_bone(other) >= 0) partner_name = other;
+    }
+    const Bone& partner = sk.bone(sk.find_bone(partner_name));
+    const Mat3 want = m * bone.axis_matrix * m;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(want.m[r][c] - partner.axis_matrix.m[r][c]) > 1e-6)
+          throw Error("mirroring needs a left/right symmetric skeleton: the axes of '" + bone.name + "' and '" + partner.name +
+                      "' are not mirror images");
+    for (std::size_t d = 0; d < bone.dofs.size(); ++d) {
+      const int out = bone.first_channel + static_cast<int>(d);
+      const auto it = std::find(partner.dofs.begin(), partner.dofs.end(), bone.dofs[d]);
+      if (it == partner.dofs.end())
+        throw Error("mirroring needs a left/right symmetric skeleton: '" + partner.name + "' lacks a DOF of '" + bone.name + "'");
+      source[static_cast<std::size_t>(out)] = partner.first_channel + static_cast<int>(it - partner.dofs.begin());
+      const Dof dof = bone.dofs[d];
+      sign[static_cast<std::size_t>(out)] = (dof == Dof::ry || dof == Dof::rz || dof == Dof::tx) ? -1.0f : 1.0f;
+    }
+  }
+  Clip out = clip;
+  for (int f = 0; f < clip.frames(); ++f) {
+    const float* in = clip.row(f);
+    float* o = out.row(f);
+    for (int c = 0; c < clip.channels(); ++c) o[c] = sign[static_cast<std::size_t>(c)] * in[source[static_cast<std::size_t>(c)]];
+  }
+  return out;
 }
 
 }  // namespace motiongen

@@ -28,4 +28,12 @@ Clip bvh_to_acclaim(const Clip& clip);
 // without jumps. Throws Error naming a bone with DOF that has no joint.
 Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf);
 
+// The motion mirrored left for right (across the vertical plane x = 0): each
+// bone takes the values of its partner ("lfemur" <-> "rfemur", "l"/"r"
+// prefixes; other bones their own), rx kept, ry and rz negated (M R M with
+// M = diag(-1, 1, 1)), and tx negated. Exact for an Acclaim skeleton whose
+// partners' axes are mirror images (C_r = M C_l M, as in CMU and HDM05 ASFs,
+// checked); throws Error otherwise, or for a BVH skeleton.
+Clip mirror_left_right(const Clip& clip);
+
 }  // namespace motiongen

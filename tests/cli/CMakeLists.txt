@@ -109,6 +109,10 @@ cli_gen_test(eval_generator_nn_database_given 0 "nearest_neighbour_database.:\\[
                 --trials 35_01 --database-trials 35_04,35_05 --seed-frames 120 --horizons 30 --json)
 cli_gen_test(eval_generator_bad_horizon 2 - "^motiongen: error: --horizons takes positive frame counts"
              -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10,x)
+cli_gen_test(eval_generator_horizon_suffix 2 - "^motiongen: error: --horizons takes numbers, not '10x'"
+             -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10x)
+cli_test(generator_train_bad_tempo 2 - "^motiongen: error: training tempo must be in \\[0.25, 4\\]" --absent ${FIX}/never5.gen
+         -- ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35 --tempo 1,9 -o ${FIX}/never5.gen --epochs 1)
 cli_gen_test(generate_bank_sequence 0 "^wrote [^ ]*seq\\.amc \\(200 seed frames \\+ 150 generated, walk 100 -> walk 50, 120 fps\\)" EMPTY
              -- sh -c "rm -rf ${FIX}/bank && mkdir -p ${FIX}/bank && cp ${FIX}/walk.gen ${FIX}/bank/ && ${MG} generate --bank ${FIX}/bank --styles walk:100,walk:50 --seed-clip ${CLIP} --seed-frames 200 -o ${FIX}/seq.amc")
 cli_gen_test(generate_bank_missing_style 2 - "^motiongen: error: [^ ]*bank2: no model of style 'run' in the bank"

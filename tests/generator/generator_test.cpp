@@ -442,7 +442,7 @@ TEST_F(TinyWalk, HeadingFrameFeaturesAndGenerationDoNotDependOnWhichWayThePerfor
   const Clip fa = generator_features(seed, RootFrame::heading), fb = generator_features(seed_turned, RootFrame::heading);
   ASSERT_EQ(fa.channel_names(), fb.channel_names());
   EXPECT_EQ(fa.find_channel("root.rx"), -1);
-  EXPECT_GE(fa.find_channel("root.heading_rate"), 0);
+  EXPECT_GE(fa.find_channel("root.heading_offset"), 0);
   for (int f = 0; f < fa.frames(); ++f)
     for (int c = 0; c < fa.channels(); ++c) ASSERT_NEAR(fa.at(f, c), fb.at(f, c), 2e-3) << fa.channel_names()[static_cast<std::size_t>(c)];
   // ... while the world-frame features differ.
@@ -486,6 +486,36 @@ TEST_F(TinyWalk, HeadingFrameFeaturesAndGenerationDoNotDependOnWhichWayThePerfor
   EXPECT_LT(hi - lo, 40.0f);
   EXPECT_FALSE(train(*clips_, "walk", tiny()).training_range("root.pitch", &lo, &hi));
   EXPECT_THROW(root_frame_from_name("local"), Error);
+}
+
+TEST_F(TinyWalk, TempoAndMirroredCopiesAddTrainingWindowsAndAreSaved) {
+  Settings s = tiny();
+  s.epochs = 1;
+  TrainReport one, three;
+  train(*clips_, "walk", s, &one);
+  s.tempo = {0.8, 1.0, 1.25};
+  const Model m = train(*clips_, "walk", s, &three);
+  // Slower copies are longer, faster ones shorter: about three times the windows.
+  EXPECT_GT(three.train_windows, 2.7 * one.train_windows);
+  EXPECT_LT(three.train_windows, 3.3 * one.train_windows);
+  EXPECT_EQ(three.val_clips, one.val_clips);  // copies stay with their trial
+  const std::string path = ::testing::TempDir() + "/walk-tempo.gen";
+  m.save(path);
+  EXPECT_EQ(Model::load(path).settings().tempo, s.tempo);
+  // Mirrored copies: twice the windows, kept with their trial, saved.
+  TrainReport mirrored;
+  Settings sm = tiny();
+  sm.epochs = 1;
+  sm.mirror = true;
+  const Model mm = train(*clips_, "walk", sm, &mirrored);
+  EXPECT_EQ(mirrored.train_windows, 2 * one.train_windows);
+  EXPECT_EQ(mirrored.val_clips, one.val_clips);
+  mm.save(path);
+  EXPECT_TRUE(Model::load(path).settings().mirror);
+  s.tempo = {};
+  EXPECT_THROW(s.validate(), Error);
+  s.tempo = {0.1};
+  EXPECT_THROW(s.validate(), Error);
 }
 
 TEST(GeneratorSettings, Validate) {

@@ -8,6 +8,7 @@
 #include "mocap/amc.h"
 #include "mocap/asf.h"
 #include "mocap/bvh.h"
+#include "mocap/error.h"
 #include "mocap/fk.h"
 
 namespace motiongen {
@@ -131,6 +132,100 @@ TEST(Convert, BvhToAcclaimKeepsPositionsAndLoadsAgain) {
     const Vec3 d = a.at(0, amc.skeleton()->find_bone(name)) - r.at(0, asf->find_bone(name));
     EXPECT_LT(norm(d), 1e-4) << name;
   }
+}
+
+// A left/right symmetric skeleton (axes and directions mirror images across
+// x = 0) with bones of one, two and three DOF, and a middle bone.
+const char* kSymmetricAsf = R"(:version 1.10
+:name sym
+:units
+  mass 1.0
+  length 1
+  angle deg
+:root
+   order TX TY TZ RX RY RZ
+   axis XYZ
+   position 0 0 0
+   orientation 0 0 0
+:bonedata
+  begin
+     id 1
+     name lfemur
+     direction 0.3 -0.9 0.1
+     length 2
+     axis 10 -25 20 XYZ
+     dof rx ry rz
+  end
+  begin
+     id 2
+     name ltibia
+     direction 0 -1 0
+     length 2
+     axis 0 5 20 XYZ
+     dof rx
+  end
+  begin
+     id 3
+     name rfemur
+     direction -0.3 -0.9 0.1
+     length 2
+     axis 10 25 -20 XYZ
+     dof rx ry rz
+  end
+  begin
+     id 4
+     name rtibia
+     direction 0 -1 0
+     length 2
+     axis 0 -5 -20 XYZ
+     dof rx
+  end
+  begin
+     id 5
+     name spine
+     direction 0 1 0.2
+     length 1
+     axis 5 0 0 XYZ
+     dof rx rz
+  end
+:hierarchy
+  begin
+    root lfemur rfemur spine
+    lfemur ltibia
+    rfemur rtibia
+  end
+)";
+
+TEST(Convert, MirrorLeftRightMirrorsEveryPointAcrossTheMiddlePlane) {
+  const auto sk = parse_asf(kSymmetricAsf);
+  const Clip clip = parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 3 10 -20 30\nlfemur 15 -40 25\nltibia 35\n"
+                              "rfemur -5 12 8\nrtibia 60\nspine 7 -9\n2\nroot -4 1 2 -3 170 5\nlfemur 80 20 -10\nltibia 5\n"
+                              "rfemur 30 -60 45\nrtibia 10\nspine -20 30\n",
+                              sk);
+  const Clip mirrored = mirror_left_right(clip);
+  const JointPositions a = forward_kinematics(clip), b = forward_kinematics(mirrored);
+  const auto partner = [](const std::string& n) {
+    return n[0] == 'l' ? "r" + n.substr(1) : n[0] == 'r' && n != "root" ? "l" + n.substr(1) : n;
+  };
+  for (int f = 0; f < clip.frames(); ++f)
+    for (int p = 0; p < a.points; ++p) {
+      const Vec3 want = a.at(f, p);
+      const Vec3 got = b.at(f, sk->find_bone(partner(a.names[static_cast<std::size_t>(p)])));
+      EXPECT_NEAR(got.x, -want.x, 1e-4) << a.names[static_cast<std::size_t>(p)] << " frame " << f;
+      EXPECT_NEAR(got.y, want.y, 1e-4);
+      EXPECT_NEAR(got.z, want.z, 1e-4);
+    }
+  // Twice is the original.
+  EXPECT_EQ(mirror_left_right(mirrored).data(), clip.data());
+}
+
+TEST(Convert, MirrorNeedsASymmetricAcclaimSkeleton) {
+  std::string text = kSymmetricAsf;
+  text.replace(text.find("axis 10 25 -20"), 14, "axis 10 25 -21");  // rfemur's axes no longer mirror lfemur's
+  const Clip clip = parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\nlfemur 0 0 0\nltibia 0\nrfemur 0 0 0\nrtibia 0\nspine 0 0\n",
+                              parse_asf(text));
+  EXPECT_THROW(mirror_left_right(clip), Error);
+  EXPECT_THROW(mirror_left_right(acclaim_to_bvh(one_frame("root 1 2 3 10 -20 30\narm 45\nhand 10 70 -30\n"))), Error);
 }
 
 }  // namespace
