@@ -24,14 +24,16 @@ void add_generator(CLI::App& app, Registry& registry) {
   train->add_option("--hidden", t->hidden, "GRU units (default 240)")->check(CLI::PositiveNumber);
   train->add_option("--dropout", t->dropout, "dropout on the GRU outputs (default 0.5)");
   train->add_option("--window", t->window, "input frames at the clip's rate (default: 60 residual, 240 paper)");
-  train->add_option("--rollout", t->rollout, "model steps of the rollout loss (default residual: 40, fewer when a quarter of the clips are too short; paper: 1)")->check(CLI::PositiveNumber);
+  train->add_option("--rollout", t->rollout, "model steps of the rollout loss (default residual: 50, fewer when a quarter of the clips are too short; paper: 1)")->check(CLI::PositiveNumber);
   train->add_option("--rate-step", t->rate_step, "model runs at the clip's fps / N (default: 4 residual, 1 paper)")->check(CLI::PositiveNumber);
   train->add_option("--relative-mean", t->relative_mean, "1: inputs relative to the window's mean pose (residual), 0: absolute (paper)")
       ->check(CLI::IsMember({0, 1}));
   train->add_option("--root-frame", t->root_frame,
-                    "root features: heading (pitch, roll, heading change, velocity in the heading's axes) or world (AMC root angles, world velocity; paper)")
+                    "root features: heading (default: pitch, roll, heading offset from its running mean, velocity in that heading's axes) or world (AMC root angles, world velocity; paper)")
       ->check(CLI::IsMember({"world", "heading"}));
   train->add_option("--tempo", t->tempo, "training copies of each clip played at these speeds, e.g. 0.8,1,1.25 (default: 1)");
+  train->add_option("--heading-seconds", t->heading_seconds, "with --root-frame heading: time constant of the running mean heading (default 1)")
+      ->check(CLI::PositiveNumber);
   train->add_option("--mirror", t->mirror, "1: also train on every clip mirrored left for right, 0: not (default: 0)")
       ->check(CLI::IsMember({0, 1}));
   train->add_option("--clip-grad", t->clip_grad, "gradient-norm clipping, 0 = off (default: 1 residual, 0 paper)")->check(CLI::NonNegativeNumber);

@@ -338,13 +338,25 @@ int run_reproduce(const ReproduceArgs& a) {
     train("gen-run-paper", "generator run (paper, window 100)", ctx.manifest, "run", run_train, M + "run-paper.gen", "paper", S, bm, 2, H, 100);
   }
   const auto slow_parts = parts_of({"91_10", "91_27", "104_35"}, "train"), uneven_parts = parts_of({"03_03", "03_04"}, "train");
+  // Styles with few takes (slow walk: 3 takes of 2 subjects; uneven terrain:
+  // 2) also train on copies played at other tempi and mirrored left for right.
+  const std::vector<std::string> tempo_copies = {"--tempo", "0.8,1,1.25"}, mirror_copies = {"--mirror", "1"};
+  const auto with = [&](std::vector<std::string> extra) {
+    jobs.back().args.insert(jobs.back().args.end(), extra.begin(), extra.end());
+  };
   if (!slow_parts.empty()) {
     train("gen-slow-residual", "generator slow walk (residual, 70 % of the long takes)", DM, "slow walk", slow_parts, B + "slow-walk.gen", "residual", S, bm, 2, H, 0);
+    with(tempo_copies);
+    with(mirror_copies);
     train("gen-slow-residual-seed2", "generator slow walk (residual, seed " + S2 + ")", DM, "slow walk", slow_parts, M + "slow-walk-residual-seed2.gen", "residual", S2, bm, 2, H, 0);
+    with(tempo_copies);
+    with(mirror_copies);
     train("gen-slow-paper", "generator slow walk (paper)", DM, "slow walk", slow_parts, M + "slow-walk-paper.gen", "paper", S, bm, 2, H, 0);
   }
   if (!uneven_parts.empty()) {
     train("gen-uneven-residual", "generator uneven-terrain walk (residual)", DM, "walk (uneven terrain)", uneven_parts, M + "uneven-residual.gen", "residual", S, bm, 2, H, 0);
+    with(tempo_copies);
+    with(mirror_copies);
     train("gen-uneven-paper", "generator uneven-terrain walk (paper)", DM, "walk (uneven terrain)", uneven_parts, M + "uneven-paper.gen", "paper", S, bm, 2, H, 0);
   }
   // Table 1: capacity at equal time budget (residual recipe, walk).
@@ -382,17 +394,20 @@ int run_reproduce(const ReproduceArgs& a) {
   if (!walk_train.empty() && !walk_test.empty())
     for (const auto& [tag, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
              {"no-rollout", {"--rollout", "1"}}, {"full-rate", {"--rate-step", "1"}}, {"absolute", {"--relative-mean", "0"}},
-             {"no-clipping", {"--clip-grad", "0"}}}) {
+             {"no-clipping", {"--clip-grad", "0"}}, {"world-root", {"--root-frame", "world"}}}) {
+      if (tag == "world-root" && c.mode == "quick") continue;  // --quick stays under 10 minutes
       train("ablation-" + tag, "ablation: walk residual, " + tag, ctx.manifest, "walk", walk_train, M + "walk-" + tag + ".gen", "residual", S, bm, 2, H, 0);
       jobs.back().args.insert(jobs.back().args.end(), extra.begin(), extra.end());
       gen_eval("goal-walk-" + tag, "ablation: held-out walks, " + tag, M + "walk-" + tag + ".gen", ctx.manifest, "walk", walk_test, 120, "50,100,200", "ablation-" + tag);
     }
-  // The two ingredients aimed at new performers, on the slow walks of new subjects.
-  if (!slow_parts.empty() && !slow_test.empty())
+  // The ingredients aimed at new performers, on the slow walks of new subjects:
+  // the slow-walk recipe with one switched off.
+  if (!slow_parts.empty() && !slow_test.empty() && c.mode != "quick")
     for (const auto& [tag, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
-             {"world-root", {"--root-frame", "world"}}, {"no-tempo", {"--tempo", "1"}}}) {
+             {"world-root", {"--root-frame", "world", "--tempo", "0.8,1,1.25", "--mirror", "1"}},
+             {"no-tempo", {"--mirror", "1"}}, {"no-mirror", {"--tempo", "0.8,1,1.25"}}}) {
       train("ablation-slow-" + tag, "ablation: slow walk residual, " + tag, DM, "slow walk", slow_parts, M + "slow-walk-" + tag + ".gen", "residual", S, bm, 2, H, 0);
-      jobs.back().args.insert(jobs.back().args.end(), extra.begin(), extra.end());
+      with(extra);
       gen_eval("goal-slow-" + tag, "ablation: slow walks of other subjects, " + tag, M + "slow-walk-" + tag + ".gen", ctx.manifest, "slow walk", slow_test, 120, "50,100,200", "ablation-slow-" + tag);
     }
   // Table 4: the last 30 % of the long takes.

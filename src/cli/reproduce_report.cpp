@@ -172,7 +172,9 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
   r.heading("Generator (Section 3, 4.2-4.3)");
   r.paragraph("Every model trained under a time budget of " + cell(c.model_minutes, 2) + " min (Table 1: " + cell(c.grid_minutes, 2) +
               " min), one torch thread, seed " + std::to_string(ctx.seed) + " (and " + std::to_string(ctx.seed + 1) +
-              " for the second-seed runs). `residual` is our default recipe; `paper` the paper's architecture.");
+              " for the second-seed runs). `residual` is our default recipe; `paper` the paper's architecture. The styles "
+              "trained from a few long takes (slow walk, uneven terrain) also train on copies played at 0.8x and 1.25x and "
+              "mirrored left for right (`--tempo 0.8,1,1.25 --mirror 1`).");
   // Table 1.
   std::vector<std::vector<std::string>> rows;
   for (int L : c.grid_layers)
@@ -220,10 +222,13 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
   };
   ablation({{"goal-walk-residual", "residual recipe (all on)"}, {"goal-walk-no-rollout", "without the rollout loss (1 step)"},
             {"goal-walk-full-rate", "at 120 fps (no 30 fps model)"}, {"goal-walk-absolute", "absolute inputs (not relative to the window mean)"},
-            {"goal-walk-no-clipping", "without gradient clipping"}, {"goal-walk-paper", "paper architecture"}},
+            {"goal-walk-no-clipping", "without gradient clipping"},
+            {"goal-walk-world-root", "world-frame root (AMC root angles, world velocity)"}, {"goal-walk-paper", "paper architecture"}},
            "walk model", "What each ingredient is worth: the residual recipe with one switched off, same budget and seed, held-out walks.");
-  ablation({{"goal-slow-residual", "residual recipe (all on)"}, {"goal-slow-world-root", "world-frame root (AMC root angles, world velocity)"},
-            {"goal-slow-no-tempo", "without the tempo copies (as recorded only)"}, {"goal-slow-paper", "paper architecture"}},
+  ablation({{"goal-slow-residual", "slow-walk recipe (residual + tempo and mirrored copies)"},
+            {"goal-slow-world-root", "world-frame root (AMC root angles, world velocity)"},
+            {"goal-slow-no-tempo", "without the tempo copies"}, {"goal-slow-no-mirror", "without the mirrored copies"},
+            {"goal-slow-paper", "paper architecture"}},
            "slow-walk model", "The ingredients aimed at new performers, on the slow walks of subjects 07 and 08: the recipe with one switched off.");
   // Table 4.
   r.heading("Table 4: prediction error at 100/200/400 frames (long takes split in time)", 3);

@@ -77,21 +77,23 @@ int run_train(const TrainArgs& a) {
   if (a.rollout > 0) {
     s.rollout = a.rollout;
   } else if (s.arch == g::Arch::residual) {
-    // 40 model steps (1.33 s at 30 fps) measured best on walks; fewer where the
-    // clips are too short for it (CMU runs: 17), so that at least three
-    // quarters of the clips give a training window.
+    // 50 model steps (1.67 s at 30 fps, the longest horizon of the goal runs)
+    // measured best on walks and slow walks (40 before); fewer where the clips
+    // are too short for it (CMU runs: 17), so that at least three quarters of
+    // the clips give a training window.
     std::vector<int> room;
     const int step = a.rate_step > 0 ? a.rate_step : s.rate_step;
     const int win = std::max(1, (a.window > 0 ? a.window : s.window) / step);
     for (const auto& c : clips) room.push_back(c.clip.frames() / step - win);
     std::sort(room.begin(), room.end());
-    s.rollout = std::clamp(room[room.size() / 4], 1, 40);
+    s.rollout = std::clamp(room[room.size() / 4], 1, 50);
   }
   if (a.rate_step > 0) s.rate_step = a.rate_step;
   if (a.relative_mean >= 0) s.relative_to_seed_mean = a.relative_mean != 0;
   if (a.clip_grad >= 0) s.clip_grad = a.clip_grad;
   if (!a.root_frame.empty()) s.root = g::root_frame_from_name(a.root_frame);
   if (a.mirror >= 0) s.mirror = a.mirror != 0;
+  if (a.heading_seconds > 0) s.heading_seconds = a.heading_seconds;
   if (!a.tempo.empty()) {
     s.tempo.clear();
     for (const std::string& t : split_list(a.tempo)) s.tempo.push_back(parse_number(t, "--tempo"));

@@ -44,6 +44,7 @@ void Settings::validate() const {
   if (!(lr > 0) || weight_decay < 0) throw Error("learning rate must be positive and weight decay >= 0");
   if (threads < 1) throw Error("threads must be >= 1");
   if (window_stride < 1) throw Error("window stride must be >= 1");
+  if (!(heading_seconds > 0 && heading_seconds <= 60)) throw Error("heading time constant must be in (0, 60] seconds");
   if (tempo.empty()) throw Error("at least one training tempo is needed (1 = as recorded)");
   for (double t : tempo)
     if (!(t >= 0.25 && t <= 4)) throw Error("training tempo must be in [0.25, 4]");
@@ -59,6 +60,7 @@ Settings Settings::paper() {
   s.relu_output = true;
   s.clip_grad = 0;
   s.window_stride = 4;
+  s.root = RootFrame::world;
   return s;
 }
 
@@ -135,14 +137,14 @@ Clip subsample(const Clip& clip, int step, int phase) {
 namespace {
 
 // The running mean of the heading (RootFrame::heading): an exponential mean
-// with a time constant of one second, at the features' rate.
-constexpr double kHeadingSeconds = 1.0;
-double heading_alpha(double fps) { return 1.0 - std::exp(-1.0 / (fps * kHeadingSeconds)); }
+// with a time constant of `seconds`, at the features' rate.
+double heading_alpha(double fps, double seconds) { return 1.0 - std::exp(-1.0 / (fps * seconds)); }
 
 // Generator features; for RootFrame::heading also the running mean heading
 // before each frame (`mean_before`, degrees) and after the last one
 // (`mean_after`).
-Clip features_of(const Clip& clip, RootFrame root, std::vector<double>* mean_before = nullptr, double* mean_after = nullptr) {
+Clip features_of(const Clip& clip, RootFrame root, double heading_seconds, std::vector<double>* mean_before = nullptr,
+                 double* mean_after = nullptr) {
   const Clip rot = features::extract(clip, features::Kind::euler);
   const int tx = clip.find_channel("root.tx"), ty = clip.find_channel("root.ty"), tz = clip.find_channel("root.tz");
   if (tx < 0 || ty < 0 || tz < 0) throw Error("generator features need the root's tx ty tz channels");
@@ -174,7 +176,7 @@ Clip features_of(const Clip& clip, RootFrame root, std::vector<double>* mean_bef
     names[static_cast<std::size_t>(ry)] = "root.heading_offset";
     names[static_cast<std::size_t>(rz)] = "root.roll";
     const double unit = clip.angle_unit() == AngleUnit::degrees ? 1.0 : deg2rad(1.0);  // split() gives degrees
-    const double alpha = heading_alpha(clip.fps());
+    const double alpha = heading_alpha(clip.fps(), heading_seconds);
     std::vector<std::array<double, 3>> hpr(static_cast<std::size_t>(clip.frames()));
     for (int f = 0; f < clip.frames(); ++f)
       hpr[static_cast<std::size_t>(f)] = split.split(clip.row(f), clip.angle_unit(), f ? hpr[static_cast<std::size_t>(f - 1)][0] : 0.0);
@@ -202,7 +204,9 @@ Clip features_of(const Clip& clip, RootFrame root, std::vector<double>* mean_bef
 
 }  // namespace
 
-Clip generator_features(const Clip& clip, RootFrame root) { return features_of(clip, root); }
+Clip generator_features(const Clip& clip, RootFrame root, double heading_seconds) {
+  return features_of(clip, root, heading_seconds);
+}
 
 struct Model::Impl {
   Settings settings;
@@ -354,7 +358,7 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
                                                          source->angle_unit()),
                                                     fps);
         for (int phase = 0; phase < s.rate_step; ++phase)
-          series.push_back({c.id, generator_features(subsample(played, s.rate_step, phase), s.root)});
+          series.push_back({c.id, generator_features(subsample(played, s.rate_step, phase), s.root, s.heading_seconds)});
       }
     }
   }
@@ -706,7 +710,7 @@ Clip Model::generate(const Clip& seed, int frames) const {
   Clip ctx = subsample(seed, step, heading ? last % step : last - (T - 1) * step);
   std::vector<double> mean_before;
   double mean_after = 0;
-  Clip feats = features_of(ctx, s.root, &mean_before, &mean_after);
+  Clip feats = features_of(ctx, s.root, s.heading_seconds, &mean_before, &mean_after);
   if (feats.channel_names() != m.names) throw Error("the seed clip's channels do not match the model's features");
   m.norm.apply(feats);
   const int F = feats.channels();
@@ -725,7 +729,7 @@ Clip Model::generate(const Clip& seed, int frames) const {
     // At the model's rate, as in training: the heading from its running mean
     // and offset, the velocity back to world axes. Row 0 is the seed's last
     // model frame. (The channels then hold the heading and world velocity.)
-    const double alpha = heading_alpha(gen.fps());
+    const double alpha = heading_alpha(gen.fps(), s.heading_seconds);
     double mean = mean_before.back();
     for (int k = 0; k < gen.frames(); ++k) {
       if (k == 1) mean = mean_after;
@@ -804,7 +808,8 @@ void Model::save(const std::string& path) const {
                    {"clip_grad", s.clip_grad}, {"epochs", s.epochs}, {"batch", s.batch}, {"lr", s.lr},
                    {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride},
                    {"uniform_scale", s.uniform_scale}, {"zero_init_output", s.zero_init_output},
-                   {"root", root_frame_name(s.root)}, {"tempo", s.tempo}, {"mirror", s.mirror}};
+                   {"root", root_frame_name(s.root)}, {"tempo", s.tempo}, {"mirror", s.mirror},
+                   {"heading_seconds", s.heading_seconds}};
   j["style"] = m.style;
   j["fps"] = m.fps;
   j["features"] = m.names;
@@ -853,6 +858,7 @@ Model Model::load(const std::string& path) {
     s.root = root_frame_from_name(js.value("root", std::string("world")));
     s.tempo = js.value("tempo", std::vector<double>{1.0});
     s.mirror = js.value("mirror", false);
+    s.heading_seconds = js.value("heading_seconds", 1.0);
     s.validate();
     m.style = j.at("style").get<std::string>();
     m.fps = j.at("fps").get<double>();

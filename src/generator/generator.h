@@ -71,7 +71,10 @@ struct Settings {
   // Residual only (ignored by paper): start training from a zero output layer
   // (the untrained model is zero-velocity; only its deviations are learnt).
   bool zero_init_output = false;
-  RootFrame root = RootFrame::world;  // paper: world
+  RootFrame root = RootFrame::heading;  // paper: world
+  // RootFrame::heading: time constant (seconds) of the running mean heading
+  // the heading offset is taken from.
+  double heading_seconds = 1.0;
   // Training copies of every clip played at these speeds (resampled in time;
   // 1 = as recorded), so that a new performer's tempo is within what the model
   // saw. Copies keep their clip's id (the validation split stays by trial).
@@ -229,6 +232,6 @@ double generation_frames_per_second(const Settings& settings, int features, int 
                                     Inference inference = Inference::fast);
 
 // Generator features of an AMC clip (frames x (rotational DOF + 3)).
-Clip generator_features(const Clip& clip, RootFrame root = RootFrame::world);
+Clip generator_features(const Clip& clip, RootFrame root = RootFrame::world, double heading_seconds = 1.0);
 
 }  // namespace motiongen::generator

@@ -107,8 +107,8 @@ cli_gen_test(eval_generator_nn_database 0 "nearest_neighbour_database.:\\[.02_01
 cli_gen_test(eval_generator_nn_database_given 0 "nearest_neighbour_database.:\\[.35_04.,.35_05.\\]" EMPTY
              -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk
                 --trials 35_01 --database-trials 35_04,35_05 --seed-frames 120 --horizons 30 --json)
-cli_gen_test(eval_generator_bad_horizon 2 - "^motiongen: error: --horizons takes positive frame counts"
-             -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10,x)
+cli_gen_test(eval_generator_bad_horizon 2 - "^motiongen: error: --horizons takes positive frame counts, not '-5'"
+             -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10,-5)
 cli_gen_test(eval_generator_horizon_suffix 2 - "^motiongen: error: --horizons takes numbers, not '10x'"
              -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10x)
 cli_test(generator_train_bad_tempo 2 - "^motiongen: error: training tempo must be in \\[0.25, 4\\]" --absent ${FIX}/never5.gen

@@ -171,7 +171,7 @@ TEST_F(TinyWalk, TenThousandFramesStayFiniteInRangeAndLoadAsAmcAndBvh) {
   std::vector<std::string> names;
   for (std::size_t i = 0; i < clips_->size(); ++i) {
     if (std::find(rep.val_clips.begin(), rep.val_clips.end(), (*clips_)[i].id) != rep.val_clips.end()) continue;
-    const Clip f = generator_features((*clips_)[i].clip);
+    const Clip f = generator_features((*clips_)[i].clip, m.settings().root);
     if (names.empty()) {
       names = f.channel_names();
       lo.assign(names.size(), 1e30f);
@@ -196,7 +196,20 @@ TEST_F(TinyWalk, TenThousandFramesStayFiniteInRangeAndLoadAsAmcAndBvh) {
     }
     checked += it == names.end() ? 0 : 1;
   }
-  EXPECT_EQ(checked, 60);  // 59 rotational DOF + root height (root.ty)
+  EXPECT_EQ(checked, 57);  // 56 rotational DOF below the root + root height (root.ty)
+  // The root's pitch and roll (its heading is free) stay in range too.
+  ASSERT_EQ(m.settings().root, RootFrame::heading);
+  const features::RootHeading split(*seed.skeleton());
+  const std::size_t pitch = static_cast<std::size_t>(std::find(names.begin(), names.end(), "root.pitch") - names.begin());
+  const std::size_t roll = static_cast<std::size_t>(std::find(names.begin(), names.end(), "root.roll") - names.begin());
+  ASSERT_LT(roll, names.size());
+  for (int f = 0; f < gen.frames(); f += 7) {
+    const auto h = split.split(gen.row(f), gen.angle_unit());
+    ASSERT_GE(h[1], lo[pitch] - 1e-2f) << f;
+    ASSERT_LE(h[1], hi[pitch] + 1e-2f) << f;
+    ASSERT_GE(h[2], lo[roll] - 1e-2f) << f;
+    ASSERT_LE(h[2], hi[roll] + 1e-2f) << f;
+  }
   // The root moves forward: a walk covers ground.
   const int tz = gen.find_channel("root.tz"), tx = gen.find_channel("root.tx");
   const double travelled = std::hypot(gen.at(9999, tx) - gen.at(0, tx), gen.at(9999, tz) - gen.at(0, tz));
@@ -484,7 +497,9 @@ TEST_F(TinyWalk, HeadingFrameFeaturesAndGenerationDoNotDependOnWhichWayThePerfor
   EXPECT_LT(lo, hi);
   ASSERT_TRUE(l.training_range("root.pitch", &lo, &hi));
   EXPECT_LT(hi - lo, 40.0f);
-  EXPECT_FALSE(train(*clips_, "walk", tiny()).training_range("root.pitch", &lo, &hi));
+  Settings world = tiny();
+  world.root = RootFrame::world;
+  EXPECT_FALSE(train(*clips_, "walk", world).training_range("root.pitch", &lo, &hi));
   EXPECT_THROW(root_frame_from_name("local"), Error);
 }
 
@@ -524,6 +539,8 @@ TEST(GeneratorSettings, Validate) {
   EXPECT_THROW(s.validate(), Error);
   EXPECT_NO_THROW(Settings::paper().validate());
   EXPECT_EQ(Settings::paper().window, 240);
+  EXPECT_EQ(Settings::paper().root, RootFrame::world);  // the paper's features
+  EXPECT_EQ(Settings{}.root, RootFrame::heading);
   EXPECT_THROW(arch_from_name("lstm"), Error);
 }
 
