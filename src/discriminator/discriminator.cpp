@@ -213,26 +213,16 @@ struct ClipScore {
   std::vector<double> style_distance;
 };
 
-// `packed` (optional): the crucial channels' templates packed in set order
-// (Model::packed); distances then come from one query against all sets.
 ClipScore score_samples(const std::vector<const Sample*>& samples, const SetsView& ts, int styles, int channels,
-                        const std::vector<int>& crucial, const dtw::Band& band, int threads,
-                        const std::vector<dtw::PackedReferences>* packed = nullptr) {
+                        const std::vector<int>& crucial, const dtw::Band& band, int threads) {
   ClipScore cs;
   const std::size_t S = static_cast<std::size_t>(styles), T = ts.style.size();
   cs.votes.assign(S, 0);
   std::vector<double> dist_sum(S, 0.0), set_dist(T), style_dist(S);
   std::vector<dtw::Pair> pairs;
   std::vector<float> d;
-  dtw::ReferenceWorkspace ws;
   for (const Sample* smp : samples) {
-    if (packed) {
-      d.resize(crucial.size() * T);
-      for (std::size_t k = 0; k < crucial.size(); ++k)
-        dtw::distances_to_all(smp->channel(crucial[k]), smp->len, (*packed)[k], band, ws, d.data() + k * T);
-    } else {
-      sample_distances(*smp, ts, channels, crucial, band, threads, pairs, d);
-    }
+    sample_distances(*smp, ts, channels, crucial, band, threads, pairs, d);
     WindowVotes wv;
     wv.start = smp->start;
     wv.votes.assign(S, 0);
@@ -625,24 +615,8 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   model.novelty_limit = std::max(1e-12, (1 + kMargin) * quantile(scores, 1 - settings.target_false_reject));
   say("calibrated: novelty (distance / vote share) <= " + std::to_string(model.novelty_limit) + " (" +
       std::to_string(scores.size()) + " out-of-fold clips)");
-  pack_templates(model);
   return model;
 }
-
-std::vector<dtw::PackedReferences> packed_templates(const Model& model) {
-  std::vector<dtw::PackedReferences> out;
-  for (int c : model.crucial_channels) {
-    std::vector<std::pair<const float*, int>> refs;
-    for (int set = 0; set < model.sets(); ++set) {
-      const std::vector<float>& t = model.template_of(set, c);
-      refs.emplace_back(t.data(), static_cast<int>(t.size()));
-    }
-    out.emplace_back(refs);
-  }
-  return out;
-}
-
-void pack_templates(Model& model) { model.packed = packed_templates(model); }
 
 double novelty(double distance, double agreement) { return distance / std::max(agreement, kMinAgreement); }
 
@@ -663,18 +637,8 @@ Recognition recognize(const Model& model, const Clip& clip, int threads) {
   for (const Sample& s : samples) ptrs.push_back(&s);
   const int S = static_cast<int>(model.styles.size());
   const SetsView ts(model.templates, model.template_style);
-  // One thread: the packed templates (one query against every set; a clip
-  // takes well under a millisecond); more threads: the pair batch.
-  std::vector<dtw::PackedReferences> local;
-  const std::vector<dtw::PackedReferences>* packed = nullptr;
-  if (threads <= 1) {
-    bool fresh = model.packed.size() == model.crucial_channels.size();
-    for (std::size_t k = 0; fresh && k < model.packed.size(); ++k) fresh = model.packed[k].count == model.sets();
-    if (!fresh) local = packed_templates(model);
-    packed = fresh ? &model.packed : &local;
-  }
   const ClipScore cs = score_samples(ptrs, ts, S, static_cast<int>(model.channels.size()), model.crucial_channels,
-                                     model.settings.band(), threads, packed);
+                                     model.settings.band(), threads);
   Recognition r;
   r.votes = cs.votes;
   r.best = cs.best;

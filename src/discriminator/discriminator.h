@@ -79,11 +79,6 @@ struct Model {
   std::string calibration;                // how the out-of-fold data was split
   int training_clips = 0;
   int training_windows = 0;
-  // Every set's template of each crucial channel (in crucial_channels order),
-  // interleaved for one-query-many-templates DTW; not saved: pack_templates()
-  // rebuilds it (train() and load() call it; recognize() packs on the fly
-  // when it is out of date).
-  std::vector<dtw::PackedReferences> packed;
 
   int sets() const { return static_cast<int>(template_style.size()); }
   const std::vector<float>& template_of(int set, int channel) const {
@@ -141,11 +136,6 @@ struct Recognition {
 // the nearest style needs at its distance (version-1 models: the agreement
 // share times the crucial DOF and windows).
 double calibrated_vote_threshold(const Model& model, const Recognition& r);
-
-// Every set's template of each crucial channel, packed (Model::packed), and
-// model.packed filled with it.
-std::vector<dtw::PackedReferences> packed_templates(const Model& model);
-void pack_templates(Model& model);
 
 // Features of `clip` (AMC, full layout) against the model; resampled to the
 // model's rate when it differs.

@@ -60,36 +60,6 @@ void run_group(const float* A, const float* B, int n, int m, const int* wlo, con
   for (int l = 0; l < L; ++l) out[l] = prev[static_cast<std::ptrdiff_t>(m) * L + l];
 }
 
-// run_group with one query for every lane: a[i] is broadcast.
-__attribute__((target_clones("avx2", "default")))
-void run_group_one_query(const float* a, const float* B, int n, int m, const int* wlo, const int* whi, float* prev,
-                         float* cur, float* out) {
-  constexpr std::ptrdiff_t L = kLanes;
-  for (int j = -1; j <= whi[0]; ++j)
-    for (int l = 0; l < L; ++l) prev[(j + 1) * L + l] = j == -1 ? 0.0f : kInf;
-  for (int i = 0; i < n; ++i) {
-    const int lo = wlo[i], hi = whi[i];
-    const float ai = a[i];
-    float* c = cur + L;
-    const float* p = prev + L;
-    for (int l = 0; l < L; ++l) c[(lo - 1) * L + l] = kInf;
-    for (int j = lo; j <= hi; ++j) {
-      const float* bj = B + static_cast<std::ptrdiff_t>(j) * L;
-      float* cj = c + static_cast<std::ptrdiff_t>(j) * L;
-      const float* pj = p + static_cast<std::ptrdiff_t>(j) * L;
-      for (int l = 0; l < L; ++l) {
-        const float up = std::min(pj[l], pj[l - L]);
-        cj[l] = std::min(cj[l - L], up) + std::fabs(ai - bj[l]);
-      }
-    }
-    const int next_hi = i + 1 < n ? whi[i + 1] : hi;
-    for (int j = hi + 1; j <= next_hi; ++j)
-      for (int l = 0; l < L; ++l) c[static_cast<std::ptrdiff_t>(j) * L + l] = kInf;
-    std::swap(prev, cur);
-  }
-  for (int l = 0; l < L; ++l) out[l] = prev[static_cast<std::ptrdiff_t>(m) * L + l];
-}
-
 }  // namespace
 
 void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* out, int threads) {
@@ -152,54 +122,6 @@ void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* ou
       run_group(buf.a.data(), buf.b.data(), n, m, buf.lo.data(), buf.hi.data(), buf.prev.data(), buf.cur.data(), result);
       for (int l = 0; l < e - s; ++l) out[order[static_cast<std::size_t>(s + l)]] = result[l];
     }
-  }
-}
-
-PackedReferences::PackedReferences(const std::vector<std::pair<const float*, int>>& refs) {
-  static_assert(kReferenceLanes == kLanes, "one lane count");
-  count = static_cast<int>(refs.size());
-  for (const auto& [p, m] : refs)
-    if (!p || m <= 0) throw Error("DTW of an empty sequence");
-  // Groups by length, references in input order within a length.
-  std::vector<int> order(refs.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return refs[static_cast<std::size_t>(x)].second < refs[static_cast<std::size_t>(y)].second; });
-  for (std::size_t s = 0; s < order.size();) {
-    const int m = refs[static_cast<std::size_t>(order[s])].second;
-    std::size_t e = s;
-    while (e < order.size() && e - s < static_cast<std::size_t>(kLanes) && refs[static_cast<std::size_t>(order[e])].second == m) ++e;
-    Group g;
-    g.m = m;
-    g.index.assign(order.begin() + static_cast<std::ptrdiff_t>(s), order.begin() + static_cast<std::ptrdiff_t>(e));
-    g.data.resize(static_cast<std::size_t>(m) * kLanes);
-    for (int l = 0; l < kLanes; ++l) {
-      const float* r = refs[static_cast<std::size_t>(g.index[std::min<std::size_t>(static_cast<std::size_t>(l), g.index.size() - 1)])].first;
-      for (int j = 0; j < m; ++j) g.data[static_cast<std::size_t>(j) * kLanes + static_cast<std::size_t>(l)] = r[j];
-    }
-    groups.push_back(std::move(g));
-    s = e;
-  }
-}
-
-void distances_to_all(const float* a, int n, const PackedReferences& refs, const Band& band, ReferenceWorkspace& ws,
-                      float* out) {
-  if (n <= 0 || !a) throw Error("DTW of an empty sequence");
-  if (band.radius < 0) throw Error("DTW band radius must be >= 0");
-  float result[kLanes];
-  for (const PackedReferences::Group& g : refs.groups) {
-    if (n != ws.n || g.m != ws.m || band.radius != ws.band.radius || band.full != ws.band.full) {
-      band_windows(n, g.m, band, ws.lo, ws.hi);
-      ws.n = n;
-      ws.m = g.m;
-      ws.band = band;
-    }
-    const std::size_t need = static_cast<std::size_t>(g.m + 1) * kLanes;
-    if (ws.prev.size() < need) {
-      ws.prev.resize(need);
-      ws.cur.resize(need);
-    }
-    run_group_one_query(a, g.data.data(), n, g.m, ws.lo.data(), ws.hi.data(), ws.prev.data(), ws.cur.data(), result);
-    for (std::size_t l = 0; l < g.index.size(); ++l) out[g.index[l]] = result[l];
   }
 }
 

@@ -54,34 +54,4 @@ struct Pair {
 };
 void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* out, int threads = 1);
 
-// One query against many references: the references (e.g. a model's
-// templates of one DOF) are interleaved once, kReferenceLanes of equal length
-// per group, so each call only broadcasts the query's values to the lanes.
-constexpr int kReferenceLanes = 16;
-struct PackedReferences {
-  struct Group {
-    int m = 0;                 // length of every reference in the group
-    std::vector<int> index;    // position of each lane's reference in the input list
-    std::vector<float> data;   // m x kReferenceLanes (unused lanes repeat the last reference)
-  };
-  std::vector<Group> groups;
-  int count = 0;
-  PackedReferences() = default;
-  // Every reference must be non-empty (throws Error otherwise).
-  explicit PackedReferences(const std::vector<std::pair<const float*, int>>& refs);
-};
-
-// Scratch of distances_to_all (no allocation once it has grown).
-struct ReferenceWorkspace {
-  std::vector<int> lo, hi;
-  std::vector<float> prev, cur;
-  int n = -1, m = -1;          // lengths and band the windows were made for
-  Band band{-1, false};
-};
-
-// out[r] = distance(a, reference r) for every packed reference, equal to
-// distance() of each pair.
-void distances_to_all(const float* a, int n, const PackedReferences& refs, const Band& band, ReferenceWorkspace& ws,
-                      float* out);
-
 }  // namespace motiongen::dtw

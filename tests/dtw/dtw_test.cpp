@@ -102,32 +102,6 @@ TEST(Dtw, BatchEqualsSinglePairs) {
   }
 }
 
-// One query against packed references of mixed lengths (groups of 16, a
-// partial last group) equals the batch of pairs bit for bit, for every band.
-TEST(Dtw, PackedReferencesEqualPairs) {
-  std::mt19937 rng(6);
-  std::vector<std::vector<float>> refs;
-  for (int k = 0; k < 37; ++k) refs.push_back(random_walk(rng, k % 4 == 3 ? 31 : 48));
-  std::vector<std::pair<const float*, int>> list;
-  for (const auto& r : refs) list.emplace_back(r.data(), static_cast<int>(r.size()));
-  const PackedReferences packed(list);
-  EXPECT_EQ(packed.count, 37);
-  EXPECT_EQ(packed.groups.size(), 3u);  // 9 of length 31, 28 of length 48 (16 + 12)
-  ReferenceWorkspace ws;
-  for (const Band band : {Band{3, false}, Band{0, false}, Band{7, false}, Band{3, true}})
-    for (int n : {48, 20, 60}) {
-      const auto q = random_walk(rng, n);
-      std::vector<float> got(refs.size(), -1), want(refs.size(), -2);
-      distances_to_all(q.data(), n, packed, band, ws, got.data());
-      std::vector<Pair> pairs;
-      for (const auto& r : refs) pairs.push_back({q.data(), n, r.data(), static_cast<int>(r.size())});
-      batch_distances(pairs, band, want.data(), 1);
-      for (std::size_t r = 0; r < refs.size(); ++r) ASSERT_EQ(got[r], want[r]) << "reference " << r << " n " << n;
-    }
-  EXPECT_THROW(distances_to_all(nullptr, 0, packed, {3, false}, ws, nullptr), Error);
-  EXPECT_THROW(PackedReferences({{refs[0].data(), 0}}), Error);
-}
-
 TEST(Dtw, InvalidInput) {
   Workspace ws;
   const std::vector<float> e, a = {1, 2};
