@@ -36,12 +36,16 @@ struct Job {
   // Filled in by the runner:
   std::string status;                     // done, reused, failed, skipped
   double seconds = 0;
+  // keep_across_builds jobs: what else must match the last run for reuse
+  // (generator trainings: the version of the default recipe).
+  std::string reuse_key;
 };
 
 // Runs the jobs (at most `parallel` at once) in dependency order, each as
 // `exe args...` with stdout into its file (atomically) and stderr into
 // DIR/logs/NAME.log. A job whose `creates` file exists and whose command
-// line (and, unless keep_across_builds, the build of motiongen) is the one
+// line (and, unless keep_across_builds, the build of motiongen; if it is, its
+// reuse_key) is the one
 // recorded last time is reused unless `force`.
 void run_jobs(std::vector<Job>& jobs, const std::string& exe, const std::string& dir, int parallel, bool force);
 

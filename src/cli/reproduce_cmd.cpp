@@ -15,6 +15,7 @@
 
 #include "cli/commands.h"
 #include "cli/reproduce.h"
+#include "generator/generator.h"
 #include "mocap/amc.h"
 #include "mocap/asf.h"
 #include "mocap/dataset.h"
@@ -121,7 +122,7 @@ void run_jobs(std::vector<Job>& jobs, const std::string& exe, const std::string&
       }
       if (!ready) continue;
       const std::string cmd_file = logs + "/" + j.name + ".cmd";
-      const std::string cmd = join(j.args, "\n") + "\n" + (j.keep_across_builds ? "" : build);
+      const std::string cmd = join(j.args, "\n") + "\n" + (j.keep_across_builds ? j.reuse_key : build);
       std::error_code ec;
       if (!force && !j.creates.empty() && fs::exists(j.creates, ec)) {
         std::string old;
@@ -295,12 +296,14 @@ int run_reproduce(const ReproduceArgs& a) {
     Job j{name, title, {"generator", "train", "--manifest", manifest, "--style", style, "--trials", join(trials, ","), "-o", out,
                         "--arch", arch, "--seed", seed, "--threads", "1", "--max-minutes", fmt_minutes(minutes), "--epochs",
                         std::to_string(c.epochs), "--layers", std::to_string(layers), "--hidden", std::to_string(hidden)},
-          "", out, {}, true, "", 0};
+          "", out, {}, true, "", 0, ""};
     if (window > 0) j.args.insert(j.args.end(), {"--window", std::to_string(window)});
+    // A model of an older default recipe is retrained, not reused.
+    j.reuse_key = "generator recipe " + std::to_string(generator::kRecipeVersion) + "\n";
     jobs.push_back(j);
   };
   auto json_job = [&](const std::string& name, const std::string& title, std::vector<std::string> args, std::vector<std::string> after) {
-    jobs.push_back({name, title, std::move(args), R + name + ".json", R + name + ".json", std::move(after), false, "", 0});
+    jobs.push_back({name, title, std::move(args), R + name + ".json", R + name + ".json", std::move(after), false, "", 0, ""});
   };
   // Discriminator (Section 2): CMU random splits + leave-one-subject-out, HDM05 leave-one-actor-out + open set.
   for (const std::string ds : {"cmu", "hdm05"}) {
@@ -315,7 +318,7 @@ int run_reproduce(const ReproduceArgs& a) {
       Job j{name, "discriminator evaluation, " + ds + " (" + v + ")",
             {"eval", "discriminator", "--manifest", ctx.manifest, "--dataset", ds, "--out", out, "--seed", S, "--repeats",
              std::to_string(c.disc_repeats), "--threads", "1"},
-            "", out + "/summary.json", {}, false, "", 0};
+            "", out + "/summary.json", {}, false, "", 0, ""};
       j.args.insert(j.args.end(), extra.begin(), extra.end());
       jobs.push_back(j);
     }
@@ -323,7 +326,7 @@ int run_reproduce(const ReproduceArgs& a) {
   jobs.push_back({"disc-model", "discriminator model for `run` (walk, slow walk, run)",
                   {"discriminator", "train", "--manifest", ctx.manifest, "--styles", "walk,slow walk,run", "-o", ctx.dir + "/discriminator.disc",
                    "--threads", "1"},
-                  "", ctx.dir + "/discriminator.disc", {}, true, "", 0});
+                  "", ctx.dir + "/discriminator.disc", {}, true, "", 0, ""});
   // Generator models: the bank (residual, seed S) and the comparisons.
   const double bm = c.model_minutes;
   const int H = c.hidden;

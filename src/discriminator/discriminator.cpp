@@ -213,16 +213,62 @@ struct ClipScore {
   std::vector<double> style_distance;
 };
 
+// Distances of one sample to every set's crucial-channel templates
+// (out[k * sets + set] for crucial[k]) through the packed templates: the
+// sample's crucial channels packed once, compared with up to
+// dtw::kMaxBlocks sets of one template length at a time.
+void packed_sample_distances(const Sample& smp, const std::vector<std::vector<dtw::LaneBlock>>& packed,
+                             const std::vector<int>& crucial, const dtw::Band& band, std::vector<dtw::LaneBlock>& query,
+                             dtw::LaneWorkspace& ws, std::vector<float>& out) {
+  const std::size_t T = packed.size(), H = crucial.size();
+  const std::size_t G = (H + dtw::kBlockLanes - 1) / dtw::kBlockLanes;
+  query.resize(G);
+  out.resize(H * T);
+  const float* seqs[dtw::kBlockLanes];
+  std::vector<int> sets(T);
+  std::iota(sets.begin(), sets.end(), 0);
+  std::stable_sort(sets.begin(), sets.end(), [&](int a, int b) {
+    return packed[static_cast<std::size_t>(a)][0].length < packed[static_cast<std::size_t>(b)][0].length;
+  });
+  const dtw::LaneBlock* blocks[dtw::kMaxBlocks];
+  float d[dtw::kMaxBlocks * dtw::kBlockLanes];
+  for (std::size_t g = 0; g < G; ++g) {
+    const std::size_t first = g * dtw::kBlockLanes, count = std::min<std::size_t>(dtw::kBlockLanes, H - first);
+    for (std::size_t l = 0; l < count; ++l) seqs[l] = smp.channel(crucial[first + l]);
+    query[g].pack(seqs, static_cast<int>(count), smp.len);
+    for (std::size_t s = 0; s < T;) {
+      // Up to kMaxBlocks sets of one template length.
+      const int m = packed[static_cast<std::size_t>(sets[s])][g].length;
+      std::size_t e = s;
+      while (e < T && e - s < static_cast<std::size_t>(dtw::kMaxBlocks) && packed[static_cast<std::size_t>(sets[e])][g].length == m) ++e;
+      for (std::size_t q = s; q < e; ++q) blocks[q - s] = &packed[static_cast<std::size_t>(sets[q])][g];
+      dtw::lane_distances(query[g], blocks, static_cast<int>(e - s), band, ws, d);
+      for (std::size_t q = s; q < e; ++q)
+        for (std::size_t l = 0; l < count; ++l)
+          out[(first + l) * T + static_cast<std::size_t>(sets[q])] = d[(q - s) * dtw::kBlockLanes + l];
+      s = e;
+    }
+  }
+}
+
+// `packed` (optional): Model::packed; distances then come from the packed
+// templates (one thread) instead of the pair batch.
 ClipScore score_samples(const std::vector<const Sample*>& samples, const SetsView& ts, int styles, int channels,
-                        const std::vector<int>& crucial, const dtw::Band& band, int threads) {
+                        const std::vector<int>& crucial, const dtw::Band& band, int threads,
+                        const std::vector<std::vector<dtw::LaneBlock>>* packed = nullptr) {
   ClipScore cs;
   const std::size_t S = static_cast<std::size_t>(styles), T = ts.style.size();
   cs.votes.assign(S, 0);
   std::vector<double> dist_sum(S, 0.0), set_dist(T), style_dist(S);
   std::vector<dtw::Pair> pairs;
   std::vector<float> d;
+  std::vector<dtw::LaneBlock> query;
+  dtw::LaneWorkspace ws;
   for (const Sample* smp : samples) {
-    sample_distances(*smp, ts, channels, crucial, band, threads, pairs, d);
+    if (packed)
+      packed_sample_distances(*smp, *packed, crucial, band, query, ws, d);
+    else
+      sample_distances(*smp, ts, channels, crucial, band, threads, pairs, d);
     WindowVotes wv;
     wv.start = smp->start;
     wv.votes.assign(S, 0);
@@ -615,8 +661,33 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   model.novelty_limit = std::max(1e-12, (1 + kMargin) * quantile(scores, 1 - settings.target_false_reject));
   say("calibrated: novelty (distance / vote share) <= " + std::to_string(model.novelty_limit) + " (" +
       std::to_string(scores.size()) + " out-of-fold clips)");
+  pack_templates(model);
   return model;
 }
+
+std::vector<std::vector<dtw::LaneBlock>> packed_templates(const Model& model) {
+  const std::size_t H = model.crucial_channels.size();
+  std::vector<std::vector<dtw::LaneBlock>> out(static_cast<std::size_t>(model.sets()));
+  std::vector<const float*> seqs;
+  for (int set = 0; set < model.sets(); ++set)
+    for (std::size_t first = 0; first < H; first += dtw::kBlockLanes) {
+      const std::size_t count = std::min<std::size_t>(dtw::kBlockLanes, H - first);
+      seqs.clear();
+      int length = -1;
+      for (std::size_t k = first; k < first + count; ++k) {
+        const std::vector<float>& t = model.template_of(set, model.crucial_channels[k]);
+        // A set's templates share the time axis of its reference window.
+        if (length >= 0 && static_cast<int>(t.size()) != length) return {};
+        length = static_cast<int>(t.size());
+        seqs.push_back(t.data());
+      }
+      out[static_cast<std::size_t>(set)].emplace_back();
+      out[static_cast<std::size_t>(set)].back().pack(seqs.data(), static_cast<int>(count), length);
+    }
+  return out;
+}
+
+void pack_templates(Model& model) { model.packed = packed_templates(model); }
 
 double novelty(double distance, double agreement) { return distance / std::max(agreement, kMinAgreement); }
 
@@ -637,8 +708,19 @@ Recognition recognize(const Model& model, const Clip& clip, int threads) {
   for (const Sample& s : samples) ptrs.push_back(&s);
   const int S = static_cast<int>(model.styles.size());
   const SetsView ts(model.templates, model.template_style);
+  // One thread: the packed templates (packed here when the model's are out of
+  // date); more threads: the pair batch over them.
+  std::vector<std::vector<dtw::LaneBlock>> local;
+  const std::vector<std::vector<dtw::LaneBlock>>* packed = nullptr;
+  if (threads <= 1) {
+    const std::size_t groups = (model.crucial_channels.size() + dtw::kBlockLanes - 1) / dtw::kBlockLanes;
+    bool fresh = static_cast<int>(model.packed.size()) == model.sets();
+    for (std::size_t s = 0; fresh && s < model.packed.size(); ++s) fresh = model.packed[s].size() == groups;
+    if (!fresh) local = packed_templates(model);
+    if (fresh || !local.empty()) packed = fresh ? &model.packed : &local;
+  }
   const ClipScore cs = score_samples(ptrs, ts, S, static_cast<int>(model.channels.size()), model.crucial_channels,
-                                     model.settings.band(), threads);
+                                     model.settings.band(), threads, packed);
   Recognition r;
   r.votes = cs.votes;
   r.best = cs.best;

@@ -79,6 +79,11 @@ struct Model {
   std::string calibration;                // how the out-of-fold data was split
   int training_clips = 0;
   int training_windows = 0;
+  // The crucial channels' templates interleaved for the DTW kernel,
+  // [set][group of dtw::kBlockLanes crucial channels]; not saved:
+  // pack_templates() rebuilds it (train() and load() call it). recognize()
+  // uses it on one thread (and packs on the fly when it is out of date).
+  std::vector<std::vector<dtw::LaneBlock>> packed;
 
   int sets() const { return static_cast<int>(template_style.size()); }
   const std::vector<float>& template_of(int set, int channel) const {
@@ -136,6 +141,10 @@ struct Recognition {
 // the nearest style needs at its distance (version-1 models: the agreement
 // share times the crucial DOF and windows).
 double calibrated_vote_threshold(const Model& model, const Recognition& r);
+
+// Model::packed for the model's templates and crucial channels.
+std::vector<std::vector<dtw::LaneBlock>> packed_templates(const Model& model);
+void pack_templates(Model& model);
 
 // Features of `clip` (AMC, full layout) against the model; resampled to the
 // model's rate when it differs.

@@ -130,6 +130,7 @@ Model load(const std::string& path) {
   for (std::size_t st = 0; st < S; ++st) ok = ok && m.first_set(static_cast<int>(st)) >= 0;
   for (const auto& t : m.templates) ok = ok && !t.empty();
   if (!ok) throw Error("inconsistent discriminator model (sizes do not agree)", path);
+  pack_templates(m);
   return m;
 }
 

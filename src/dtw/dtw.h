@@ -54,4 +54,33 @@ struct Pair {
 };
 void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* out, int threads = 1);
 
+// Sequences interleaved in SIMD lanes, packed once and reused (e.g. a model's
+// templates, or a window's DOF compared with many templates): value t of lane
+// l at data[t * kBlockLanes + l]; every lane has one length.
+constexpr int kBlockLanes = 16;
+struct LaneBlock {
+  int length = 0;            // values per lane
+  int lanes = 0;             // lanes holding a sequence (the others repeat the last one)
+  std::vector<float> data;   // length * kBlockLanes
+  // Fills the block with `count` (1..kBlockLanes) sequences of `length`
+  // values; reuses its storage. Throws Error for an empty input.
+  void pack(const float* const* seqs, int count, int length);
+};
+
+// Scratch of lane_distances (no allocation once it has grown).
+struct LaneWorkspace {
+  std::vector<int> lo, hi;
+  std::vector<float> prev, cur;
+  int n = -1, m = -1;
+  Band band{-1, false};
+};
+
+// DTW of lane l of `a` against lane l of each of `count` blocks b[0..count)
+// (all of one length): out[k * kBlockLanes + l] for block k, every lane
+// (unused lanes included). Up to kMaxBlocks blocks run together, as
+// independent dependency chains; equal to distance() of every lane pair.
+constexpr int kMaxBlocks = 4;
+void lane_distances(const LaneBlock& a, const LaneBlock* const* b, int count, const Band& band, LaneWorkspace& ws,
+                    float* out);
+
 }  // namespace motiongen::dtw

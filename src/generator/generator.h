@@ -30,6 +30,11 @@
 
 namespace motiongen::generator {
 
+// The version of the default training recipe (Settings and the CLI's
+// defaults): bumped whenever one changes, so that `reproduce` retrains the
+// models an older recipe made. 2: heading root frame, 50-step rollout.
+constexpr int kRecipeVersion = 2;
+
 enum class Arch { paper, residual };
 std::string arch_name(Arch a);
 Arch arch_from_name(const std::string& s);  // throws Error

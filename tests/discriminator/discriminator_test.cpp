@@ -246,6 +246,18 @@ TEST(Recognition, TemplateSetsSeparateTwoModesOfOneStyle) {
     EXPECT_EQ(model.styles[static_cast<std::size_t>(r.nearest)], period == 60.0 ? "b" : "a") << period;
     EXPECT_EQ(r.style_distance.size(), 2u);
   }
+  // One thread uses the packed templates, two the pair batch, a model without
+  // packed templates packs them on the fly: the same distances and votes.
+  ASSERT_EQ(model.packed.size(), 4u);
+  EXPECT_EQ(model.packed[0].size(), (model.crucial_channels.size() + dtw::kBlockLanes - 1) / dtw::kBlockLanes);
+  Model unpacked = model;
+  unpacked.packed.clear();
+  const Clip probe = synthetic(sk, 45, 30, rng);
+  const Recognition p1 = recognize(model, probe, 1), p2 = recognize(model, probe, 2), p3 = recognize(unpacked, probe, 1);
+  EXPECT_EQ(p1.style_distance, p2.style_distance);
+  EXPECT_EQ(p1.style_distance, p3.style_distance);
+  EXPECT_EQ(p1.votes, p2.votes);
+  EXPECT_EQ(p1.novelty, p2.novelty);
 }
 
 TEST(Recognition, ManyWindowsPerStyleAreClusteredFromAnEvenSample) {

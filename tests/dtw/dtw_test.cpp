@@ -102,6 +102,51 @@ TEST(Dtw, BatchEqualsSinglePairs) {
   }
 }
 
+// Lane blocks: one block of queries against 1-6 blocks of references (run
+// up to 4 at a time, partial lanes) equals the pair batch bit for bit, for
+// every band.
+TEST(Dtw, LaneBlocksEqualPairs) {
+  std::mt19937 rng(6);
+  std::vector<std::vector<float>> q, r;
+  for (int k = 0; k < 11; ++k) q.push_back(random_walk(rng, 40));
+  for (int k = 0; k < 6 * 11; ++k) r.push_back(random_walk(rng, 33));
+  std::vector<const float*> qp;
+  for (const auto& x : q) qp.push_back(x.data());
+  LaneBlock a;
+  a.pack(qp.data(), 11, 40);
+  EXPECT_EQ(a.lanes, 11);
+  std::vector<LaneBlock> blocks(6);
+  std::vector<const LaneBlock*> bp;
+  for (int k = 0; k < 6; ++k) {
+    std::vector<const float*> rp;
+    for (int l = 0; l < 11; ++l) rp.push_back(r[static_cast<std::size_t>(k * 11 + l)].data());
+    blocks[static_cast<std::size_t>(k)].pack(rp.data(), 11, 33);
+    bp.push_back(&blocks[static_cast<std::size_t>(k)]);
+  }
+  LaneWorkspace ws;
+  for (const Band band : {Band{3, false}, Band{0, false}, Band{7, false}, Band{3, true}})
+    for (int count : {1, 4, 6}) {
+      std::vector<float> got(static_cast<std::size_t>(count) * kBlockLanes, -1);
+      lane_distances(a, bp.data(), count, band, ws, got.data());
+      std::vector<Pair> pairs;
+      for (int k = 0; k < count; ++k)
+        for (int l = 0; l < 11; ++l) pairs.push_back({q[static_cast<std::size_t>(l)].data(), 40, r[static_cast<std::size_t>(k * 11 + l)].data(), 33});
+      std::vector<float> want(pairs.size());
+      batch_distances(pairs, band, want.data(), 1);
+      for (int k = 0; k < count; ++k)
+        for (int l = 0; l < 11; ++l)
+          ASSERT_EQ(got[static_cast<std::size_t>(k * kBlockLanes + l)], want[static_cast<std::size_t>(k * 11 + l)]) << "block " << k << " lane " << l;
+    }
+  // Blocks of different lengths in one call, an empty block: errors.
+  LaneBlock other;
+  other.pack(qp.data(), 3, 20);
+  const LaneBlock* mixed[2] = {&blocks[0], &other};
+  std::vector<float> out(2 * kBlockLanes);
+  EXPECT_THROW(lane_distances(a, mixed, 2, {3, false}, ws, out.data()), Error);
+  EXPECT_THROW(other.pack(qp.data(), 0, 20), Error);
+  EXPECT_THROW(other.pack(qp.data(), 17, 20), Error);
+}
+
 TEST(Dtw, InvalidInput) {
   Workspace ws;
   const std::vector<float> e, a = {1, 2};
