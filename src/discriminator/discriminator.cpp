@@ -712,7 +712,7 @@ Recognition recognize(const Model& model, const Clip& clip, int threads) {
   // date); more threads: the pair batch over them.
   std::vector<std::vector<dtw::LaneBlock>> local;
   const std::vector<std::vector<dtw::LaneBlock>>* packed = nullptr;
-  if (threads <= 1) {
+  if (thread_count(threads) == 1) {
     const std::size_t groups = (model.crucial_channels.size() + dtw::kBlockLanes - 1) / dtw::kBlockLanes;
     bool fresh = static_cast<int>(model.packed.size()) == model.sets();
     for (std::size_t s = 0; fresh && s < model.packed.size(); ++s) fresh = model.packed[s].size() == groups;

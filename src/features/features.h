@@ -40,10 +40,12 @@ struct Normalizer {
 
 // The root's world rotation split into heading (about the vertical: Y is up
 // in ASF/AMC and BVH), pitch and roll, G = R_y(heading) R_x(pitch) R_z(roll),
-// degrees. For an upright body (|pitch| < 90) the split is unique and free of
-// the coupling of Euler root angles with heading: a CMU walker who turns round
-// has his AMC root rx and rz jump from about 0 to about 180, while his pitch
-// and roll stay small. Needs a root with three rotational DOF.
+// degrees, free of the coupling of Euler root angles with heading: a CMU
+// walker who turns round has his AMC root rx and rz jump from about 0 to about
+// 180, while his pitch and roll stay small. Of the two Euler solutions the
+// one nearest (near_heading, 0, 0) is taken, which for an upright body
+// (|pitch| well below 90) is the one with |pitch| < 90. Needs a root with
+// three rotational DOF.
 class RootHeading {
  public:
   explicit RootHeading(const Skeleton& skeleton);  // throws Error

@@ -48,6 +48,9 @@ void Settings::validate() const {
   if (tempo.empty()) throw Error("at least one training tempo is needed (1 = as recorded)");
   for (double t : tempo)
     if (!(t >= 0.25 && t <= 4)) throw Error("training tempo must be in [0.25, 4]");
+  for (std::size_t i = 0; i < tempo.size(); ++i)
+    for (std::size_t k = i + 1; k < tempo.size(); ++k)
+      if (tempo[i] == tempo[k]) throw Error("training tempo " + std::to_string(tempo[i]) + " given twice");
 }
 
 Settings Settings::paper() {
@@ -164,6 +167,7 @@ Clip features_of(const Clip& clip, RootFrame root, double heading_seconds, std::
     out[F - 2] = clip.at(b, tz) - clip.at(a, tz);
     out[F - 1] = clip.at(f, ty);
   }
+  if (heading && !clip.has_full_layout()) throw Error("heading-relative features need the clip's full skeleton layout");
   if (heading && clip.frames() > 0) {
     // Pitch and roll; the heading as its offset from its running mean (bounded,
     // and what the model predicts: errors move the mean only by alpha times
@@ -344,6 +348,7 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   if (clips.empty()) throw Error("no training clips for style '" + style + "'");
   const double fps = clips[0].clip.fps();
   std::vector<TrainingSeries> series;
+  std::vector<TrainingSeries> world;  // RootFrame::heading: the world-frame features of the same copies
   for (const TrainingClip& c : clips) {
     if (std::abs(c.clip.fps() - fps) > 1e-6) throw Error("training clips at different frame rates");
     std::vector<Clip> mirrored;
@@ -357,8 +362,11 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
                                          : resample(Clip(source->skeleton(), source->channel_names(), fps * tempo, source->data(),
                                                          source->angle_unit()),
                                                     fps);
-        for (int phase = 0; phase < s.rate_step; ++phase)
-          series.push_back({c.id, generator_features(subsample(played, s.rate_step, phase), s.root, s.heading_seconds)});
+        for (int phase = 0; phase < s.rate_step; ++phase) {
+          const Clip part = subsample(played, s.rate_step, phase);
+          series.push_back({c.id, generator_features(part, s.root, s.heading_seconds)});
+          if (s.root != RootFrame::world) world.push_back({c.id, generator_features(part)});
+        }
       }
     }
   }
@@ -368,18 +376,14 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   Model::Impl& m = *model.impl();
   m.fps = fps;
   if (s.root != RootFrame::world) {
-    // The world-frame root features' ranges over the same training part, for
-    // errors normalised like a world-frame model's.
-    std::vector<Clip> world;
-    for (const TrainingClip& c : clips) {
-      if (std::find(report->val_clips.begin(), report->val_clips.end(), c.id) != report->val_clips.end()) continue;
-      for (int phase = 0; phase < s.rate_step; ++phase) world.push_back(generator_features(subsample(c.clip, s.rate_step, phase)));
-    }
+    // The world-frame root features' ranges over the same training part (and
+    // copies), for errors normalised like a world-frame model's.
     std::vector<const Clip*> ptrs;
-    for (const Clip& w : world) ptrs.push_back(&w);
+    for (const TrainingSeries& w : world)
+      if (std::find(report->val_clips.begin(), report->val_clips.end(), w.id) == report->val_clips.end()) ptrs.push_back(&w.features);
     features::Normalizer ref;
     ref.fit(ptrs);
-    const std::vector<std::string>& wn = world.front().channel_names();
+    const std::vector<std::string>& wn = ptrs.front()->channel_names();
     for (std::size_t k = 0; k < wn.size(); ++k) {
       if (std::find(m.names.begin(), m.names.end(), wn[k]) != m.names.end()) continue;
       m.reference_names.push_back(wn[k]);
@@ -705,6 +709,7 @@ Clip Model::generate(const Clip& seed, int frames) const {
   const int last = seed.frames() - 1;
   const int T = std::min(s.model_window(), last / step + 1);
   const bool heading = s.root == RootFrame::heading;
+  if (!seed.has_full_layout()) throw Error("the seed clip needs its skeleton's full channel layout");
   // The heading's running mean needs the seed's whole past: heading features
   // are made over every model-rate frame of the seed (the last T feed the model).
   Clip ctx = subsample(seed, step, heading ? last % step : last - (T - 1) * step);

@@ -17,8 +17,9 @@
 // Features: the 59 rotational DOF (median-shifted Euler angles) plus the
 // root's horizontal velocity (x, z per model frame) and height, so that a
 // generated walk moves forward in the written file. With RootFrame::heading
-// the root's three angles become pitch, heading change per model frame and
-// roll, and its velocity is taken in the heading's axes (see RootFrame).
+// (the default) the root's three angles become pitch, the heading's offset
+// from its running mean, and roll, and its velocity is taken in the running
+// mean heading's axes (see RootFrame).
 #pragma once
 
 #include <functional>
@@ -42,8 +43,9 @@ Arch arch_from_name(const std::string& s);  // throws Error
 // How the root enters the features. world: the AMC root angles and the
 // horizontal velocity in world axes (the paper's features). heading: the
 // root's rotation split as R_y(heading) R_x(pitch) R_z(roll)
-// (features::RootHeading): pitch, roll and the heading's change per model
-// frame, with the horizontal velocity in the heading's axes, so the model
+// (features::RootHeading): pitch, roll and the heading's offset from its
+// exponential running mean (time constant Settings::heading_seconds), with
+// the horizontal velocity in the running mean heading's axes, so the model
 // never sees which way the performer faces, and a turn does not flip the
 // root's tilt angles by 180 degrees as AMC Euler angles do.
 enum class RootFrame { world, heading };

@@ -280,6 +280,7 @@ Clip mirror_left_right(const Clip& clip) {
   if (!clip.skeleton() || !clip.has_full_layout()) throw Error("mirroring needs a clip with its skeleton's full channel layout");
   const Skeleton& sk = *clip.skeleton();
   if (sk.convention() != Convention::acclaim) throw Error("mirroring supports ASF/AMC skeletons only");
+  if (std::abs(sk.root_position().x) > 1e-9) throw Error("mirroring needs the root's position on the plane x = 0");
   Mat3 m;
   m.m[0][0] = -1;
   // Source channel and sign of every output channel.
@@ -299,12 +300,12 @@ Clip mirror_left_right(const Clip& clip) {
         if (std::abs(want.m[r][c] - partner.axis_matrix.m[r][c]) > 1e-6)
           throw Error("mirroring needs a left/right symmetric skeleton: the axes of '" + bone.name + "' and '" + partner.name +
                       "' are not mirror images");
+    if (partner.dofs != bone.dofs)
+      throw Error("mirroring needs a left/right symmetric skeleton: '" + bone.name + "' and '" + partner.name +
+                  "' have different DOF");
     for (std::size_t d = 0; d < bone.dofs.size(); ++d) {
       const int out = bone.first_channel + static_cast<int>(d);
-      const auto it = std::find(partner.dofs.begin(), partner.dofs.end(), bone.dofs[d]);
-      if (it == partner.dofs.end())
-        throw Error("mirroring needs a left/right symmetric skeleton: '" + partner.name + "' lacks a DOF of '" + bone.name + "'");
-      source[static_cast<std::size_t>(out)] = partner.first_channel + static_cast<int>(it - partner.dofs.begin());
+      source[static_cast<std::size_t>(out)] = partner.first_channel + static_cast<int>(d);
       const Dof dof = bone.dofs[d];
       sign[static_cast<std::size_t>(out)] = (dof == Dof::ry || dof == Dof::rz || dof == Dof::tx) ? -1.0f : 1.0f;
     }

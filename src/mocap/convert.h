@@ -31,9 +31,12 @@ Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf);
 // The motion mirrored left for right (across the vertical plane x = 0): each
 // bone takes the values of its partner ("lfemur" <-> "rfemur", "l"/"r"
 // prefixes; other bones their own), rx kept, ry and rz negated (M R M with
-// M = diag(-1, 1, 1)), and tx negated. Exact for an Acclaim skeleton whose
-// partners' axes are mirror images (C_r = M C_l M, as in CMU and HDM05 ASFs,
-// checked); throws Error otherwise, or for a BVH skeleton.
+// M = diag(-1, 1, 1)), and tx negated. Needs an Acclaim skeleton whose
+// partners have the same DOF and mirror-image axes (C_r = M C_l M, as in CMU
+// and HDM05 ASFs) and a root position with x = 0 (checked; throws Error
+// otherwise, or for a BVH skeleton); the rotations are then exactly mirrored,
+// and so are the joint positions where the partners' bone directions are
+// mirror images too (not checked: a measured skeleton is nearly symmetric).
 Clip mirror_left_right(const Clip& clip);
 
 }  // namespace motiongen

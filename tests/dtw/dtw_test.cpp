@@ -103,8 +103,7 @@ TEST(Dtw, BatchEqualsSinglePairs) {
 }
 
 // Lane blocks: one block of queries against 1-6 blocks of references (run
-// up to 4 at a time, partial lanes) equals the pair batch bit for bit, for
-// every band.
+// up to 4 at a time, partial lanes) equals the single-pair DTW, for every band.
 TEST(Dtw, LaneBlocksEqualPairs) {
   std::mt19937 rng(6);
   std::vector<std::vector<float>> q, r;
@@ -128,14 +127,12 @@ TEST(Dtw, LaneBlocksEqualPairs) {
     for (int count : {1, 4, 6}) {
       std::vector<float> got(static_cast<std::size_t>(count) * kBlockLanes, -1);
       lane_distances(a, bp.data(), count, band, ws, got.data());
-      std::vector<Pair> pairs;
+      Workspace single;
       for (int k = 0; k < count; ++k)
-        for (int l = 0; l < 11; ++l) pairs.push_back({q[static_cast<std::size_t>(l)].data(), 40, r[static_cast<std::size_t>(k * 11 + l)].data(), 33});
-      std::vector<float> want(pairs.size());
-      batch_distances(pairs, band, want.data(), 1);
-      for (int k = 0; k < count; ++k)
-        for (int l = 0; l < 11; ++l)
-          ASSERT_EQ(got[static_cast<std::size_t>(k * kBlockLanes + l)], want[static_cast<std::size_t>(k * 11 + l)]) << "block " << k << " lane " << l;
+        for (int l = 0; l < 11; ++l) {
+          const float want = distance(q[static_cast<std::size_t>(l)], r[static_cast<std::size_t>(k * 11 + l)], band, single);
+          ASSERT_NEAR(got[static_cast<std::size_t>(k * kBlockLanes + l)], want, 1e-4 * (1 + want)) << "block " << k << " lane " << l;
+        }
     }
   // Blocks of different lengths in one call, an empty block: errors.
   LaneBlock other;

@@ -531,6 +531,8 @@ TEST_F(TinyWalk, TempoAndMirroredCopiesAddTrainingWindowsAndAreSaved) {
   EXPECT_THROW(s.validate(), Error);
   s.tempo = {0.1};
   EXPECT_THROW(s.validate(), Error);
+  s.tempo = {1.0, 1.0};
+  EXPECT_THROW(s.validate(), Error);
 }
 
 TEST(GeneratorSettings, Validate) {

@@ -225,6 +225,12 @@ TEST(Convert, MirrorNeedsASymmetricAcclaimSkeleton) {
   const Clip clip = parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\nlfemur 0 0 0\nltibia 0\nrfemur 0 0 0\nrtibia 0\nspine 0 0\n",
                               parse_asf(text));
   EXPECT_THROW(mirror_left_right(clip), Error);
+  std::string shifted = kSymmetricAsf;
+  shifted.replace(shifted.find("position 0 0 0"), 14, "position 1 0 0");  // the root off the mirror plane
+  EXPECT_THROW(mirror_left_right(parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\nlfemur 0 0 0\nltibia 0\n"
+                                           "rfemur 0 0 0\nrtibia 0\nspine 0 0\n",
+                                           parse_asf(shifted))),
+               Error);
   EXPECT_THROW(mirror_left_right(acclaim_to_bvh(one_frame("root 1 2 3 10 -20 30\narm 45\nhand 10 70 -30\n"))), Error);
 }
 
