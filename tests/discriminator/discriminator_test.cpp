@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -107,6 +109,35 @@ TEST_F(RealData, RecognisesAHeldOutActor) {
   // (>= 90 % unknown rejected, <= 5 % known) is not reached yet (README).
   (void)unknown_rate;
   (void)known_rate;
+}
+
+// The packed path (one thread) against the pair batch (two threads) on real
+// data with every joint crucial (59 DOF: four lane groups) and windows longer
+// than some clips (template sets of different lengths): the same distances.
+TEST_F(RealData, PackedTemplatesEqualThePairBatch) {
+  std::vector<TrainingClip> training;
+  std::vector<const DatasetClip*> probes;
+  for (const DatasetClip& c : *clips_) {
+    if (c.row->subject == "bd") training.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+    else if (probes.size() < 6) probes.push_back(&c);
+  }
+  Settings s;
+  s.calibration_folds = 2;
+  s.crucial_threshold = 1e-9;
+  s.window = 400;
+  s.stride = 200;
+  const Model model = discriminator::train(training, {"squat", "hop", "rotate", "grab"}, s);
+  ASSERT_EQ(model.crucial_channels.size(), model.channels.size());
+  ASSERT_EQ(model.packed.size(), static_cast<std::size_t>(model.sets()));
+  EXPECT_EQ(model.packed[0].size(), (model.channels.size() + dtw::kBlockLanes - 1) / dtw::kBlockLanes);
+  std::set<int> lengths;
+  for (const auto& set : model.packed) lengths.insert(set[0].length);
+  EXPECT_GE(lengths.size(), 2u) << "every template set has one length: the mixed-length path is not exercised";
+  for (const DatasetClip* c : probes) {
+    const Recognition one = recognize(model, c->clip, 1), two = recognize(model, c->clip, 2);
+    EXPECT_EQ(one.style_distance, two.style_distance) << c->row->path;
+    EXPECT_EQ(one.votes, two.votes) << c->row->path;
+  }
 }
 
 TEST_F(RealData, ModelFileRoundTripAndCorruption) {
