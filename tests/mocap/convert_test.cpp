@@ -14,7 +14,8 @@
 namespace motiongen {
 namespace {
 
-const char* kAsf = R"(:version 1.10
+// The header and root of both test skeletons.
+const std::string kAsfHead = R"(:version 1.10
 :name test
 :units
   mass 1.0
@@ -26,7 +27,9 @@ const char* kAsf = R"(:version 1.10
    position 0 0 0
    orientation 0 0 0
 :bonedata
-  begin
+)";
+
+const std::string kAsf = kAsfHead + R"(  begin
      id 1
      name arm
      direction 1 0 0
@@ -136,19 +139,7 @@ TEST(Convert, BvhToAcclaimKeepsPositionsAndLoadsAgain) {
 
 // A left/right symmetric skeleton (axes and directions mirror images across
 // x = 0) with bones of one, two and three DOF, and a middle bone.
-const char* kSymmetricAsf = R"(:version 1.10
-:name sym
-:units
-  mass 1.0
-  length 1
-  angle deg
-:root
-   order TX TY TZ RX RY RZ
-   axis XYZ
-   position 0 0 0
-   orientation 0 0 0
-:bonedata
-  begin
+const std::string kSymmetricAsf = kAsfHead + R"(  begin
      id 1
      name lfemur
      direction 0.3 -0.9 0.1
