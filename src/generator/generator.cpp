@@ -710,9 +710,12 @@ Clip Model::generate(const Clip& seed, int frames) const {
   const int T = std::min(s.model_window(), last / step + 1);
   const bool heading = s.root == RootFrame::heading;
   if (!seed.has_full_layout()) throw Error("the seed clip needs its skeleton's full channel layout");
-  // The heading's running mean needs the seed's whole past: heading features
-  // are made over every model-rate frame of the seed (the last T feed the model).
-  Clip ctx = subsample(seed, step, heading ? last % step : last - (T - 1) * step);
+  // The heading's running mean needs the seed's past: heading features are
+  // made over the last 10 time constants of it (the first frame's weight is
+  // then e^-10), at least the T frames that feed the model; a long seed or a
+  // style sequence does not recompute its whole history at every call.
+  const int history = heading ? std::max(T, static_cast<int>(std::ceil(10.0 * s.heading_seconds * m.fps / step))) : T;
+  Clip ctx = subsample(seed, step, last - (std::min(history, last / step + 1) - 1) * step);
   std::vector<double> mean_before;
   double mean_after = 0;
   Clip feats = features_of(ctx, s.root, s.heading_seconds, &mean_before, &mean_after);

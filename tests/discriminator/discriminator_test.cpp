@@ -74,6 +74,13 @@ class RealData : public ::testing::Test {
     clips_ = new std::vector<DatasetClip>(load_dataset(m, m.root, f));
   }
   static void TearDownTestSuite() { delete clips_; }
+  // Every clip of one actor, as training clips.
+  static std::vector<TrainingClip> actor(const std::string& subject) {
+    std::vector<TrainingClip> out;
+    for (const DatasetClip& c : *clips_)
+      if (c.row->subject == subject) out.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+    return out;
+  }
   static std::vector<DatasetClip>* clips_;
 };
 std::vector<DatasetClip>* RealData::clips_ = nullptr;
@@ -115,12 +122,10 @@ TEST_F(RealData, RecognisesAHeldOutActor) {
 // data with every joint crucial (59 DOF: four lane groups) and windows longer
 // than some clips (template sets of different lengths): the same distances.
 TEST_F(RealData, PackedTemplatesEqualThePairBatch) {
-  std::vector<TrainingClip> training;
+  const std::vector<TrainingClip> training = actor("bd");
   std::vector<const DatasetClip*> probes;
-  for (const DatasetClip& c : *clips_) {
-    if (c.row->subject == "bd") training.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
-    else if (probes.size() < 6) probes.push_back(&c);
-  }
+  for (const DatasetClip& c : *clips_)
+    if (c.row->subject != "bd" && probes.size() < 6) probes.push_back(&c);
   Settings s;
   s.calibration_folds = 2;
   s.crucial_threshold = 1e-9;
@@ -141,9 +146,7 @@ TEST_F(RealData, PackedTemplatesEqualThePairBatch) {
 }
 
 TEST_F(RealData, ModelFileRoundTripAndCorruption) {
-  std::vector<TrainingClip> training;
-  for (const DatasetClip& c : *clips_)
-    if (c.row->subject == "bd") training.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+  const std::vector<TrainingClip> training = actor("bd");
   Settings s;
   s.calibration_folds = 2;
   const Model a = discriminator::train(training, {"squat", "hop", "rotate", "grab"}, s);
@@ -314,9 +317,7 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
   // A file written before template sets (container version 1: one template
   // per style, agreement and per-style distance limits) loads and recognises
   // with its own rule.
-  std::vector<TrainingClip> training;
-  for (const DatasetClip& c : *clips_)
-    if (c.row->subject == "bd") training.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+  const std::vector<TrainingClip> training = actor("bd");
   Settings s;
   s.calibration_folds = 2;
   s.templates_per_style = 1;  // version 1 had one template per style
