@@ -3,7 +3,7 @@
 // DTW votes, for the paper's configuration (1-s windows, one template per
 // style) and our default (2-s windows, template sets). Goal: <= 1 ms.
 //
-// usage: recognize_bench [DATA_DIR] [--reps N]
+// usage: recognize_bench [DATA_DIR] [--reps N] [--only CONFIG/FEATURES, e.g. default/euler]
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -17,8 +17,10 @@ using namespace motiongen;
 int main(int argc, char** argv) {
   std::string data = MOTIONGEN_DATA_DIR;
   int reps = 200;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) reps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     else data = argv[i];
   }
   const Manifest m = load_manifest(data + "/MANIFEST.tsv");
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
   const discriminator::Settings defaults;
   for (const Config& cfg : {Config{"paper", 120, 60, 1}, Config{"default", defaults.window, defaults.stride, defaults.templates_per_style}})
   for (const char* features : {"euler", "expmap"}) {
+    if (!only.empty() && only != std::string(cfg.name) + "/" + features) continue;
     discriminator::Settings s;
     s.features = features::kind_from_name(features);
     s.threads = 1;
@@ -48,18 +51,22 @@ int main(int argc, char** argv) {
       if (c.clip.frames() > longest->frames()) longest = &c.clip;
     std::vector<float> d(longest->row(0), longest->row(480));
     const Clip clip(longest->skeleton(), longest->channel_names(), longest->fps(), d, longest->angle_unit());
-    double best = 1e30;
+    double best = 1e30, best_features = 1e30;
     int votes = 0;
     for (int r = 0; r < reps; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto res = discriminator::recognize(model, clip, 1);
       best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       votes += res.votes[0];
+      const auto t1 = std::chrono::steady_clock::now();
+      const Clip feats = discriminator::model_features(model, clip);
+      best_features = std::min(best_features, std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+      votes += feats.frames() > 0;
     }
     std::printf("%-7s %-6s features: 480-frame clip, %d template sets (%zu styles) x %zu crucial DOF, %d windows of %d: %.3f ms "
-                "(best of %d, one thread); goal <= 1 ms: %s\n",
+                "(best of %d, one thread; features %.3f ms of it); goal <= 1 ms: %s\n",
                 cfg.name, features, model.sets(), model.styles.size(), model.crucial_channels.size(), (480 - s.window) / s.stride + 1,
-                s.window, best * 1e3, reps, best <= 1e-3 ? "met" : "NOT met");
+                s.window, best * 1e3, reps, best_features * 1e3, best <= 1e-3 ? "met" : "NOT met");
   }
   return 0;
 }

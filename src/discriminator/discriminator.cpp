@@ -215,38 +215,40 @@ struct ClipScore {
 
 // Distances of one sample to every set's crucial-channel templates
 // (out[k * sets + set] for crucial[k]) through the packed templates: the
-// sample's crucial channels packed once, compared with up to
-// dtw::kMaxBlocks sets of one template length at a time.
-void packed_sample_distances(const Sample& smp, const std::vector<std::vector<dtw::LaneBlock>>& packed,
-                             const std::vector<int>& crucial, const dtw::Band& band, std::vector<dtw::LaneBlock>& query,
-                             dtw::LaneWorkspace& ws, std::vector<float>& out) {
-  const std::size_t T = packed.size(), H = crucial.size();
-  const std::size_t G = (H + dtw::kBlockLanes - 1) / dtw::kBlockLanes;
-  query.resize(G);
+// sample's crucial channels written once as rows repeating them
+// (row t, column j: channel crucial[j % H]), which every block reads as its
+// strided query; up to dtw::kMaxBlocks blocks of a group per kernel pass.
+void packed_sample_distances(const Sample& smp, const PackedTemplates& packed, const std::vector<int>& crucial,
+                             const dtw::Band& band, std::vector<float>& rows, dtw::LaneWorkspace& ws,
+                             std::vector<float>& out) {
+  const std::size_t T = static_cast<std::size_t>(packed.sets), H = crucial.size();
+  constexpr std::size_t L = dtw::kBlockLanes;
+  const std::size_t width = H + L - 1;
+  const std::size_t len = static_cast<std::size_t>(smp.len);
+  rows.resize(len * width);
+  for (std::size_t j = 0; j < width; ++j) {
+    const float* ch = smp.channel(crucial[j % H]);
+    for (std::size_t t = 0; t < len; ++t) rows[t * width + j] = ch[t];
+  }
   out.resize(H * T);
-  const float* seqs[dtw::kBlockLanes];
-  std::vector<int> sets(T);
-  std::iota(sets.begin(), sets.end(), 0);
-  std::stable_sort(sets.begin(), sets.end(), [&](int a, int b) {
-    return packed[static_cast<std::size_t>(a)][0].length < packed[static_cast<std::size_t>(b)][0].length;
-  });
+  const float* a[dtw::kMaxBlocks];
   const dtw::LaneBlock* blocks[dtw::kMaxBlocks];
-  float d[dtw::kMaxBlocks * dtw::kBlockLanes];
-  for (std::size_t g = 0; g < G; ++g) {
-    const std::size_t first = g * dtw::kBlockLanes, count = std::min<std::size_t>(dtw::kBlockLanes, H - first);
-    for (std::size_t l = 0; l < count; ++l) seqs[l] = smp.channel(crucial[first + l]);
-    query[g].pack(seqs, static_cast<int>(count), smp.len);
-    for (std::size_t s = 0; s < T;) {
-      // Up to kMaxBlocks sets of one template length.
-      const int m = packed[static_cast<std::size_t>(sets[s])][g].length;
-      std::size_t e = s;
-      while (e < T && e - s < static_cast<std::size_t>(dtw::kMaxBlocks) && packed[static_cast<std::size_t>(sets[e])][g].length == m) ++e;
-      for (std::size_t q = s; q < e; ++q) blocks[q - s] = &packed[static_cast<std::size_t>(sets[q])][g];
-      dtw::lane_distances(query[g], blocks, static_cast<int>(e - s), band, ws, d);
-      for (std::size_t q = s; q < e; ++q)
-        for (std::size_t l = 0; l < count; ++l)
-          out[(first + l) * T + static_cast<std::size_t>(sets[q])] = d[(q - s) * dtw::kBlockLanes + l];
-      s = e;
+  float d[dtw::kMaxBlocks * L];
+  for (const PackedTemplates::Group& g : packed.groups) {
+    const std::size_t pairs = g.sets.size() * H, nb = g.blocks.size();
+    for (std::size_t b0 = 0; b0 < nb; b0 += dtw::kMaxBlocks) {
+      const std::size_t k = std::min<std::size_t>(dtw::kMaxBlocks, nb - b0);
+      for (std::size_t q = 0; q < k; ++q) {
+        blocks[q] = &g.blocks[b0 + q];
+        a[q] = rows.data() + ((b0 + q) * L) % H;
+      }
+      dtw::lane_distances(a, static_cast<std::ptrdiff_t>(width), smp.len, blocks, static_cast<int>(k), band, ws, d);
+      for (std::size_t q = 0; q < k; ++q)
+        for (std::size_t l = 0; l < L; ++l) {
+          const std::size_t pair = (b0 + q) * L + l;
+          if (pair >= pairs) break;
+          out[(pair % H) * T + static_cast<std::size_t>(g.sets[pair / H])] = d[q * L + l];
+        }
     }
   }
 }
@@ -255,18 +257,18 @@ void packed_sample_distances(const Sample& smp, const std::vector<std::vector<dt
 // templates (one thread) instead of the pair batch.
 ClipScore score_samples(const std::vector<const Sample*>& samples, const SetsView& ts, int styles, int channels,
                         const std::vector<int>& crucial, const dtw::Band& band, int threads,
-                        const std::vector<std::vector<dtw::LaneBlock>>* packed = nullptr) {
+                        const PackedTemplates* packed = nullptr) {
   ClipScore cs;
   const std::size_t S = static_cast<std::size_t>(styles), T = ts.style.size();
   cs.votes.assign(S, 0);
   std::vector<double> dist_sum(S, 0.0), set_dist(T), style_dist(S);
   std::vector<dtw::Pair> pairs;
   std::vector<float> d;
-  std::vector<dtw::LaneBlock> query;
+  std::vector<float> rows;
   dtw::LaneWorkspace ws;
   for (const Sample* smp : samples) {
     if (packed)
-      packed_sample_distances(*smp, *packed, crucial, band, query, ws, d);
+      packed_sample_distances(*smp, *packed, crucial, band, rows, ws, d);
     else
       sample_distances(*smp, ts, channels, crucial, band, threads, pairs, d);
     WindowVotes wv;
@@ -665,25 +667,39 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   return model;
 }
 
-std::vector<std::vector<dtw::LaneBlock>> packed_templates(const Model& model) {
+PackedTemplates packed_templates(const Model& model) {
   const std::size_t H = model.crucial_channels.size();
-  std::vector<std::vector<dtw::LaneBlock>> out(static_cast<std::size_t>(model.sets()));
-  std::vector<const float*> seqs;
-  for (int set = 0; set < model.sets(); ++set)
-    for (std::size_t first = 0; first < H; first += dtw::kBlockLanes) {
-      const std::size_t count = std::min<std::size_t>(dtw::kBlockLanes, H - first);
-      seqs.clear();
-      int length = -1;
-      for (std::size_t k = first; k < first + count; ++k) {
-        const std::vector<float>& t = model.template_of(set, model.crucial_channels[k]);
-        // A set's templates share the time axis of its reference window.
-        if (length >= 0 && static_cast<int>(t.size()) != length) return {};
-        length = static_cast<int>(t.size());
-        seqs.push_back(t.data());
+  PackedTemplates out;
+  out.sets = model.sets();
+  out.channels = static_cast<int>(H);
+  if (H == 0) return out;
+  // Template sets by length (a set's templates share the time axis of its
+  // reference window).
+  std::map<int, std::vector<int>> by_length;
+  for (int set = 0; set < model.sets(); ++set) {
+    const int length = static_cast<int>(model.template_of(set, model.crucial_channels[0]).size());
+    for (int c : model.crucial_channels)
+      if (static_cast<int>(model.template_of(set, c).size()) != length) return {};
+    by_length[length].push_back(set);
+  }
+  constexpr std::size_t L = dtw::kBlockLanes;
+  const float* seqs[L];
+  for (const auto& [length, sets] : by_length) {
+    PackedTemplates::Group g;
+    g.length = length;
+    g.sets = sets;
+    const std::size_t pairs = sets.size() * H;
+    for (std::size_t first = 0; first < pairs; first += L) {
+      const std::size_t count = std::min(L, pairs - first);
+      for (std::size_t l = 0; l < count; ++l) {
+        const std::size_t pair = first + l;
+        seqs[l] = model.template_of(sets[pair / H], model.crucial_channels[pair % H]).data();
       }
-      out[static_cast<std::size_t>(set)].emplace_back();
-      out[static_cast<std::size_t>(set)].back().pack(seqs.data(), static_cast<int>(count), length);
+      g.blocks.emplace_back();
+      g.blocks.back().pack(seqs, static_cast<int>(count), length);
     }
+    out.groups.push_back(std::move(g));
+  }
   return out;
 }
 
@@ -710,12 +726,11 @@ Recognition recognize(const Model& model, const Clip& clip, int threads) {
   const SetsView ts(model.templates, model.template_style);
   // One thread: the packed templates (packed here when the model's are out of
   // date); more threads: the pair batch over them.
-  std::vector<std::vector<dtw::LaneBlock>> local;
-  const std::vector<std::vector<dtw::LaneBlock>>* packed = nullptr;
+  PackedTemplates local;
+  const PackedTemplates* packed = nullptr;
   if (thread_count(threads) == 1) {
-    const std::size_t groups = (model.crucial_channels.size() + dtw::kBlockLanes - 1) / dtw::kBlockLanes;
-    bool fresh = static_cast<int>(model.packed.size()) == model.sets();
-    for (std::size_t s = 0; fresh && s < model.packed.size(); ++s) fresh = model.packed[s].size() == groups;
+    const bool fresh = !model.packed.empty() && model.packed.sets == model.sets() &&
+                       model.packed.channels == static_cast<int>(model.crucial_channels.size());
     if (!fresh) local = packed_templates(model);
     if (fresh || !local.empty()) packed = fresh ? &model.packed : &local;
   }

@@ -59,6 +59,25 @@ struct TrainingClip {
   Clip clip;            // AMC clip (full skeleton layout)
 };
 
+// A model's crucial-channel templates laid out for dtw::lane_distances:
+// template sets grouped by template length, and within a group the
+// (set, crucial channel) pairs in order set-major, channel-fastest, filling
+// the lanes of consecutive blocks (a lane is idle only at a group's end).
+// Block b of a group starts at pair b * kBlockLanes, i.e. at crucial channel
+// (b * kBlockLanes) % channels: a window's crucial channels repeated along a
+// row serve every block as a strided query.
+struct PackedTemplates {
+  struct Group {
+    int length = 0;                 // frames of every template in the group
+    std::vector<int> sets;          // template sets, in pair order
+    std::vector<dtw::LaneBlock> blocks;
+  };
+  int sets = 0;                     // the model's set count when packed
+  int channels = 0;                 // crucial channels when packed
+  std::vector<Group> groups;
+  bool empty() const { return groups.empty(); }
+};
+
 struct Model {
   Settings settings;
   double fps = 120;
@@ -79,11 +98,11 @@ struct Model {
   std::string calibration;                // how the out-of-fold data was split
   int training_clips = 0;
   int training_windows = 0;
-  // The crucial channels' templates interleaved for the DTW kernel,
-  // [set][group of dtw::kBlockLanes crucial channels]; not saved:
-  // pack_templates() rebuilds it (train() and load() call it). recognize()
-  // uses it on one thread (and packs on the fly when it is out of date).
-  std::vector<std::vector<dtw::LaneBlock>> packed;
+  // The crucial channels' templates interleaved for the DTW kernel; not
+  // saved: pack_templates() rebuilds it (train() and load() call it).
+  // recognize() uses it on one thread (and packs on the fly when it is out
+  // of date).
+  PackedTemplates packed;
 
   int sets() const { return static_cast<int>(template_style.size()); }
   const std::vector<float>& template_of(int set, int channel) const {
@@ -142,8 +161,9 @@ struct Recognition {
 // share times the crucial DOF and windows).
 double calibrated_vote_threshold(const Model& model, const Recognition& r);
 
-// Model::packed for the model's templates and crucial channels.
-std::vector<std::vector<dtw::LaneBlock>> packed_templates(const Model& model);
+// Model::packed for the model's templates and crucial channels (empty when
+// a set's crucial templates differ in length, which train() never makes).
+PackedTemplates packed_templates(const Model& model);
 void pack_templates(Model& model);
 
 // Features of `clip` (AMC, full layout) against the model; resampled to the

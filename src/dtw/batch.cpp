@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -29,34 +31,63 @@ struct LaneBuffers {
 // update has no branches: c[j] = min(c[j-1], p[j], p[j-1]) + |a_i - b_j|.
 // Windows only move right, so keeping that invariant costs O(1) per row.
 //
-// One block of queries (lane l: A[i * kLanes + l]) against K blocks of
-// references, lane by lane: the K dependency chains of a row interleave.
-// Rows hold K blocks per column ([column][block][lane]). min(p[j], p[j-1])
-// comes first: only min + add then depend on c[j-1] (the same value as
-// min(min(c[j-1], p[j]), p[j-1]): no NaN here).
-template <int K>
-__attribute__((target_clones("avx2", "default")))
-void run_blocks(const float* A, const float* const* B, int n, int m, const int* wlo, const int* whi, float* prev,
-                float* cur, float* out) {
+// K blocks of queries (block k, lane l: A[k][i * as + l]) against K blocks
+// of references, lane by lane: the K dependency chains of a row interleave,
+// in vectors of VW lanes (GCC vector extensions). Rows hold K blocks per
+// column ([column][block][lane]); c[j-1] stays in a register along the row.
+// min(p[j], p[j-1]) comes first: only min + add then depend on c[j-1] (the
+// same value as min(min(c[j-1], p[j]), p[j-1]): no NaN here).
+typedef float Vec8 __attribute__((vector_size(8 * sizeof(float))));
+typedef std::int32_t Bits8 __attribute__((vector_size(8 * sizeof(float))));
+typedef float Vec16 __attribute__((vector_size(16 * sizeof(float))));
+typedef std::int32_t Bits16 __attribute__((vector_size(16 * sizeof(float))));
+template <int VW>
+struct VecOf;
+template <>
+struct VecOf<8> {
+  typedef Vec8 Vec;
+  typedef Bits8 Bits;
+};
+template <>
+struct VecOf<16> {
+  typedef Vec16 Vec;
+  typedef Bits16 Bits;
+};
+
+template <int K, int VW>
+__attribute__((always_inline)) inline void run_blocks_impl(const float* const* A, std::ptrdiff_t as,
+                                                           const float* const* B, int n, int m, const int* wlo,
+                                                           const int* whi, float* prev, float* cur, float* out) {
+  typedef typename VecOf<VW>::Vec Vec;
+  typedef typename VecOf<VW>::Bits VecBits;
   constexpr std::ptrdiff_t L = kLanes, W = K * kLanes;
+  constexpr int V = K * kLanes / VW, H = kLanes / VW;  // vectors per column, per block
+  const Vec inf = Vec{} + kInf;
+  const VecBits magnitude = VecBits{} + 0x7fffffff;
   for (int j = -1; j <= whi[0]; ++j)
     for (int x = 0; x < W; ++x) prev[(j + 1) * W + x] = j == -1 ? 0.0f : kInf;
   for (int i = 0; i < n; ++i) {
     const int lo = wlo[i], hi = whi[i];
-    const float* ai = A + static_cast<std::ptrdiff_t>(i) * L;
+    Vec a[V], left[V];
+    for (int v = 0; v < V; ++v) {
+      std::memcpy(&a[v], A[v / H] + static_cast<std::ptrdiff_t>(i) * as + (v % H) * VW, sizeof(Vec));
+      left[v] = inf;
+    }
     float* c = cur + W;
     const float* p = prev + W;
     for (int x = 0; x < W; ++x) c[(lo - 1) * W + x] = kInf;
     for (int j = lo; j <= hi; ++j) {
       float* cj = c + static_cast<std::ptrdiff_t>(j) * W;
       const float* pj = p + static_cast<std::ptrdiff_t>(j) * W;
-      for (int k = 0; k < K; ++k) {
-        const float* bj = B[k] + static_cast<std::ptrdiff_t>(j) * L;
-        for (int l = 0; l < L; ++l) {
-          const std::ptrdiff_t x = k * L + l;
-          const float up = std::min(pj[x], pj[x - W]);
-          cj[x] = std::min(cj[x - W], up) + std::fabs(ai[l] - bj[l]);
-        }
+      for (int v = 0; v < V; ++v) {
+        Vec up, diag, b;
+        std::memcpy(&up, pj + v * VW, sizeof(Vec));
+        std::memcpy(&diag, pj - W + v * VW, sizeof(Vec));
+        std::memcpy(&b, B[v / H] + static_cast<std::ptrdiff_t>(j) * L + (v % H) * VW, sizeof(Vec));
+        const Vec upper = up < diag ? up : diag;
+        const Vec d = reinterpret_cast<Vec>(reinterpret_cast<VecBits>(a[v] - b) & magnitude);
+        left[v] = (left[v] < upper ? left[v] : upper) + d;
+        std::memcpy(cj + v * VW, &left[v], sizeof(Vec));
       }
     }
     const int next_hi = i + 1 < n ? whi[i + 1] : hi;
@@ -65,6 +96,41 @@ void run_blocks(const float* A, const float* const* B, int n, int m, const int* 
     std::swap(prev, cur);
   }
   for (int x = 0; x < W; ++x) out[x] = prev[static_cast<std::ptrdiff_t>(m) * W + x];
+}
+
+// Measured on recognition (K = 4) and the pair batch (K = 1): a block's 16
+// lanes in one zmm register with AVX-512 when K > 1 (32 registers hold four
+// blocks' row state; 0.64 vs 1.05 ms per clip); otherwise two ymm per block
+// (one block: two chains beat one zmm chain, 8.8x vs 7.4x the reference;
+// AVX2 with K = 4 would spill its 16 registers of state, so it runs as two
+// passes of K = 2).
+template <int K>
+__attribute__((target("avx512f"))) void run_blocks_avx512(const float* const* A, std::ptrdiff_t as,
+                                                          const float* const* B, int n, int m, const int* wlo,
+                                                          const int* whi, float* prev, float* cur, float* out) {
+  run_blocks_impl<K, 16>(A, as, B, n, m, wlo, whi, prev, cur, out);
+}
+
+template <int K>
+__attribute__((target_clones("avx2", "default"))) void run_blocks_avx2(const float* const* A, std::ptrdiff_t as,
+                                                                     const float* const* B, int n, int m,
+                                                                     const int* wlo, const int* whi, float* prev,
+                                                                     float* cur, float* out) {
+  run_blocks_impl<K, 8>(A, as, B, n, m, wlo, whi, prev, cur, out);
+}
+
+template <int K>
+void run_blocks(const float* const* A, std::ptrdiff_t as, const float* const* B, int n, int m, const int* wlo,
+                const int* whi, float* prev, float* cur, float* out) {
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (avx512 && K > 1) {
+    run_blocks_avx512<K>(A, as, B, n, m, wlo, whi, prev, cur, out);
+  } else if constexpr (K > 2) {
+    run_blocks_avx2<2>(A, as, B, n, m, wlo, whi, prev, cur, out);
+    run_blocks_avx2<K - 2>(A + 2, as, B + 2, n, m, wlo, whi, prev, cur, out + 2 * kLanes);
+  } else {
+    run_blocks_avx2<K>(A, as, B, n, m, wlo, whi, prev, cur, out);
+  }
 }
 
 }  // namespace
@@ -126,8 +192,9 @@ void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* ou
         for (int i = 0; i < n; ++i) buf.a[static_cast<std::size_t>(i) * kLanes + static_cast<std::size_t>(l)] = p.a[i];
         for (int j = 0; j < m; ++j) buf.b[static_cast<std::size_t>(j) * kLanes + static_cast<std::size_t>(l)] = p.b[j];
       }
+      const float* A = buf.a.data();
       const float* B = buf.b.data();
-      run_blocks<1>(buf.a.data(), &B, n, m, buf.lo.data(), buf.hi.data(), buf.prev.data(), buf.cur.data(), result);
+      run_blocks<1>(&A, kLanes, &B, n, m, buf.lo.data(), buf.hi.data(), buf.prev.data(), buf.cur.data(), result);
       for (int l = 0; l < e - s; ++l) out[order[static_cast<std::size_t>(s + l)]] = result[l];
     }
   }
@@ -145,22 +212,35 @@ void LaneBlock::pack(const float* const* seqs, int count, int len) {
     for (int l = 0; l < kLanes; ++l) data[static_cast<std::size_t>(t) * kLanes + static_cast<std::size_t>(l)] = seqs[std::min(l, count - 1)][t];
 }
 
-void lane_distances(const LaneBlock& a, const LaneBlock* const* b, int count, const Band& band, LaneWorkspace& ws,
-                    float* out) {
-  if (a.length < 1) throw Error("DTW of an empty sequence");
+const LaneWorkspace::Windows& LaneWorkspace::windows_for(int n, int m, const Band& band) {
+  for (const Windows& w : windows)
+    if (w.n == n && w.m == m && w.band.radius == band.radius && w.band.full == band.full) return w;
+  if (windows.size() < kCachedShapes) {
+    windows.emplace_back();
+    next = windows.size() - 1;
+  }
+  Windows& w = windows[next];
+  next = (next + 1) % kCachedShapes;
+  w.n = -1;  // stays invalid if band_windows throws
+  band_windows(n, m, band, w.lo, w.hi);
+  w.n = n;
+  w.m = m;
+  w.band = band;
+  return w;
+}
+
+void lane_distances(const float* const* a, std::ptrdiff_t a_stride, int n, const LaneBlock* const* b, int count,
+                    const Band& band, LaneWorkspace& ws, float* out) {
+  if (n < 1) throw Error("DTW of an empty sequence");
   if (band.radius < 0) throw Error("DTW band radius must be >= 0");
   if (count < 0) throw Error("negative block count");
+  if (a_stride < kLanes) throw Error("lane_distances needs a query stride of at least one block's lanes");
   for (int s = 0; s < count; s += kMaxBlocks) {
     const int k = std::min(kMaxBlocks, count - s);
     const int m = b[s]->length;
     for (int q = s; q < s + k; ++q)
       if (b[q]->length != m || m < 1) throw Error("lane_distances needs reference blocks of one length");
-    if (a.length != ws.n || m != ws.m || band.radius != ws.band.radius || band.full != ws.band.full) {
-      band_windows(a.length, m, band, ws.lo, ws.hi);
-      ws.n = a.length;
-      ws.m = m;
-      ws.band = band;
-    }
+    const LaneWorkspace::Windows& w = ws.windows_for(n, m, band);
     const std::size_t need = static_cast<std::size_t>(m + 1) * kLanes * kMaxBlocks;
     if (ws.prev.size() < need) {
       ws.prev.resize(need);
@@ -169,14 +249,26 @@ void lane_distances(const LaneBlock& a, const LaneBlock* const* b, int count, co
     const float* B[kMaxBlocks];
     for (int q = 0; q < k; ++q) B[q] = b[s + q]->data.data();
     float* o = out + static_cast<std::ptrdiff_t>(s) * kLanes;
-    const float* A = a.data.data();
+    const float* const* A = a + s;
+    const int *lo = w.lo.data(), *hi = w.hi.data();
     switch (k) {
-      case 1: run_blocks<1>(A, B, a.length, m, ws.lo.data(), ws.hi.data(), ws.prev.data(), ws.cur.data(), o); break;
-      case 2: run_blocks<2>(A, B, a.length, m, ws.lo.data(), ws.hi.data(), ws.prev.data(), ws.cur.data(), o); break;
-      case 3: run_blocks<3>(A, B, a.length, m, ws.lo.data(), ws.hi.data(), ws.prev.data(), ws.cur.data(), o); break;
-      default: run_blocks<4>(A, B, a.length, m, ws.lo.data(), ws.hi.data(), ws.prev.data(), ws.cur.data(), o); break;
+      case 1: run_blocks<1>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o); break;
+      case 2: run_blocks<2>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o); break;
+      case 3: run_blocks<3>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o); break;
+      default: run_blocks<4>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o); break;
     }
   }
+}
+
+void lane_distances(const LaneBlock& a, const LaneBlock* const* b, int count, const Band& band, LaneWorkspace& ws,
+                    float* out) {
+  if (a.length < 1) throw Error("DTW of an empty sequence");
+  if (count < 0) throw Error("negative block count");
+  const float* A[kMaxBlocks];
+  for (int k = 0; k < kMaxBlocks; ++k) A[k] = a.data.data();
+  for (int s = 0; s < count; s += kMaxBlocks)
+    lane_distances(A, kLanes, a.length, b + s, std::min(kMaxBlocks, count - s), band, ws,
+                   out + static_cast<std::ptrdiff_t>(s) * kLanes);
 }
 
 }  // namespace motiongen::dtw

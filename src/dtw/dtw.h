@@ -12,6 +12,7 @@
 // The paper's |t - q| <= 3 is radius 3 for equal lengths.
 #pragma once
 
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -67,12 +68,20 @@ struct LaneBlock {
   void pack(const float* const* seqs, int count, int length);
 };
 
-// Scratch of lane_distances (no allocation once it has grown).
+// Scratch of lane_distances (no allocation once it has grown): the row
+// buffers and the band windows of the last few (n, m, band) shapes.
 struct LaneWorkspace {
-  std::vector<int> lo, hi;
+  struct Windows {
+    int n = -1, m = -1;
+    Band band{-1, false};
+    std::vector<int> lo, hi;
+  };
+  static constexpr std::size_t kCachedShapes = 16;
+  std::vector<Windows> windows;  // at most kCachedShapes
+  std::size_t next = 0;          // the entry a new shape replaces once full
   std::vector<float> prev, cur;
-  int n = -1, m = -1;
-  Band band{-1, false};
+  // The band windows of (n, m, band), computed on first use.
+  const Windows& windows_for(int n, int m, const Band& band);
 };
 
 // DTW of lane l of `a` against lane l of each of `count` blocks b[0..count)
@@ -82,5 +91,13 @@ struct LaneWorkspace {
 constexpr int kMaxBlocks = 4;
 void lane_distances(const LaneBlock& a, const LaneBlock* const* b, int count, const Band& band, LaneWorkspace& ws,
                     float* out);
+
+// The same with strided queries: block k's query lane l holds
+// a[k][i * a_stride + l] at row i (i < n, a_stride >= kBlockLanes), so one
+// array of rows serves blocks whose lanes start at different columns (e.g. a
+// window's channels repeated along a row, each block starting at the channel
+// of its first lane).
+void lane_distances(const float* const* a, std::ptrdiff_t a_stride, int n, const LaneBlock* const* b, int count,
+                    const Band& band, LaneWorkspace& ws, float* out);
 
 }  // namespace motiongen::dtw

@@ -133,11 +133,14 @@ TEST_F(RealData, PackedTemplatesEqualThePairBatch) {
   s.stride = 200;
   const Model model = discriminator::train(training, {"squat", "hop", "rotate", "grab"}, s);
   ASSERT_EQ(model.crucial_channels.size(), model.channels.size());
-  ASSERT_EQ(model.packed.size(), static_cast<std::size_t>(model.sets()));
-  EXPECT_EQ(model.packed[0].size(), (model.channels.size() + dtw::kBlockLanes - 1) / dtw::kBlockLanes);
-  std::set<int> lengths;
-  for (const auto& set : model.packed) lengths.insert(set[0].length);
-  EXPECT_GE(lengths.size(), 2u) << "every template set has one length: the mixed-length path is not exercised";
+  ASSERT_EQ(model.packed.sets, model.sets());
+  std::size_t packed_sets = 0;
+  for (const auto& g : model.packed.groups) {
+    packed_sets += g.sets.size();
+    EXPECT_EQ(g.blocks.size(), (g.sets.size() * model.channels.size() + dtw::kBlockLanes - 1) / dtw::kBlockLanes);
+  }
+  EXPECT_EQ(packed_sets, static_cast<std::size_t>(model.sets()));
+  EXPECT_GE(model.packed.groups.size(), 2u) << "every template set has one length: the mixed-length path is not exercised";
   for (const DatasetClip* c : probes) {
     const Recognition one = recognize(model, c->clip, 1), two = recognize(model, c->clip, 2);
     EXPECT_EQ(one.style_distance, two.style_distance) << c->row->path;
@@ -282,10 +285,10 @@ TEST(Recognition, TemplateSetsSeparateTwoModesOfOneStyle) {
   }
   // One thread uses the packed templates, two the pair batch, a model without
   // packed templates packs them on the fly: the same distances and votes.
-  ASSERT_EQ(model.packed.size(), 4u);
-  EXPECT_EQ(model.packed[0].size(), (model.crucial_channels.size() + dtw::kBlockLanes - 1) / dtw::kBlockLanes);
+  ASSERT_EQ(model.packed.sets, 4);
+  ASSERT_FALSE(model.packed.empty());
   Model unpacked = model;
-  unpacked.packed.clear();
+  unpacked.packed = {};
   const Clip probe = synthetic(sk, 45, 30, rng);
   const Recognition p1 = recognize(model, probe, 1), p2 = recognize(model, probe, 2), p3 = recognize(unpacked, probe, 1);
   EXPECT_EQ(p1.style_distance, p2.style_distance);

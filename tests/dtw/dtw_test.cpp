@@ -144,6 +144,56 @@ TEST(Dtw, LaneBlocksEqualPairs) {
   EXPECT_THROW(other.pack(qp.data(), 17, 20), Error);
 }
 
+// Strided queries: rows repeating 5 sequences (column j holds sequence
+// j % 5), each block reading 16 lanes from its own start column, against
+// reference blocks whose lane l pairs with sequence (start + l) % 5; blocks
+// of 1-6 per call, every band: equal to the single-pair DTW.
+TEST(Dtw, StridedLaneQueriesEqualPairs) {
+  std::mt19937 rng(8);
+  constexpr int kSeqs = 5, kWidth = kSeqs + kBlockLanes - 1, kN = 37, kM = 29;
+  std::vector<std::vector<float>> q, r;
+  for (int k = 0; k < kSeqs; ++k) q.push_back(random_walk(rng, kN));
+  for (int k = 0; k < 6 * kBlockLanes; ++k) r.push_back(random_walk(rng, kM));
+  std::vector<float> rows(static_cast<std::size_t>(kN) * kWidth);
+  for (int t = 0; t < kN; ++t)
+    for (int j = 0; j < kWidth; ++j) rows[static_cast<std::size_t>(t * kWidth + j)] = q[static_cast<std::size_t>(j % kSeqs)][static_cast<std::size_t>(t)];
+  std::vector<LaneBlock> blocks(6);
+  std::vector<const LaneBlock*> bp;
+  std::vector<const float*> ap;
+  for (int k = 0; k < 6; ++k) {
+    std::vector<const float*> rp;
+    for (int l = 0; l < kBlockLanes; ++l) rp.push_back(r[static_cast<std::size_t>(k * kBlockLanes + l)].data());
+    blocks[static_cast<std::size_t>(k)].pack(rp.data(), kBlockLanes, kM);
+    bp.push_back(&blocks[static_cast<std::size_t>(k)]);
+    ap.push_back(rows.data() + (k * kBlockLanes) % kSeqs);
+  }
+  LaneWorkspace ws;
+  for (const Band band : {Band{3, false}, Band{0, false}, Band{3, true}})
+    for (int count : {1, 3, 6}) {
+      std::vector<float> got(static_cast<std::size_t>(count) * kBlockLanes, -1);
+      lane_distances(ap.data(), kWidth, kN, bp.data(), count, band, ws, got.data());
+      Workspace single;
+      for (int k = 0; k < count; ++k)
+        for (int l = 0; l < kBlockLanes; ++l) {
+          const int seq = (k * kBlockLanes + l) % kSeqs;
+          const float want = distance(q[static_cast<std::size_t>(seq)], r[static_cast<std::size_t>(k * kBlockLanes + l)], band, single);
+          ASSERT_NEAR(got[static_cast<std::size_t>(k * kBlockLanes + l)], want, 1e-4 * (1 + want)) << "block " << k << " lane " << l;
+        }
+    }
+  // More shapes than the workspace caches: still right after eviction.
+  for (int n = 2; n < kN; n += 2) {
+    std::vector<float> got(kBlockLanes);
+    lane_distances(ap.data(), kWidth, n, bp.data(), 1, {3, false}, ws, got.data());
+    Workspace single;
+    const std::vector<float> head(q[0].begin(), q[0].begin() + n);
+    EXPECT_NEAR(got[0], distance(head, r[0], {3, false}, single), 1e-4) << n;
+  }
+  EXPECT_LE(ws.windows.size(), LaneWorkspace::kCachedShapes);
+  std::vector<float> out(kBlockLanes);
+  EXPECT_THROW(lane_distances(ap.data(), kBlockLanes - 1, kN, bp.data(), 1, {3, false}, ws, out.data()), Error);
+  EXPECT_THROW(lane_distances(ap.data(), kWidth, 0, bp.data(), 1, {3, false}, ws, out.data()), Error);
+}
+
 TEST(Dtw, InvalidInput) {
   Workspace ws;
   const std::vector<float> e, a = {1, 2};
