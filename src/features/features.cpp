@@ -19,11 +19,13 @@ Kind kind_from_name(const std::string& s) {
 namespace {
 
 // Axis-angle vector (radians) of a rotation matrix.
+// |w| = 2 sin(angle) and tr - 1 = 2 cos(angle): the angle by atan2 (well
+// conditioned at both ends, where acos is not).
 Vec3 log_map(const Mat3& r) {
   const double tr = r.m[0][0] + r.m[1][1] + r.m[2][2];
-  const double c = std::max(-1.0, std::min(1.0, (tr - 1) / 2));
-  const double angle = std::acos(c);
-  Vec3 w{r.m[2][1] - r.m[1][2], r.m[0][2] - r.m[2][0], r.m[1][0] - r.m[0][1]};
+  const Vec3 w{r.m[2][1] - r.m[1][2], r.m[0][2] - r.m[2][0], r.m[1][0] - r.m[0][1]};
+  const double sin2 = norm(w);
+  const double angle = std::atan2(sin2, tr - 1);
   if (angle < 1e-6) return 0.5 * w;
   if (kPi - angle < 1e-4) {
     // Near a half turn: axis from the diagonal.
@@ -33,7 +35,7 @@ Vec3 log_map(const Mat3& r) {
     if (r.m[0][2] + r.m[2][0] < 0) axis.z = -axis.z;
     return angle * axis;
   }
-  return (angle / (2 * std::sin(angle))) * w;
+  return (angle / sin2) * w;
 }
 
 // Of v and its equivalents v + 2 pi k * axis, the one closest to `near`.
@@ -42,11 +44,13 @@ Vec3 closest_equivalent(Vec3 v, Vec3 near) {
   if (a < 1e-9) return v;
   const Vec3 axis = (1.0 / a) * v;
   Vec3 best = v;
-  double best_d = norm(v - near);
+  const Vec3 off = v - near;
+  double best_d = dot(off, off);
   for (int k = -2; k <= 2; ++k) {
     if (k == 0) continue;
     const Vec3 cand = v + (2 * kPi * k) * axis;
-    const double d = norm(cand - near);
+    const Vec3 o = cand - near;
+    const double d = dot(o, o);
     if (d < best_d) {
       best_d = d;
       best = cand;
@@ -106,7 +110,7 @@ Clip extract(const Clip& clip, Kind kind) {
       Mat3 r = Mat3::identity();
       for (std::size_t d = 0; d < bone.dofs.size(); ++d)
         if (is_rotation(bone.dofs[d]))
-          r = axis_rotation(dof_axis(bone.dofs[d]), row[static_cast<std::size_t>(bone.first_channel) + d] * to_rad) * r;
+          rotate_about_axis(r, dof_axis(bone.dofs[d]), row[static_cast<std::size_t>(bone.first_channel) + d] * to_rad);
       Vec3 v = log_map(r);
       if (f > 0) v = closest_equivalent(v, previous[p]);
       previous[p] = v;

@@ -63,6 +63,20 @@ inline Mat3 axis_rotation(int axis, double radians) {
   return r;
 }
 
+// r = axis_rotation(axis, radians) * r, in place (the rows the rotation
+// mixes, with one sincos): what composing Euler angles one axis at a time needs.
+inline void rotate_about_axis(Mat3& r, int axis, double radians) {
+  double s, c;
+  ::sincos(radians, &s, &c);
+  const int a = axis == 0 ? 1 : axis == 1 ? 2 : 0;  // the two rows the rotation mixes
+  const int b = axis == 0 ? 2 : axis == 1 ? 0 : 1;  // (row a' = c a - s b, b' = s a + c b)
+  for (int j = 0; j < 3; ++j) {
+    const double ra = r.m[a][j], rb = r.m[b][j];
+    r.m[a][j] = c * ra - s * rb;
+    r.m[b][j] = s * ra + c * rb;
+  }
+}
+
 // Euler angles (degrees) of R = R_{a0}(e0) * R_{a1}(e1) * R_{a2}(e2), i.e. the
 // first axis is the outermost (leftmost) factor, as in BVH channel lists.
 // Axes must be a permutation of {0,1,2}. Of the two solutions, returns the one
