@@ -36,6 +36,8 @@ void add_generator(CLI::App& app, Registry& registry) {
       ->check(CLI::PositiveNumber);
   train->add_option("--mirror", t->mirror, "1: also train on every clip mirrored left for right, 0: not (default: 0)")
       ->check(CLI::IsMember({0, 1}));
+  train->add_option("--ema", t->ema, "decay per step of the weight average that is validated and kept, 0 = off (default 0)")
+      ->check(CLI::Range(0.0, 0.99999));
   train->add_option("--clip-grad", t->clip_grad, "gradient-norm clipping, 0 = off (default: 1 residual, 0 paper)")->check(CLI::NonNegativeNumber);
   train->add_option("--epochs", t->epochs, "epochs (default 30)")->check(CLI::PositiveNumber);
   train->add_option("--batch", t->batch, "batch size (default 32)")->check(CLI::PositiveNumber);

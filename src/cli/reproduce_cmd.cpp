@@ -344,6 +344,9 @@ int run_reproduce(const ReproduceArgs& a) {
   // Styles with few takes (slow walk: 3 takes of 2 subjects; uneven terrain:
   // 2) also train on copies played at other tempi and mirrored left for right.
   const std::vector<std::string> tempo_copies = {"--tempo", "0.8,1,1.25"}, mirror_copies = {"--mirror", "1"};
+  // A slow gait cycle is longer: slow walks see 1 s of input instead of 0.5 s,
+  // and learn at a lower rate (their best epoch came within the first two).
+  const std::vector<std::string> slow_recipe = {"--window", "120", "--lr", "3e-4"};
   const auto with = [&](std::vector<std::string> extra) {
     jobs.back().args.insert(jobs.back().args.end(), extra.begin(), extra.end());
   };
@@ -351,9 +354,11 @@ int run_reproduce(const ReproduceArgs& a) {
     train("gen-slow-residual", "generator slow walk (residual, 70 % of the long takes)", DM, "slow walk", slow_parts, B + "slow-walk.gen", "residual", S, bm, 2, H, 0);
     with(tempo_copies);
     with(mirror_copies);
+    with(slow_recipe);
     train("gen-slow-residual-seed2", "generator slow walk (residual, seed " + S2 + ")", DM, "slow walk", slow_parts, M + "slow-walk-residual-seed2.gen", "residual", S2, bm, 2, H, 0);
     with(tempo_copies);
     with(mirror_copies);
+    with(slow_recipe);
     train("gen-slow-paper", "generator slow walk (paper)", DM, "slow walk", slow_parts, M + "slow-walk-paper.gen", "paper", S, bm, 2, H, 0);
   }
   if (!uneven_parts.empty()) {
@@ -407,8 +412,10 @@ int run_reproduce(const ReproduceArgs& a) {
   // the slow-walk recipe with one switched off.
   if (!slow_parts.empty() && !slow_test.empty() && c.mode != "quick")
     for (const auto& [tag, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
-             {"world-root", {"--root-frame", "world", "--tempo", "0.8,1,1.25", "--mirror", "1"}},
-             {"no-tempo", {"--mirror", "1"}}, {"no-mirror", {"--tempo", "0.8,1,1.25"}}}) {
+             {"world-root", {"--root-frame", "world", "--tempo", "0.8,1,1.25", "--mirror", "1", "--window", "120", "--lr", "3e-4"}},
+             {"no-tempo", {"--mirror", "1", "--window", "120", "--lr", "3e-4"}},
+             {"no-mirror", {"--tempo", "0.8,1,1.25", "--window", "120", "--lr", "3e-4"}},
+             {"short-window", {"--tempo", "0.8,1,1.25", "--mirror", "1"}}}) {
       train("ablation-slow-" + tag, "ablation: slow walk residual, " + tag, DM, "slow walk", slow_parts, M + "slow-walk-" + tag + ".gen", "residual", S, bm, 2, H, 0);
       with(extra);
       gen_eval("goal-slow-" + tag, "ablation: slow walks of other subjects, " + tag, M + "slow-walk-" + tag + ".gen", ctx.manifest, "slow walk", slow_test, 120, "50,100,200", "ablation-slow-" + tag);

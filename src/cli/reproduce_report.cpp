@@ -225,9 +225,10 @@ void generator_section(eval::Report& r, const Results& res, const ReproduceConte
             {"goal-walk-no-clipping", "without gradient clipping"},
             {"goal-walk-world-root", "world-frame root (AMC root angles, world velocity)"}, {"goal-walk-paper", "paper architecture"}},
            "walk model", "What each ingredient is worth: the residual recipe with one switched off, same budget and seed, held-out walks.");
-  ablation({{"goal-slow-residual", "slow-walk recipe (residual + tempo and mirrored copies)"},
+  ablation({{"goal-slow-residual", "slow-walk recipe (residual + tempo and mirrored copies, 120-frame window, lr 3e-4)"},
             {"goal-slow-world-root", "world-frame root (AMC root angles, world velocity)"},
             {"goal-slow-no-tempo", "without the tempo copies"}, {"goal-slow-no-mirror", "without the mirrored copies"},
+            {"goal-slow-short-window", "the walk's 60-frame window and lr 1e-3"},
             {"goal-slow-paper", "paper architecture"}},
            "slow-walk model", "The ingredients aimed at new performers, on the slow walks of subjects 07 and 08: the recipe with one switched off.");
   // Table 4.

@@ -20,6 +20,7 @@ struct TrainArgs {
   std::string tempo;       // "0.8,1,1.25"; "" : the default
   int mirror = -1;         // 0 / 1; -1: the default
   double heading_seconds = 0;  // 0: the default
+  double ema = -1;             // -1: the default
 };
 
 struct GenerateArgs {
@@ -58,7 +59,7 @@ struct RunArgs {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out, style, rule, frames, json)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume, layers,
                                    hidden, window, epochs, batch, threads, dropout, lr, weight_decay, max_minutes, seed,
-                                   rollout, rate_step, relative_mean, clip_grad, root_frame, tempo, mirror, heading_seconds)
+                                   rollout, rate_step, relative_mean, clip_grad, root_frame, tempo, mirror, heading_seconds, ema)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, epochs, batch,

@@ -94,6 +94,7 @@ int run_train(const TrainArgs& a) {
   if (!a.root_frame.empty()) s.root = g::root_frame_from_name(a.root_frame);
   if (a.mirror >= 0) s.mirror = a.mirror != 0;
   if (a.heading_seconds > 0) s.heading_seconds = a.heading_seconds;
+  if (a.ema >= 0) s.ema = a.ema;
   if (a.heading_seconds > 0 && s.root != g::RootFrame::heading) throw Error("--heading-seconds needs --root-frame heading");
   if (!a.tempo.empty()) {
     s.tempo.clear();

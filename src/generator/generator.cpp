@@ -45,6 +45,7 @@ void Settings::validate() const {
   if (threads < 1) throw Error("threads must be >= 1");
   if (window_stride < 1) throw Error("window stride must be >= 1");
   if (!(heading_seconds > 0 && heading_seconds <= 60)) throw Error("heading time constant must be in (0, 60] seconds");
+  if (!(ema >= 0 && ema < 1)) throw Error("weight-average decay must be in [0, 1)");
   if (tempo.empty()) throw Error("at least one training tempo is needed (1 = as recorded)");
   for (double t : tempo)
     if (!(t >= 0.25 && t <= 4)) throw Error("training tempo must be in [0.25, 4]");
@@ -456,7 +457,9 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
     m.net->dense->bias.zero_();
   }
   torch::optim::Adam opt(m.net->parameters(), torch::optim::AdamOptions(s.lr).weight_decay(s.weight_decay));
-  std::vector<torch::Tensor> best;
+  std::vector<torch::Tensor> best, average;  // best epoch's weights; the running average (s.ema > 0)
+  if (s.ema > 0)
+    for (const auto& p : m.net->parameters()) average.push_back(p.detach().clone());
   double best_loss = std::numeric_limits<double>::infinity();
   const auto t0 = std::chrono::steady_clock::now();
   TrainReport rep;
@@ -514,6 +517,15 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
       }
       auto params = m.net->parameters();
       for (std::size_t i = 0; i < best.size() && i < params.size(); ++i) best[i] = best[i].view(params[i].sizes());
+      if (s.ema > 0) {
+        const auto& saved = j.at("average");
+        if (saved.size() != params.size()) throw Error("checkpoint was made without weight averaging", resume);
+        for (std::size_t i = 0; i < params.size(); ++i) {
+          const auto v = saved[i].get<std::vector<float>>();
+          if (static_cast<long>(v.size()) != params[i].numel()) throw Error("checkpoint was made with another model size", resume);
+          average[i] = torch::from_blob(const_cast<float*>(v.data()), params[i].sizes(), torch::kFloat).clone();
+        }
+      }
     } catch (const nlohmann::json::exception& e) {
       throw Error(std::string("corrupt generator checkpoint: ") + e.what(), resume);
     }
@@ -531,12 +543,26 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
       loss.backward();
       if (s.clip_grad > 0) torch::nn::utils::clip_grad_norm_(m.net->parameters(), s.clip_grad);
       opt.step();
+      if (s.ema > 0) {
+        torch::NoGradGuard ng;
+        auto params = m.net->parameters();
+        for (std::size_t i = 0; i < params.size(); ++i) average[i].mul_(s.ema).add_(params[i].detach(), 1.0 - s.ema);
+      }
       sum += loss.item<double>();
       ++batches;
     }
     EpochReport er;
     er.epoch = epoch;
     er.train_loss = sum / std::max(1, batches);
+    std::vector<torch::Tensor> raw;  // the optimiser's weights while the average is validated
+    if (s.ema > 0) {
+      torch::NoGradGuard ng;
+      auto params = m.net->parameters();
+      for (std::size_t i = 0; i < params.size(); ++i) {
+        raw.push_back(params[i].detach().clone());
+        params[i].copy_(average[i]);
+      }
+    }
     {
       torch::NoGradGuard ng;
       m.net->eval();
@@ -559,6 +585,11 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
       rep.best_epoch = epoch;
       best.clear();
       for (const auto& p : m.net->parameters()) best.push_back(p.detach().clone());
+    }
+    if (!raw.empty()) {
+      torch::NoGradGuard ng;
+      auto params = m.net->parameters();
+      for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(raw[i]);
     }
     if (!s.checkpoint.empty()) {
       nlohmann::json j;
@@ -584,6 +615,14 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
         bj.push_back(std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel()));
       }
       j["best"] = bj;
+      if (s.ema > 0) {
+        nlohmann::json aj = nlohmann::json::array();
+        for (const auto& t : average) {
+          const torch::Tensor c = t.contiguous();
+          aj.push_back(std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel()));
+        }
+        j["average"] = aj;
+      }
       const auto cbor = nlohmann::json::to_cbor(j);
       write_container(s.checkpoint, kCheckpoint, std::string(cbor.begin(), cbor.end()));
     }
@@ -817,7 +856,7 @@ void Model::save(const std::string& path) const {
                    {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride},
                    {"uniform_scale", s.uniform_scale}, {"zero_init_output", s.zero_init_output},
                    {"root", root_frame_name(s.root)}, {"tempo", s.tempo}, {"mirror", s.mirror},
-                   {"heading_seconds", s.heading_seconds}};
+                   {"heading_seconds", s.heading_seconds}, {"ema", s.ema}};
   j["style"] = m.style;
   j["fps"] = m.fps;
   j["features"] = m.names;
@@ -867,6 +906,7 @@ Model Model::load(const std::string& path) {
     s.tempo = js.value("tempo", std::vector<double>{1.0});
     s.mirror = js.value("mirror", false);
     s.heading_seconds = js.value("heading_seconds", 1.0);
+    s.ema = js.value("ema", 0.0);
     s.validate();
     m.style = j.at("style").get<std::string>();
     m.fps = j.at("fps").get<double>();

@@ -90,6 +90,10 @@ struct Settings {
   // mirror_left_right), so that a performer's asymmetries and a take's turns
   // to one side do not become the style's.
   bool mirror = false;
+  // Decay per optimiser step of an exponential moving average of the weights
+  // (Polyak averaging), which validation, the best epoch and the saved model
+  // use instead of the last step's weights; 0: off (the raw weights).
+  double ema = 0;
   std::string checkpoint;     // written (atomically) after every epoch; "" for none
   void validate() const;      // throws Error
   static Settings paper();    // the paper's architecture and settings

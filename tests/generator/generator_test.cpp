@@ -318,25 +318,40 @@ TEST_F(TinyWalk, BankSequenceAndRepair) {
   EXPECT_NEAR(repair_cubic(line, {"lfemur"}, 10, 20).at(15, c0), 15.0f, 1e-3);
 }
 
+// With and without the weight average (whose state the checkpoint carries).
 TEST_F(TinyWalk, ResumeFromACheckpointGivesTheUninterruptedResult) {
-  Settings s = tiny();
-  s.epochs = 4;
-  s.dropout = 0.3;  // dropout draws from torch's generator: its state must be resumed too
-  s.layers = 2;
-  const Model full = train(*clips_, "walk", s);
-  Settings first = s;
-  first.epochs = 2;
-  first.checkpoint = ::testing::TempDir() + "/walk.ckpt";
-  train(*clips_, "walk", first);  // "killed" after epoch 2
-  TrainReport rep;
-  const Model resumed = train(*clips_, "walk", s, &rep, {}, first.checkpoint);
-  EXPECT_EQ(rep.epochs.size(), 4u);
-  const Clip& seed = (*clips_)[2].clip;
-  EXPECT_EQ(resumed.generate(seed, 100).data(), full.generate(seed, 100).data());
-  // A checkpoint of other settings is refused.
-  Settings other = s;
-  other.window = 40;
-  EXPECT_THROW(train(*clips_, "walk", other, nullptr, {}, first.checkpoint), Error);
+  std::vector<std::vector<float>> generated;
+  for (double ema : {0.0, 0.9}) {
+    Settings s = tiny();
+    s.epochs = 4;
+    s.dropout = 0.3;  // dropout draws from torch's generator: its state must be resumed too
+    s.layers = 2;
+    s.ema = ema;
+    const Model full = train(*clips_, "walk", s);
+    Settings first = s;
+    first.epochs = 2;
+    first.checkpoint = ::testing::TempDir() + "/walk-ema" + std::to_string(ema) + ".ckpt";
+    train(*clips_, "walk", first);  // "killed" after epoch 2
+    TrainReport rep;
+    const Model resumed = train(*clips_, "walk", s, &rep, {}, first.checkpoint);
+    EXPECT_EQ(rep.epochs.size(), 4u);
+    const Clip& seed = (*clips_)[2].clip;
+    EXPECT_EQ(resumed.generate(seed, 100).data(), full.generate(seed, 100).data()) << "ema " << ema;
+    generated.push_back(full.generate(seed, 100).data());
+    EXPECT_EQ(full.settings().ema, ema);
+    // A checkpoint of other settings is refused.
+    Settings other = s;
+    other.window = 40;
+    EXPECT_THROW(train(*clips_, "walk", other, nullptr, {}, first.checkpoint), Error);
+    if (ema > 0) {  // one made without the average cannot resume with it
+      Settings plain = first;
+      plain.ema = 0;
+      plain.checkpoint = ::testing::TempDir() + "/walk-plain.ckpt";
+      train(*clips_, "walk", plain);
+      EXPECT_THROW(train(*clips_, "walk", s, nullptr, {}, plain.checkpoint), Error);
+    }
+  }
+  EXPECT_NE(generated[0], generated[1]) << "the averaged weights are the raw ones";
 }
 
 // The generic series path (the CMU-Mocap benchmark's): a tiny model on
@@ -544,6 +559,11 @@ TEST(GeneratorSettings, Validate) {
   EXPECT_EQ(Settings::paper().root, RootFrame::world);  // the paper's features
   EXPECT_EQ(Settings{}.root, RootFrame::heading);
   EXPECT_THROW(arch_from_name("lstm"), Error);
+  for (double ema : {-0.1, 1.0}) {
+    Settings bad;
+    bad.ema = ema;
+    EXPECT_THROW(bad.validate(), Error) << ema;
+  }
 }
 
 }  // namespace
