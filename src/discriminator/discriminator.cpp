@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <numeric>
 #include <random>
@@ -667,11 +668,40 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   return model;
 }
 
+std::uint64_t packing_fingerprint(const Model& model) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over 64-bit words
+  auto mix = [&h](std::uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ull;
+  };
+  auto bits = [](float f) {
+    std::uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return static_cast<std::uint64_t>(u);
+  };
+  mix(static_cast<std::uint64_t>(model.sets()));
+  for (int c : model.crucial_channels) mix(static_cast<std::uint64_t>(c));
+  for (int set = 0; set < model.sets(); ++set) {
+    mix(static_cast<std::uint64_t>(model.template_style[static_cast<std::size_t>(set)]));
+    for (int c : model.crucial_channels) {
+      const std::vector<float>& t = model.template_of(set, c);
+      mix(t.size());
+      if (!t.empty()) {
+        mix(bits(t.front()));
+        mix(bits(t[t.size() / 2]));
+        mix(bits(t.back()));
+      }
+    }
+  }
+  return h;
+}
+
 PackedTemplates packed_templates(const Model& model) {
   const std::size_t H = model.crucial_channels.size();
   PackedTemplates out;
   out.sets = model.sets();
   out.channels = static_cast<int>(H);
+  out.fingerprint = packing_fingerprint(model);
   if (H == 0) return out;
   // Template sets by length (a set's templates share the time axis of its
   // reference window).
@@ -730,7 +760,8 @@ Recognition recognize(const Model& model, const Clip& clip, int threads) {
   const PackedTemplates* packed = nullptr;
   if (thread_count(threads) == 1) {
     const bool fresh = !model.packed.empty() && model.packed.sets == model.sets() &&
-                       model.packed.channels == static_cast<int>(model.crucial_channels.size());
+                       model.packed.channels == static_cast<int>(model.crucial_channels.size()) &&
+                       model.packed.fingerprint == packing_fingerprint(model);
     if (!fresh) local = packed_templates(model);
     if (fresh || !local.empty()) packed = fresh ? &model.packed : &local;
   }

@@ -5,6 +5,7 @@
 // acceptance rule for open-set rejection.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -74,6 +75,9 @@ struct PackedTemplates {
   };
   int sets = 0;                     // the model's set count when packed
   int channels = 0;                 // crucial channels when packed
+  // packing_fingerprint() of the model when packed: recognize() repacks when
+  // the model's crucial channels or templates changed since.
+  std::uint64_t fingerprint = 0;
   std::vector<Group> groups;
   bool empty() const { return groups.empty(); }
 };
@@ -164,6 +168,10 @@ double calibrated_vote_threshold(const Model& model, const Recognition& r);
 // Model::packed for the model's templates and crucial channels (empty when
 // a set's crucial templates differ in length, which train() never makes).
 PackedTemplates packed_templates(const Model& model);
+// A hash of what the packing depends on — the crucial channels, each set's
+// style, and every crucial template's length, first, middle and last value —
+// cheap enough to check on every recognition (not a hash of every value).
+std::uint64_t packing_fingerprint(const Model& model);
 void pack_templates(Model& model);
 
 // Features of `clip` (AMC, full layout) against the model; resampled to the

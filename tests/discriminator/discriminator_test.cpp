@@ -295,6 +295,17 @@ TEST(Recognition, TemplateSetsSeparateTwoModesOfOneStyle) {
   EXPECT_EQ(p1.style_distance, p3.style_distance);
   EXPECT_EQ(p1.votes, p2.votes);
   EXPECT_EQ(p1.novelty, p2.novelty);
+  // Templates edited after packing (Model is a public struct): one thread
+  // notices and repacks, so it still equals the pair batch.
+  Model edited = model;
+  for (int set = 0; set < edited.sets(); ++set)
+    for (float& v : edited.templates[static_cast<std::size_t>(set) * edited.channels.size() +
+                                     static_cast<std::size_t>(edited.crucial_channels[0])])
+      v += 0.25f;
+  EXPECT_NE(packing_fingerprint(edited), edited.packed.fingerprint);
+  const Recognition e1 = recognize(edited, probe, 1), e2 = recognize(edited, probe, 2);
+  EXPECT_EQ(e1.style_distance, e2.style_distance);
+  EXPECT_NE(e1.style_distance, p1.style_distance);
 }
 
 TEST(Recognition, ManyWindowsPerStyleAreClusteredFromAnEvenSample) {
