@@ -27,6 +27,9 @@ motiongen_tests(mocap LIBS motiongen_mocap SOURCES
   mocap/fk_golden_test.cpp mocap/math_test.cpp mocap/shared_data_test.cpp mocap/text_test.cpp)
 motiongen_tests(features LIBS motiongen_features SOURCES features/features_test.cpp)
 motiongen_tests(dtw LIBS motiongen_dtw SOURCES dtw/dtw_test.cpp)
+# The lane kernel's AVX2 path (taken on CPUs without AVX-512), forced here.
+add_test(NAME dtw.Avx2Path COMMAND dtw_tests --gtest_filter=*Lane*:*Batch*)
+set_tests_properties(dtw.Avx2Path PROPERTIES LABELS "unit" ENVIRONMENT "MOTIONGEN_DTW_AVX2=1")
 motiongen_tests(discriminator LIBS motiongen_discriminator SOURCES discriminator/discriminator_test.cpp)
 motiongen_tests(generator LIBS motiongen_generator SOURCES generator/generator_test.cpp TIMEOUT 120)
 motiongen_tests(data LIBS motiongen_data PkgConfig::HTTPLIB SOURCES data/fetch_test.cpp)

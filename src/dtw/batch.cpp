@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -36,7 +37,7 @@ struct LaneBuffers {
 // in vectors of VW lanes (GCC vector extensions). Rows hold K blocks per
 // column ([column][block][lane]); c[j-1] stays in a register along the row.
 // min(p[j], p[j-1]) comes first: only min + add then depend on c[j-1] (the
-// same value as min(min(c[j-1], p[j]), p[j-1]): no NaN here).
+// same value as min(min(c[j-1], p[j]), p[j-1]) for finite input).
 typedef float Vec8 __attribute__((vector_size(8 * sizeof(float))));
 typedef std::int32_t Bits8 __attribute__((vector_size(8 * sizeof(float))));
 typedef float Vec16 __attribute__((vector_size(16 * sizeof(float))));
@@ -84,9 +85,11 @@ __attribute__((always_inline)) inline void run_blocks_impl(const float* const* A
         std::memcpy(&up, pj + v * VW, sizeof(Vec));
         std::memcpy(&diag, pj - W + v * VW, sizeof(Vec));
         std::memcpy(&b, B[v / H] + static_cast<std::ptrdiff_t>(j) * L + (v % H) * VW, sizeof(Vec));
-        const Vec upper = up < diag ? up : diag;
+        // std::min(x, y) is (y < x ? y : x): the same operand order, so a NaN
+        // input gives what distance() gives.
+        const Vec upper = diag < up ? diag : up;
         const Vec d = reinterpret_cast<Vec>(reinterpret_cast<VecBits>(a[v] - b) & magnitude);
-        left[v] = (left[v] < upper ? left[v] : upper) + d;
+        left[v] = (upper < left[v] ? upper : left[v]) + d;
         std::memcpy(cj + v * VW, &left[v], sizeof(Vec));
       }
     }
@@ -122,7 +125,9 @@ __attribute__((target_clones("avx2", "default"))) void run_blocks_avx2(const flo
 template <int K>
 void run_blocks(const float* const* A, std::ptrdiff_t as, const float* const* B, int n, int m, const int* wlo,
                 const int* whi, float* prev, float* cur, float* out) {
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  // MOTIONGEN_DTW_AVX2=1 takes the AVX2 path on an AVX-512 CPU (read once;
+  // CTest runs the DTW tests both ways).
+  static const bool avx512 = __builtin_cpu_supports("avx512f") && !std::getenv("MOTIONGEN_DTW_AVX2");
   if (avx512 && K > 1) {
     run_blocks_avx512<K>(A, as, B, n, m, wlo, whi, prev, cur, out);
   } else if constexpr (K > 2) {
@@ -216,6 +221,7 @@ const LaneWorkspace::Windows& LaneWorkspace::windows_for(int n, int m, const Ban
   for (const Windows& w : windows)
     if (w.n == n && w.m == m && w.band.radius == band.radius && w.band.full == band.full) return w;
   if (windows.size() < kCachedShapes) {
+    windows.reserve(kCachedShapes);  // references handed out stay valid while it fills
     windows.emplace_back();
     next = windows.size() - 1;
   }
@@ -263,6 +269,7 @@ void lane_distances(const float* const* a, std::ptrdiff_t a_stride, int n, const
 void lane_distances(const LaneBlock& a, const LaneBlock* const* b, int count, const Band& band, LaneWorkspace& ws,
                     float* out) {
   if (a.length < 1) throw Error("DTW of an empty sequence");
+  if (band.radius < 0) throw Error("DTW band radius must be >= 0");
   if (count < 0) throw Error("negative block count");
   const float* A[kMaxBlocks];
   for (int k = 0; k < kMaxBlocks; ++k) A[k] = a.data.data();

@@ -56,8 +56,8 @@ struct Pair {
 void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* out, int threads = 1);
 
 // Sequences interleaved in SIMD lanes, packed once and reused (e.g. a model's
-// templates, or a window's DOF compared with many templates): value t of lane
-// l at data[t * kBlockLanes + l]; every lane has one length.
+// templates): value t of lane l at data[t * kBlockLanes + l]; every lane has
+// one length.
 constexpr int kBlockLanes = 16;
 struct LaneBlock {
   int length = 0;            // values per lane

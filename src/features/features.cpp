@@ -18,26 +18,6 @@ Kind kind_from_name(const std::string& s) {
 
 namespace {
 
-// Axis-angle vector (radians) of a rotation matrix.
-// |w| = 2 sin(angle) and tr - 1 = 2 cos(angle): the angle by atan2 (well
-// conditioned at both ends, where acos is not).
-Vec3 log_map(const Mat3& r) {
-  const double tr = r.m[0][0] + r.m[1][1] + r.m[2][2];
-  const Vec3 w{r.m[2][1] - r.m[1][2], r.m[0][2] - r.m[2][0], r.m[1][0] - r.m[0][1]};
-  const double sin2 = norm(w);
-  const double angle = std::atan2(sin2, tr - 1);
-  if (angle < 1e-6) return 0.5 * w;
-  if (kPi - angle < 1e-4) {
-    // Near a half turn: axis from the diagonal.
-    Vec3 axis{std::sqrt(std::max(0.0, (r.m[0][0] + 1) / 2)), std::sqrt(std::max(0.0, (r.m[1][1] + 1) / 2)),
-              std::sqrt(std::max(0.0, (r.m[2][2] + 1) / 2))};
-    if (r.m[0][1] + r.m[1][0] < 0) axis.y = -axis.y;
-    if (r.m[0][2] + r.m[2][0] < 0) axis.z = -axis.z;
-    return angle * axis;
-  }
-  return (angle / sin2) * w;
-}
-
 // Of v and its equivalents v + 2 pi k * axis, the one closest to `near`.
 Vec3 closest_equivalent(Vec3 v, Vec3 near) {
   const double a = norm(v);
@@ -60,6 +40,34 @@ Vec3 closest_equivalent(Vec3 v, Vec3 near) {
 }
 
 }  // namespace
+
+// |w| = 2 sin(angle) and tr - 1 = 2 cos(angle): the angle by atan2 (well
+// conditioned at both ends, where acos is not).
+Vec3 rotation_log(const Mat3& r) {
+  const double tr = r.m[0][0] + r.m[1][1] + r.m[2][2];
+  const Vec3 w{r.m[2][1] - r.m[1][2], r.m[0][2] - r.m[2][0], r.m[1][0] - r.m[0][1]};
+  const double sin2 = norm(w);
+  const double angle = std::atan2(sin2, tr - 1);
+  if (angle < 1e-6) return 0.5 * w;
+  if (kPi - angle < 1e-4) {
+    // Near a half turn R ~ 2 a a^T - I: the axis from the column of the
+    // largest diagonal entry (a_k^2 = (R_kk + 1) / 2, a_j = (R_kj + R_jk) /
+    // (4 a_k)), its sign from the antisymmetric part w (= 2 sin(angle) a).
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+      if (r.m[i][i] > r.m[k][k]) k = i;
+    double a[3];
+    a[k] = std::sqrt(std::max(0.0, (r.m[k][k] + 1) / 2));
+    for (int j = 0; j < 3; ++j)
+      if (j != k) a[j] = a[k] > 0 ? (r.m[k][j] + r.m[j][k]) / (4 * a[k]) : 0.0;
+    Vec3 axis{a[0], a[1], a[2]};
+    const double n = norm(axis);
+    if (n > 0) axis = (1.0 / n) * axis;
+    if (dot(axis, w) < 0) axis = -1.0 * axis;
+    return angle * axis;
+  }
+  return (angle / sin2) * w;
+}
 
 Clip extract(const Clip& clip, Kind kind) {
   if (!clip.skeleton()) throw Error("features need a clip with its skeleton");
@@ -111,7 +119,7 @@ Clip extract(const Clip& clip, Kind kind) {
       for (std::size_t d = 0; d < bone.dofs.size(); ++d)
         if (is_rotation(bone.dofs[d]))
           rotate_about_axis(r, dof_axis(bone.dofs[d]), row[static_cast<std::size_t>(bone.first_channel) + d] * to_rad);
-      Vec3 v = log_map(r);
+      Vec3 v = rotation_log(r);
       if (f > 0) v = closest_equivalent(v, previous[p]);
       previous[p] = v;
       for (int k = 0; k < 3; ++k) out[part.out + k] = static_cast<float>(rad2deg(v[k]));

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "mocap/clip.h"
+#include "mocap/math.h"
 
 namespace motiongen::features {
 
@@ -25,6 +26,10 @@ Kind kind_from_name(const std::string& s);  // throws Error
 
 // Feature clip (channel names like "lfemur.rx", or "lfemur.e0".."e2").
 Clip extract(const Clip& clip, Kind kind);
+
+// Axis-angle vector (radians, angle in [0, pi]) of a rotation matrix: the
+// expmap features' per-bone value before whole turns are unwrapped.
+Vec3 rotation_log(const Mat3& r);
 
 // Subtracts each channel's mean over the clip (in place): what is left is the
 // motion about the performer's own mean pose.

@@ -458,6 +458,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   }
   torch::optim::Adam opt(m.net->parameters(), torch::optim::AdamOptions(s.lr).weight_decay(s.weight_decay));
   std::vector<torch::Tensor> best, average;  // best epoch's weights; the running average (s.ema > 0)
+  long long average_steps = 0;                // optimiser steps averaged so far
   if (s.ema > 0)
     for (const auto& p : m.net->parameters()) average.push_back(p.detach().clone());
   double best_loss = std::numeric_limits<double>::infinity();
@@ -517,9 +518,14 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
       }
       auto params = m.net->parameters();
       for (std::size_t i = 0; i < best.size() && i < params.size(); ++i) best[i] = best[i].view(params[i].sizes());
+      if (j.value("ema", 0.0) != s.ema)
+        throw Error("checkpoint was made with weight-average decay " + std::to_string(j.value("ema", 0.0)) +
+                        ", not " + std::to_string(s.ema),
+                    resume);
       if (s.ema > 0) {
+        average_steps = j.at("average_steps").get<long long>();
         const auto& saved = j.at("average");
-        if (saved.size() != params.size()) throw Error("checkpoint was made without weight averaging", resume);
+        if (saved.size() != params.size()) throw Error("checkpoint was made with another model size", resume);
         for (std::size_t i = 0; i < params.size(); ++i) {
           const auto v = saved[i].get<std::vector<float>>();
           if (static_cast<long>(v.size()) != params[i].numel()) throw Error("checkpoint was made with another model size", resume);
@@ -546,7 +552,12 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
       if (s.ema > 0) {
         torch::NoGradGuard ng;
         auto params = m.net->parameters();
-        for (std::size_t i = 0; i < params.size(); ++i) average[i].mul_(s.ema).add_(params[i].detach(), 1.0 - s.ema);
+        // Warm-up: early steps weigh more (decay (1 + t) / (10 + t) until it
+        // reaches s.ema), so the average does not stay near the initial
+        // weights when the best epoch comes early.
+        ++average_steps;
+        const double decay = std::min(s.ema, (1.0 + static_cast<double>(average_steps)) / (10.0 + static_cast<double>(average_steps)));
+        for (std::size_t i = 0; i < params.size(); ++i) average[i].mul_(decay).add_(params[i].detach(), 1.0 - decay);
       }
       sum += loss.item<double>();
       ++batches;
@@ -614,6 +625,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
         const torch::Tensor c = t.contiguous();
         bj.push_back(std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel()));
       }
+      j["ema"] = s.ema;
       j["best"] = bj;
       if (s.ema > 0) {
         nlohmann::json aj = nlohmann::json::array();
@@ -622,6 +634,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
           aj.push_back(std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel()));
         }
         j["average"] = aj;
+        j["average_steps"] = average_steps;
       }
       const auto cbor = nlohmann::json::to_cbor(j);
       write_container(s.checkpoint, kCheckpoint, std::string(cbor.begin(), cbor.end()));

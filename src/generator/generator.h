@@ -92,7 +92,8 @@ struct Settings {
   bool mirror = false;
   // Decay per optimiser step of an exponential moving average of the weights
   // (Polyak averaging), which validation, the best epoch and the saved model
-  // use instead of the last step's weights; 0: off (the raw weights).
+  // use instead of the last step's weights; 0: off (the raw weights). The
+  // decay warms up as (1 + t) / (10 + t) over the first steps t.
   double ema = 0;
   std::string checkpoint;     // written (atomically) after every epoch; "" for none
   void validate() const;      // throws Error

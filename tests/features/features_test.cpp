@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "mocap/error.h"
 #include "mocap/motion_file.h"
@@ -75,6 +76,37 @@ TEST_F(RootHeadingData, ComposeRestoresTheAmcAnglesNearTheGivenOnes) {
     split.compose(h, row.data(), clip.angle_unit());
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(row[static_cast<std::size_t>(ch[k])], clip.at(f, ch[k]), 1e-3) << "frame " << f;
   }
+}
+
+// Rodrigues: the rotation by `angle` about the unit `axis`.
+Mat3 axis_angle(Vec3 axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
+  const double x = axis.x, y = axis.y, z = axis.z;
+  Mat3 r;
+  r.m = {{{t * x * x + c, t * x * y - s * z, t * x * z + s * y},
+          {t * x * y + s * z, t * y * y + c, t * y * z - s * x},
+          {t * x * z - s * y, t * y * z + s * x, t * z * z + c}}};
+  return r;
+}
+
+// The log map inverts Rodrigues for every axis, small angles and angles
+// within 1e-4 of a half turn included (where the axis comes from the
+// symmetric part: axes in the y-z plane once came back with a wrong sign).
+TEST(RotationLog, InvertsAxisAngleUpToAHalfTurn) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g;
+  std::vector<Vec3> axes = {{0, 0.6, -0.8}, {0.6, 0, -0.8}, {0.6, -0.8, 0}, {1, 0, 0}, {0, 0, -1}};
+  for (int i = 0; i < 40; ++i) {
+    const Vec3 v{g(rng), g(rng), g(rng)};
+    axes.push_back((1.0 / norm(v)) * v);
+  }
+  for (const Vec3& axis : axes)
+    for (double angle : {1e-8, 0.3, 2.0, kPi - 1e-3, kPi - 5e-5, kPi - 1e-7}) {
+      const Vec3 w = rotation_log(axis_angle(axis, angle));
+      const Vec3 want = angle * axis;
+      EXPECT_LT(norm(w - want), 1e-6) << "axis " << axis.x << " " << axis.y << " " << axis.z << " angle " << angle
+                                       << ": got " << w.x << " " << w.y << " " << w.z;
+    }
 }
 
 TEST(RootHeading, ARootWithoutThreeRotationsIsRefused) {

@@ -349,6 +349,9 @@ TEST_F(TinyWalk, ResumeFromACheckpointGivesTheUninterruptedResult) {
       plain.checkpoint = ::testing::TempDir() + "/walk-plain.ckpt";
       train(*clips_, "walk", plain);
       EXPECT_THROW(train(*clips_, "walk", s, nullptr, {}, plain.checkpoint), Error);
+      Settings without = s;  // nor one made with it without it
+      without.ema = 0;
+      EXPECT_THROW(train(*clips_, "walk", without, nullptr, {}, first.checkpoint), Error);
     }
   }
   EXPECT_NE(generated[0], generated[1]) << "the averaged weights are the raw ones";
