@@ -411,13 +411,13 @@ int run_reproduce(const ReproduceArgs& a) {
   // The ingredients aimed at new performers, on the slow walks of new subjects:
   // the slow-walk recipe with one switched off.
   if (!slow_parts.empty() && !slow_test.empty() && c.mode != "quick")
-    for (const auto& [tag, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
-             {"world-root", {"--root-frame", "world", "--tempo", "0.8,1,1.25", "--mirror", "1", "--window", "120", "--lr", "3e-4"}},
-             {"no-tempo", {"--mirror", "1", "--window", "120", "--lr", "3e-4"}},
-             {"no-mirror", {"--tempo", "0.8,1,1.25", "--window", "120", "--lr", "3e-4"}},
-             {"short-window", {"--tempo", "0.8,1,1.25", "--mirror", "1"}}}) {
+    for (const auto& [tag, pieces] : std::vector<std::pair<std::string, std::vector<std::vector<std::string>>>>{
+             {"world-root", {{"--root-frame", "world"}, tempo_copies, mirror_copies, slow_recipe}},
+             {"no-tempo", {mirror_copies, slow_recipe}},
+             {"no-mirror", {tempo_copies, slow_recipe}},
+             {"short-window", {tempo_copies, mirror_copies}}}) {
       train("ablation-slow-" + tag, "ablation: slow walk residual, " + tag, DM, "slow walk", slow_parts, M + "slow-walk-" + tag + ".gen", "residual", S, bm, 2, H, 0);
-      with(extra);
+      for (const auto& piece : pieces) with(piece);
       gen_eval("goal-slow-" + tag, "ablation: slow walks of other subjects, " + tag, M + "slow-walk-" + tag + ".gen", ctx.manifest, "slow walk", slow_test, 120, "50,100,200", "ablation-slow-" + tag);
     }
   // Table 4: the last 30 % of the long takes.

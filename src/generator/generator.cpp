@@ -142,13 +142,35 @@ namespace {
 
 // The running mean of the heading (RootFrame::heading): an exponential mean
 // with a time constant of `seconds`, at the features' rate.
+// A checkpoint's list of tensors as float arrays, and back (shaped like
+// `like`; a different count or size is another model's checkpoint).
+nlohmann::json tensors_json(const std::vector<torch::Tensor>& ts) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& t : ts) {
+    const torch::Tensor c = t.contiguous();
+    out.push_back(std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel()));
+  }
+  return out;
+}
+std::vector<torch::Tensor> tensors_from_json(const nlohmann::json& j, const std::vector<torch::Tensor>& like,
+                                             const std::string& path) {
+  if (j.size() != like.size()) throw Error("checkpoint was made with another model size", path);
+  std::vector<torch::Tensor> out;
+  for (std::size_t i = 0; i < like.size(); ++i) {
+    const auto v = j[i].get<std::vector<float>>();
+    if (static_cast<long>(v.size()) != like[i].numel()) throw Error("checkpoint was made with another model size", path);
+    out.push_back(torch::from_blob(const_cast<float*>(v.data()), like[i].sizes(), torch::kFloat).clone());
+  }
+  return out;
+}
+
 double heading_alpha(double fps, double seconds) { return 1.0 - std::exp(-1.0 / (fps * seconds)); }
 
 // Generator features; for RootFrame::heading also the running mean heading
 // before each frame (`mean_before`, degrees) and after the last one
-// (`mean_after`).
+// (`mean_after`), and the world-frame features of the same clip (`world`).
 Clip features_of(const Clip& clip, RootFrame root, double heading_seconds, std::vector<double>* mean_before = nullptr,
-                 double* mean_after = nullptr) {
+                 double* mean_after = nullptr, Clip* world = nullptr) {
   const Clip rot = features::extract(clip, features::Kind::euler);
   const int tx = clip.find_channel("root.tx"), ty = clip.find_channel("root.ty"), tz = clip.find_channel("root.tz");
   if (tx < 0 || ty < 0 || tz < 0) throw Error("generator features need the root's tx ty tz channels");
@@ -167,6 +189,11 @@ Clip features_of(const Clip& clip, RootFrame root, double heading_seconds, std::
     out[F - 3] = clip.at(b, tx) - clip.at(a, tx);
     out[F - 2] = clip.at(b, tz) - clip.at(a, tz);
     out[F - 1] = clip.at(f, ty);
+  }
+  if (world) {
+    std::vector<std::string> world_names = rot.channel_names();
+    world_names.insert(world_names.end(), {"root.vx", "root.vz", "root.height"});
+    *world = Clip(clip.skeleton(), std::move(world_names), clip.fps(), d, clip.angle_unit());
   }
   if (heading && !clip.has_full_layout()) throw Error("heading-relative features need the clip's full skeleton layout");
   if (heading && clip.frames() > 0) {
@@ -365,8 +392,10 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
                                                     fps);
         for (int phase = 0; phase < s.rate_step; ++phase) {
           const Clip part = subsample(played, s.rate_step, phase);
-          series.push_back({c.id, generator_features(part, s.root, s.heading_seconds)});
-          if (s.root != RootFrame::world) world.push_back({c.id, generator_features(part)});
+          Clip world_part;
+          series.push_back({c.id, features_of(part, s.root, s.heading_seconds, nullptr, nullptr,
+                                              s.root != RootFrame::world ? &world_part : nullptr)});
+          if (s.root != RootFrame::world) world.push_back({c.id, std::move(world_part)});
         }
       }
     }
@@ -511,26 +540,16 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
       std::iota(idx.begin(), idx.end(), 0);
       const auto order_saved = j.at("order").get<std::vector<int>>();
       if (order_saved.size() == idx.size()) idx = order_saved;
+      const auto params = m.net->parameters();
       best.clear();
-      for (const auto& t : j.at("best")) {
-        const auto v = t.get<std::vector<float>>();
-        best.push_back(torch::from_blob(const_cast<float*>(v.data()), {static_cast<long>(v.size())}, torch::kFloat).clone());
-      }
-      auto params = m.net->parameters();
-      for (std::size_t i = 0; i < best.size() && i < params.size(); ++i) best[i] = best[i].view(params[i].sizes());
+      if (!j.at("best").empty()) best = tensors_from_json(j.at("best"), params, resume);
       if (j.value("ema", 0.0) != s.ema)
         throw Error("checkpoint was made with weight-average decay " + std::to_string(j.value("ema", 0.0)) +
                         ", not " + std::to_string(s.ema),
                     resume);
       if (s.ema > 0) {
         average_steps = j.at("average_steps").get<long long>();
-        const auto& saved = j.at("average");
-        if (saved.size() != params.size()) throw Error("checkpoint was made with another model size", resume);
-        for (std::size_t i = 0; i < params.size(); ++i) {
-          const auto v = saved[i].get<std::vector<float>>();
-          if (static_cast<long>(v.size()) != params[i].numel()) throw Error("checkpoint was made with another model size", resume);
-          average[i] = torch::from_blob(const_cast<float*>(v.data()), params[i].sizes(), torch::kFloat).clone();
-        }
+        average = tensors_from_json(j.at("average"), params, resume);
       }
     } catch (const nlohmann::json::exception& e) {
       throw Error(std::string("corrupt generator checkpoint: ") + e.what(), resume);
@@ -620,20 +639,10 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
       const torch::Tensor st = at::detail::getDefaultCPUGenerator().get_state();
       j["torch_rng"] = nlohmann::json::binary(std::vector<std::uint8_t>(st.data_ptr<std::uint8_t>(), st.data_ptr<std::uint8_t>() + st.numel()));
       j["order"] = idx;
-      nlohmann::json bj = nlohmann::json::array();
-      for (const auto& t : best) {
-        const torch::Tensor c = t.contiguous();
-        bj.push_back(std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel()));
-      }
+      j["best"] = tensors_json(best);
       j["ema"] = s.ema;
-      j["best"] = bj;
       if (s.ema > 0) {
-        nlohmann::json aj = nlohmann::json::array();
-        for (const auto& t : average) {
-          const torch::Tensor c = t.contiguous();
-          aj.push_back(std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel()));
-        }
-        j["average"] = aj;
+        j["average"] = tensors_json(average);
         j["average_steps"] = average_steps;
       }
       const auto cbor = nlohmann::json::to_cbor(j);
