@@ -67,6 +67,21 @@ int main(int argc, char** argv) {
                 "(best of %d, one thread; features %.3f ms of it); goal <= 1 ms: %s\n",
                 cfg.name, features, model.sets(), model.styles.size(), model.crucial_channels.size(), (480 - s.window) / s.stride + 1,
                 s.window, best * 1e3, reps, best_features * 1e3, best <= 1e-3 ? "met" : "NOT met");
+    // A clip shorter than a window is one sample; with crops it is compared
+    // with the shorter templates at every shift: the longest such clip.
+    const Clip* shortest_long = nullptr;
+    for (const auto& c : clips)
+      if (c.clip.frames() < s.window && (!shortest_long || c.clip.frames() > shortest_long->frames())) shortest_long = &c.clip;
+    if (shortest_long) {
+      double best_short = 1e30;
+      for (int r = 0; r < reps; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        votes += discriminator::recognize(model, *shortest_long, 1).votes[0];
+        best_short = std::min(best_short, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+      std::printf("%-7s %-6s features: %d-frame clip (shorter than a window; short clips: %s): %.3f ms\n", cfg.name,
+                  features, shortest_long->frames(), model.short_clips.c_str(), best_short * 1e3);
+    }
   }
   return 0;
 }

@@ -24,6 +24,7 @@ namespace d = discriminator;
 struct TrainArgs {
   std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler";
   int window = discriminator::Settings{}.window, stride = discriminator::Settings{}.stride, threads = 0, band = 3, templates = discriminator::Settings{}.templates_per_style;
+  std::string short_crop = "auto";
   bool full_band = false, center = false;
   double threshold = 0.995;
   std::string crucial_by = "training";
@@ -50,6 +51,7 @@ int run_train(const TrainArgs& a) {
   s.features = features::kind_from_name(a.features);
   s.crucial_threshold = a.threshold;
   s.templates_per_style = a.templates;
+  s.short_crop = discriminator::parse_short_crop(a.short_crop);
   s.center = a.center;
   s.crucial_by = a.crucial_by == "out-of-fold" ? d::CrucialBy::out_of_fold : d::CrucialBy::training;
   s.threads = a.threads;
@@ -76,6 +78,7 @@ int run_train(const TrainArgs& a) {
                 model.paper_threshold_per_window(), model.crucial_channels.size());
   std::printf("calibrated rule: novelty (distance / vote share) <= %.4f, %s\n", model.novelty_limit,
               model.calibration.c_str());
+  std::printf("clips shorter than a window: %s\n", model.short_clips.c_str());
   std::printf("wrote %s\n", a.out.c_str());
   return 0;
 }
@@ -184,6 +187,8 @@ int run_show(const ShowArgs& a) {
   j["novelty_limit"] = m.novelty_limit;
   j["templates_per_style"] = m.settings.templates_per_style;
   j["template_sets"] = m.sets();
+  j["short_crop"] = m.settings.short_crop;
+  j["short_clips"] = m.short_clips;
   nlohmann::json acc = nlohmann::json::object();
   for (std::size_t c = 0; c < m.channels.size(); ++c) acc[m.channels[c]] = m.channel_accuracy[c];
   j["dof_accuracy"] = acc;
@@ -210,6 +215,7 @@ int run_show(const ShowArgs& a) {
       std::printf("%-16s %8.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], crucial ? "crucial" : "");
   }
   std::printf("crucial joints: %s\n", m.crucial_rule.c_str());
+  std::printf("clips shorter than a window: %s\n", m.short_clips.c_str());
   return 0;
 }
 
@@ -234,6 +240,9 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   train->add_option("--window", t->window, "window length in frames (default 240)")->check(CLI::PositiveNumber);
   train->add_option("--stride", t->stride, "frames between windows (default 120)")->check(CLI::PositiveNumber);
   train->add_option("--band", t->band, "DTW band radius in frames (default 3)")->check(CLI::NonNegativeNumber);
+  train->add_option("--short-crop", t->short_crop,
+                    "clips shorter than a window: templates from crops of N frames, compared at every shift; 0: whole clips "
+                 "along the diagonal; auto (default): both, the one better out of fold");
   train->add_flag("--full-band", t->full_band, "classic DTW without a band");
   train->add_option("--crucial-threshold", t->threshold, "Alg. 2 accuracy threshold (default 0.995)");
   train->add_option("--crucial-by", t->crucial_by, "rank DOF for Alg. 2 on the training windows (the paper) or held-out ones")

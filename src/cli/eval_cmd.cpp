@@ -27,6 +27,7 @@ struct EvalArgs {
   unsigned seed = 1;
   int repeats = 10, threads = 0, window = discriminator::Settings{}.window, stride = discriminator::Settings{}.stride, band = 3, min_crucial = 17,
       templates = discriminator::Settings{}.templates_per_style;
+  std::string short_crop = "auto";
   bool center = discriminator::Settings{}.center;
   std::string crucial_by = "training";
   double crucial_threshold = 0.995;
@@ -124,6 +125,7 @@ int run_eval(const EvalArgs& a) {
   s.crucial_threshold = a.crucial_threshold;
   s.min_crucial_joints = a.min_crucial;
   s.templates_per_style = a.templates;
+  s.short_crop = discriminator::parse_short_crop(a.short_crop);
   s.center = a.center;
   s.crucial_by = a.crucial_by == "out-of-fold" ? discriminator::CrucialBy::out_of_fold : discriminator::CrucialBy::training;
   std::vector<eval::Split> splits;
@@ -243,6 +245,10 @@ void add_eval(CLI::App& app, Registry& registry) {
   ed->add_option("--window", a->window, "window frames");
   ed->add_option("--stride", a->stride, "stride frames");
   ed->add_option("--band", a->band, "DTW band radius (default 3)");
+  ed->add_option("--short-crop", a->short_crop,
+                 "clips shorter than a window: templates from crops of N frames, compared at every shift (default 96; 0 = "
+                 "whole clips along the diagonal)")
+      ->check(CLI::NonNegativeNumber);
   ed->add_option("--crucial-threshold", a->crucial_threshold, "Alg. 2 threshold (default 0.995)");
   ed->add_option("--min-crucial", a->min_crucial, "joints taken when too few reach the threshold (default 17)");
   ed->add_option("--threads", a->threads, "threads (default: all cores)");

@@ -3,7 +3,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <numeric>
@@ -15,6 +17,20 @@
 namespace motiongen::discriminator {
 
 std::string method_name(TemplateMethod m) { return m == TemplateMethod::paper ? "paper" : "dba"; }
+int parse_short_crop(const std::string& text) {
+  if (text == "auto") return Settings::kAutoShortCrop;
+  std::size_t used = 0;
+  int v = -2;
+  try {
+    v = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || used != text.size() || v < 0 || v == 1)
+    throw Error("--short-crop must be auto, 0 or a frame count of at least 2 (got '" + text + "')");
+  return v;
+}
+
 std::string rule_name(Rule r) { return r == Rule::paper ? "paper" : "calibrated"; }
 
 void Settings::validate() const {
@@ -26,6 +42,9 @@ void Settings::validate() const {
   if (dba_iterations < 1) throw Error("DBA iterations must be >= 1");
   if (templates_per_style < 1) throw Error("templates per style must be >= 1");
   if (max_clustered_windows < 2) throw Error("max clustered windows must be >= 2");
+  if (short_crop < kAutoShortCrop || short_crop == 1)
+    throw Error("short crop must be auto, 0 (off) or at least 2 frames");
+  if (short_crop_stride < 1) throw Error("short crop stride must be at least 1 frame");
   if (calibration_folds < 2) throw Error("calibration folds must be >= 2");
   if (!(target_false_reject > 0 && target_false_reject < 1)) throw Error("target false-reject rate must be in (0, 1)");
 }
@@ -40,26 +59,57 @@ struct Sample {
   int style = -1;
   int start = 0;
   int len = 0;
+  bool whole = false;  // a clip shorter than the window: compared at every shift (Settings::short_crop)
   std::vector<float> data;
   const float* channel(int c) const { return data.data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(len); }
 };
 
+Sample make_sample(const ClipView& w, int clip_index, int style) {
+  Sample smp;
+  smp.clip = clip_index;
+  smp.style = style;
+  smp.start = w.start;
+  smp.len = w.frames;
+  smp.data.resize(static_cast<std::size_t>(w.frames) * static_cast<std::size_t>(w.channels));
+  for (int t = 0; t < w.frames; ++t)
+    for (int c = 0; c < w.channels; ++c)
+      smp.data[static_cast<std::size_t>(c) * static_cast<std::size_t>(w.frames) + static_cast<std::size_t>(t)] = w.at(t, c);
+  return smp;
+}
+
+// The samples a clip is recognised by: its windows, or the whole clip when
+// it is shorter than a window.
 std::vector<Sample> cut_samples(const Clip& features, int clip_index, int style, const Settings& s) {
   std::vector<Sample> out;
   for (const ClipView& w : windows(features, s.window, s.stride)) {
-    Sample smp;
-    smp.clip = clip_index;
-    smp.style = style;
-    smp.start = w.start;
-    smp.len = w.frames;
-    smp.data.resize(static_cast<std::size_t>(w.frames) * static_cast<std::size_t>(w.channels));
-    for (int t = 0; t < w.frames; ++t)
-      for (int c = 0; c < w.channels; ++c)
-        smp.data[static_cast<std::size_t>(c) * static_cast<std::size_t>(w.frames) + static_cast<std::size_t>(t)] = w.at(t, c);
-    out.push_back(std::move(smp));
+    out.push_back(make_sample(w, clip_index, style));
+    out.back().whole = s.short_crop > 0 && features.frames() < s.window;
   }
   return out;
 }
+
+// The samples templates are built from: the windows, except that a clip
+// shorter than the window gives crops of short_crop frames every
+// short_crop_stride frames (the whole clip when it is not longer than that).
+std::vector<Sample> template_samples(const Clip& features, int clip_index, int style, const Settings& s) {
+  if (s.short_crop <= 0 || features.frames() >= s.window || features.frames() <= s.short_crop)
+    return cut_samples(features, clip_index, style, s);
+  std::vector<Sample> out;
+  for (const ClipView& w : windows(features, s.short_crop, s.short_crop_stride)) out.push_back(make_sample(w, clip_index, style));
+  return out;
+}
+
+// Shifts of a template of length m along a whole-clip sample of length n
+// (n > m): 0, step, 2 step, ... and n - m.
+template <class F>
+void for_each_shift(int n, int m, int step, F&& f) {
+  for (int s = 0; s < n - m; s += step) f(s);
+  f(n - m);
+}
+bool shifts(const Sample& smp, int template_len, const dtw::Band& band) {
+  return smp.whole && !band.full && smp.len > template_len;
+}
+int shift_step(const dtw::Band& band) { return band.radius + 1; }
 
 std::string joint_of(const std::string& channel) { return channel.substr(0, channel.find('.')); }
 
@@ -187,19 +237,46 @@ TemplateSets build_templates(const std::vector<const Sample*>& samples, int styl
   return out;
 }
 
-// Distances of one sample to every (set, channel-in-list) template:
-// out[k * sets + set] for channels[k].
+// Per-cell distances (DTW over the sum of the two lengths) of one sample to
+// every (set, channel-in-list) template: out[k * sets + set] for channels[k].
+// A whole-clip sample longer than a template: the smallest over its shifts.
 void sample_distances(const Sample& smp, const SetsView& ts, int channels, const std::vector<int>& which,
-                      const dtw::Band& band, int threads, std::vector<dtw::Pair>& pairs, std::vector<float>& out) {
+                      const dtw::Band& band, int threads, std::vector<dtw::Pair>& pairs, std::vector<int>& owner,
+                      std::vector<float>& d, std::vector<float>& out) {
   const std::size_t T = ts.style.size();
   pairs.clear();
-  for (int c : which)
+  owner.clear();
+  for (std::size_t k = 0; k < which.size(); ++k)
     for (std::size_t set = 0; set < T; ++set) {
-      const auto& t = ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)];
-      pairs.push_back({smp.channel(c), smp.len, t.data(), static_cast<int>(t.size())});
+      const auto& t = ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(which[k])];
+      const int m = static_cast<int>(t.size());
+      const float* q = smp.channel(which[k]);
+      const int o = static_cast<int>(k * T + set);
+      if (shifts(smp, m, band)) {
+        for_each_shift(smp.len, m, shift_step(band), [&](int sh) {
+          pairs.push_back({q + sh, m, t.data(), m});
+          owner.push_back(o);
+        });
+      } else {
+        pairs.push_back({q, smp.len, t.data(), m});
+        owner.push_back(o);
+      }
     }
-  out.resize(pairs.size());
-  dtw::batch_distances(pairs, band, out.data(), threads);
+  d.resize(pairs.size());
+  dtw::batch_distances(pairs, band, d.data(), threads);
+  out.assign(which.size() * T, std::numeric_limits<float>::infinity());
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    float& o = out[static_cast<std::size_t>(owner[p])];
+    o = std::min(o, d[p] / static_cast<float>(pairs[p].n + pairs[p].m));
+  }
+}
+
+// What a DOF's vote compares: the summed cost along the warping path (Eq. 1),
+// i.e. the per-cell distance times the two lengths — for a shifted
+// comparison as if it spanned the whole sample. (Per-cell distances in votes
+// measured worse on HDM05: 88.7 vs 93.8 % accepted.)
+float vote_cost(float per_cell, const Sample& smp, const std::vector<float>& tmpl) {
+  return per_cell * static_cast<float>(smp.len + static_cast<int>(tmpl.size()));
 }
 
 struct ClipScore {
@@ -231,25 +308,33 @@ void packed_sample_distances(const Sample& smp, const PackedTemplates& packed, c
     const float* ch = smp.channel(crucial[j % H]);
     for (std::size_t t = 0; t < len; ++t) rows[t * width + j] = ch[t];
   }
-  out.resize(H * T);
+  out.assign(H * T, std::numeric_limits<float>::infinity());
   const float* a[dtw::kMaxBlocks];
   const dtw::LaneBlock* blocks[dtw::kMaxBlocks];
   float d[dtw::kMaxBlocks * L];
   for (const PackedTemplates::Group& g : packed.groups) {
     const std::size_t pairs = g.sets.size() * H, nb = g.blocks.size();
+    const bool shifted = shifts(smp, g.length, band);
+    const int n = shifted ? g.length : smp.len;
+    const float norm = static_cast<float>(n + g.length);
     for (std::size_t b0 = 0; b0 < nb; b0 += dtw::kMaxBlocks) {
       const std::size_t k = std::min<std::size_t>(dtw::kMaxBlocks, nb - b0);
-      for (std::size_t q = 0; q < k; ++q) {
-        blocks[q] = &g.blocks[b0 + q];
-        a[q] = rows.data() + ((b0 + q) * L) % H;
-      }
-      dtw::lane_distances(a, static_cast<std::ptrdiff_t>(width), smp.len, blocks, static_cast<int>(k), band, ws, d);
-      for (std::size_t q = 0; q < k; ++q)
-        for (std::size_t l = 0; l < L; ++l) {
-          const std::size_t pair = (b0 + q) * L + l;
-          if (pair >= pairs) break;
-          out[(pair % H) * T + static_cast<std::size_t>(g.sets[pair / H])] = d[q * L + l];
-        }
+      for (std::size_t q = 0; q < k; ++q) blocks[q] = &g.blocks[b0 + q];
+      auto run = [&](int sh) {
+        for (std::size_t q = 0; q < k; ++q) a[q] = rows.data() + static_cast<std::size_t>(sh) * width + ((b0 + q) * L) % H;
+        dtw::lane_distances(a, static_cast<std::ptrdiff_t>(width), n, blocks, static_cast<int>(k), band, ws, d);
+        for (std::size_t q = 0; q < k; ++q)
+          for (std::size_t l = 0; l < L; ++l) {
+            const std::size_t pair = (b0 + q) * L + l;
+            if (pair >= pairs) break;
+            float& o = out[(pair % H) * T + static_cast<std::size_t>(g.sets[pair / H])];
+            o = std::min(o, d[q * L + l] / norm);
+          }
+      };
+      if (shifted)
+        for_each_shift(smp.len, g.length, shift_step(band), run);
+      else
+        run(0);
     }
   }
 }
@@ -264,27 +349,28 @@ ClipScore score_samples(const std::vector<const Sample*>& samples, const SetsVie
   cs.votes.assign(S, 0);
   std::vector<double> dist_sum(S, 0.0), set_dist(T), style_dist(S);
   std::vector<dtw::Pair> pairs;
-  std::vector<float> d;
+  std::vector<int> owner;
+  std::vector<float> raw, d;
   std::vector<float> rows;
   dtw::LaneWorkspace ws;
   for (const Sample* smp : samples) {
     if (packed)
       packed_sample_distances(*smp, *packed, crucial, band, rows, ws, d);
     else
-      sample_distances(*smp, ts, channels, crucial, band, threads, pairs, d);
+      sample_distances(*smp, ts, channels, crucial, band, threads, pairs, owner, raw, d);
     WindowVotes wv;
     wv.start = smp->start;
     wv.votes.assign(S, 0);
     std::fill(set_dist.begin(), set_dist.end(), 0.0);
+    auto vc = [&](std::size_t k, std::size_t set) {
+      return vote_cost(d[k * T + set], *smp, ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(crucial[k])]);
+    };
     for (std::size_t k = 0; k < crucial.size(); ++k) {
       std::size_t best = 0;
       for (std::size_t set = 1; set < T; ++set)
-        if (d[k * T + set] < d[k * T + best]) best = set;
+        if (vc(k, set) < vc(k, best)) best = set;
       ++wv.votes[static_cast<std::size_t>(ts.style[best])];
-      for (std::size_t set = 0; set < T; ++set) {
-        const auto& t = ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(crucial[k])];
-        set_dist[set] += d[k * T + set] / static_cast<double>(smp->len + static_cast<int>(t.size()));
-      }
+      for (std::size_t set = 0; set < T; ++set) set_dist[set] += d[k * T + set];
     }
     // A style's distance in this window: its nearest template set.
     std::fill(style_dist.begin(), style_dist.end(), std::numeric_limits<double>::infinity());
@@ -467,9 +553,59 @@ Clip model_features(const Model& model, const Clip& clip) {
   return f;
 }
 
+namespace {
+Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::string>& styles, const Settings& settings,
+                const Progress& progress);
+}
+
 Model train(const std::vector<TrainingClip>& input, const std::vector<std::string>& styles, const Settings& settings,
             const Progress& progress) {
   settings.validate();
+  if (settings.short_crop != Settings::kAutoShortCrop) {
+    Model m = train_one(input, styles, settings, progress);
+    m.short_clips = settings.short_crop > 0 ? "crops of " + std::to_string(settings.short_crop) + " frames (asked)"
+                                            : "whole clips (asked)";
+    return m;
+  }
+  // Auto: only clips shorter than a window care.
+  bool any_short = false;
+  for (const TrainingClip& tc : input)
+    any_short = any_short || (std::find(styles.begin(), styles.end(), tc.style) != styles.end() && tc.clip.frames() < settings.window);
+  Settings off = settings;
+  off.short_crop = 0;
+  if (!any_short) {
+    Model m = train_one(input, styles, off, progress);
+    m.short_clips = "no training clip is shorter than a window";
+    return m;
+  }
+  Settings on = settings;
+  on.short_crop = Settings::kAutoShortCropFrames;
+  auto say = [&](const std::string& msg) {
+    if (progress) progress(msg);
+  };
+  say("clips shorter than a window: training with crops of " + std::to_string(on.short_crop) + " frames and with whole clips");
+  Model cropped = train_one(input, styles, on, progress);
+  Model whole = train_one(input, styles, off, progress);
+  const auto rate = [](const Model& m) {
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.3f", m.oof_ratio);
+    return std::to_string(m.oof_correct) + "/" + std::to_string(m.oof_clips) +
+           " out-of-fold clips named right, own/other distance " + ratio;
+  };
+  const bool crop = cropped.oof_correct != whole.oof_correct ? cropped.oof_correct > whole.oof_correct
+                                                             : cropped.oof_ratio < whole.oof_ratio;
+  Model& kept = crop ? cropped : whole;
+  kept.short_clips = (crop ? "crops of " + std::to_string(on.short_crop) + " frames (auto: " + rate(cropped) +
+                                 ", whole clips " + rate(whole) + ")"
+                           : "whole clips (auto: " + rate(whole) + ", crops of " + std::to_string(on.short_crop) +
+                                 " frames " + rate(cropped) + ")");
+  say("kept " + kept.short_clips);
+  return std::move(kept);
+}
+
+namespace {
+Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::string>& styles, const Settings& settings,
+                const Progress& progress) {
   if (styles.size() < 2) throw Error("a discriminator needs at least two styles");
   auto say = [&](const std::string& m) {
     if (progress) progress(m);
@@ -501,22 +637,25 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   std::vector<const Clip*> ptrs;
   for (const Clip& c : feats) ptrs.push_back(&c);
   model.normalizer.fit(ptrs);
-  std::vector<Sample> samples;
+  std::vector<Sample> samples, material;  // recognised by / templates built from
   for (std::size_t i = 0; i < feats.size(); ++i) {
     model.normalizer.apply(feats[i]);
-    auto cut = cut_samples(feats[i], static_cast<int>(i), clip_style[i], settings);
-    for (auto& s : cut) samples.push_back(std::move(s));
+    for (auto& s : cut_samples(feats[i], static_cast<int>(i), clip_style[i], settings)) samples.push_back(std::move(s));
+    for (auto& s : template_samples(feats[i], static_cast<int>(i), clip_style[i], settings)) material.push_back(std::move(s));
   }
   model.training_clips = static_cast<int>(feats.size());
   model.training_windows = static_cast<int>(samples.size());
   const int S = static_cast<int>(styles.size());
   const int C = static_cast<int>(model.channels.size());
   say("templates (" + method_name(settings.method) + "): " + std::to_string(S) + " styles x " + std::to_string(C) +
-      " DOF from " + std::to_string(samples.size()) + " windows of " + std::to_string(feats.size()) + " clips");
-  std::vector<const Sample*> all;
+      " DOF from " + std::to_string(material.size()) + " windows" +
+      (material.size() != samples.size() ? " (clips shorter than a window as crops of " + std::to_string(settings.short_crop) + " frames)" : "") +
+      " of " + std::to_string(feats.size()) + " clips");
+  std::vector<const Sample*> all, all_material;
   for (const Sample& s : samples) all.push_back(&s);
+  for (const Sample& s : material) all_material.push_back(&s);
   {
-    TemplateSets ts = build_templates(all, S, C, settings);
+    TemplateSets ts = build_templates(all_material, S, C, settings);
     model.templates = std::move(ts.templates);
     model.template_style = std::move(ts.style);
   }
@@ -556,7 +695,9 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   for (int k = 0; k < folds; ++k) {
     std::vector<const Sample*> train_part;
     for (const Sample& smp : samples)
-      (fold[static_cast<std::size_t>(smp.clip)] == k ? fold_held[static_cast<std::size_t>(k)] : train_part).push_back(&smp);
+      if (fold[static_cast<std::size_t>(smp.clip)] == k) fold_held[static_cast<std::size_t>(k)].push_back(&smp);
+    for (const Sample& smp : material)
+      if (fold[static_cast<std::size_t>(smp.clip)] != k) train_part.push_back(&smp);
     if (!fold_held[static_cast<std::size_t>(k)].empty()) fold_sets[static_cast<std::size_t>(k)] = build_templates(train_part, S, C, settings);
   }
 
@@ -567,14 +708,19 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   std::iota(every.begin(), every.end(), 0);
   auto count_correct = [&](const std::vector<const Sample*>& which, const SetsView& sets, std::vector<long>& correct) {
     std::vector<dtw::Pair> pairs;
-    std::vector<float> d;
+    std::vector<int> owner;
+    std::vector<float> raw, d;
     const std::size_t T = sets.style.size();
     for (const Sample* smp : which) {
-      sample_distances(*smp, sets, C, every, settings.band(), thread_count(settings.threads), pairs, d);
+      sample_distances(*smp, sets, C, every, settings.band(), thread_count(settings.threads), pairs, owner, raw, d);
+      auto vc = [&](int c, std::size_t set) {
+        return vote_cost(d[static_cast<std::size_t>(c) * T + set], *smp,
+                         sets.templates[set * static_cast<std::size_t>(C) + static_cast<std::size_t>(c)]);
+      };
       for (int c = 0; c < C; ++c) {
         std::size_t best = 0;
         for (std::size_t set = 1; set < T; ++set)
-          if (d[static_cast<std::size_t>(c) * T + set] < d[static_cast<std::size_t>(c) * T + best]) best = set;
+          if (vc(c, set) < vc(c, best)) best = set;
         if (sets.style[best] == smp->style) ++correct[static_cast<std::size_t>(c)];
       }
     }
@@ -651,10 +797,20 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
     for (const auto& [clip, smps] : held) {
       const ClipScore cs = score_samples(smps, fold_sets[static_cast<std::size_t>(k)], S, C, model.crucial_channels,
                                          settings.band(), thread_count(settings.threads));
+      ++model.oof_clips;
+      {
+        const std::size_t own = static_cast<std::size_t>(clip_style[static_cast<std::size_t>(clip)]);
+        double other = std::numeric_limits<double>::infinity();
+        for (std::size_t st = 0; st < cs.style_distance.size(); ++st)
+          if (st != own) other = std::min(other, cs.style_distance[st]);
+        model.oof_ratio += cs.style_distance[own] / std::max(other, 1e-12);
+      }
       if (cs.nearest != clip_style[static_cast<std::size_t>(clip)]) continue;
+      ++model.oof_correct;
       scores.push_back(novelty(cs.nearest_distance, cs.nearest_agreement));
     }
   }
+  if (model.oof_clips > 0) model.oof_ratio /= model.oof_clips;
   if (scores.empty()) throw Error("calibration: no out-of-fold clip was named correctly; more training clips are needed");
   // One limit: the (1 - target) quantile of the out-of-fold novelty scores
   // of correctly named clips, with a 10 % margin (out-of-fold data is small
@@ -667,6 +823,7 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   pack_templates(model);
   return model;
 }
+}  // namespace
 
 std::uint64_t packing_fingerprint(const Model& model) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a over 64-bit words

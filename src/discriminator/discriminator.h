@@ -23,6 +23,8 @@ enum class Rule { paper, calibrated };
 // built without their clip (the calibration folds).
 enum class CrucialBy { training, out_of_fold };
 std::string method_name(TemplateMethod m);
+// "auto" (Settings::kAutoShortCrop), "0" or a frame count >= 2; throws Error.
+int parse_short_crop(const std::string& text);
 std::string rule_name(Rule r);
 
 struct Settings {
@@ -46,6 +48,24 @@ struct Settings {
   // At most this many windows of one style are clustered (evenly spaced, to
   // bound the pairwise DTW cost); every other window joins its nearest medoid.
   int max_clustered_windows = 600;
+  // Clips shorter than the window (one sample each; CMU's runs are 128-175
+  // frames, about 1.5 gait cycles, starting at any phase). With short_crop
+  // > 0 their templates are built from crops of this many frames taken every
+  // short_crop_stride frames (so template sets can settle on different
+  // phases), and such a clip is compared with every template shorter than it
+  // at every shift (steps of band_radius + 1 frames; the smallest per-cell
+  // distance counts), at its own tempo instead of stretched along the
+  // length-normalised diagonal. 0 = off: the whole clip is the template
+  // material and is compared along the diagonal (files without the setting).
+  // kAutoShortCrop: train both ways (crops of kAutoShortCropFrames, and off)
+  // and keep the model whose out-of-fold clips are named right more often
+  // (on a tie: whose out-of-fold clips are nearer their own style relative
+  // to the nearest other one) — crops suit cyclic clips (runs), not single actions
+  // (HDM05's squats and hops); only when some clip is shorter than a window.
+  static constexpr int kAutoShortCrop = -1;
+  static constexpr int kAutoShortCropFrames = 96;
+  int short_crop = kAutoShortCrop;
+  int short_crop_stride = 8;
   int calibration_folds = 5;    // out-of-fold data for the calibrated rule (folds by clip)
   double target_false_reject = 0.05;
   int threads = 0;              // <= 0: all cores
@@ -100,6 +120,10 @@ struct Model {
   double agreement_threshold = 0;         // version-1 files only: fraction of crucial DOF votes
   std::vector<double> distance_limit;     // version-1 files only: per style
   std::string calibration;                // how the out-of-fold data was split
+  int oof_clips = 0;                      // out-of-fold clips scored for the calibrated rule
+  int oof_correct = 0;                    // of which the nearest style was right
+  double oof_ratio = 0;                   // their mean distance to the own style over the nearest other style's
+  std::string short_clips;                // how clips shorter than a window were handled (and why)
   int training_clips = 0;
   int training_windows = 0;
   // The crucial channels' templates interleaved for the DTW kernel; not

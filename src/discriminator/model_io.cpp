@@ -31,6 +31,8 @@ json settings_json(const Settings& s) {
           {"templates_per_style", s.templates_per_style},
           {"center", s.center},
           {"max_clustered_windows", s.max_clustered_windows},
+          {"short_crop", s.short_crop},
+          {"short_crop_stride", s.short_crop_stride},
           {"crucial_by", s.crucial_by == CrucialBy::out_of_fold ? "out-of-fold" : "training"},
           {"calibration_folds", s.calibration_folds},
           {"target_false_reject", s.target_false_reject}};
@@ -50,6 +52,8 @@ Settings settings_from(const json& j) {
   s.templates_per_style = j.value("templates_per_style", 1);
   s.center = j.value("center", false);
   s.max_clustered_windows = j.value("max_clustered_windows", 600);
+  s.short_crop = j.value("short_crop", 0);  // files before the setting: whole short clips
+  s.short_crop_stride = j.value("short_crop_stride", 8);
   const std::string by = j.value("crucial_by", std::string("training"));
   if (by != "training" && by != "out-of-fold") throw Error("unknown crucial_by '" + by + "'");
   s.crucial_by = by == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;
@@ -78,6 +82,10 @@ void save(const Model& m, const std::string& path) {
   j["crucial_rule"] = m.crucial_rule;
   j["novelty_limit"] = m.novelty_limit;
   j["calibration"] = m.calibration;
+  j["oof_clips"] = m.oof_clips;
+  j["oof_correct"] = m.oof_correct;
+  j["oof_ratio"] = m.oof_ratio;
+  j["short_clips"] = m.short_clips;
   j["training_clips"] = m.training_clips;
   j["training_windows"] = m.training_windows;
   const std::vector<std::uint8_t> cbor = json::to_cbor(j);
@@ -115,6 +123,10 @@ Model load(const std::string& path) {
       m.distance_limit = j.at("distance_limit").get<std::vector<double>>();
     }
     m.calibration = j.at("calibration").get<std::string>();
+    m.oof_clips = j.value("oof_clips", 0);
+    m.oof_correct = j.value("oof_correct", 0);
+    m.oof_ratio = j.value("oof_ratio", 0.0);
+    m.short_clips = j.value("short_clips", std::string("whole clips"));
     m.training_clips = j.at("training_clips").get<int>();
     m.training_windows = j.at("training_windows").get<int>();
   } catch (const nlohmann::json::exception& e) {

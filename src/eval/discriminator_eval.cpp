@@ -204,7 +204,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
                     sp.name.c_str(), correct[3] / n, correct[0] / n, rejected[0] / n, correct[1] / n, rejected[1] / n,
                     unknown.empty() ? 0.0 : unknown_rej[1] / static_cast<double>(unknown.size()), correct[2] / n,
                     correct[4] / n);
-      log(buf);
+      log(buf + std::string("; clips shorter than a window: ") + model.short_clips);
     }
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -163,6 +163,10 @@ TEST_F(RealData, ModelFileRoundTripAndCorruption) {
   EXPECT_EQ(a.template_style, b.template_style);
   EXPECT_DOUBLE_EQ(a.novelty_limit, b.novelty_limit);
   EXPECT_GT(a.novelty_limit, 0.0);
+  EXPECT_EQ(a.settings.short_crop, b.settings.short_crop);
+  EXPECT_NE(a.settings.short_crop, Settings::kAutoShortCrop);  // files hold what was chosen
+  EXPECT_EQ(a.short_clips, b.short_clips);
+  EXPECT_EQ(a.oof_correct, b.oof_correct);
   const Recognition ra = recognize(a, training[0].clip), rb = recognize(b, training[0].clip);
   EXPECT_EQ(ra.votes, rb.votes);
 
@@ -230,6 +234,70 @@ TEST(Recognition, AStyleNotTrainedOnIsNotInTheDatabase) {
     const Recognition other = recognize(model, synthetic(sk, 75, 90, rng));
     EXPECT_FALSE(other.accepted_calibrated) << "novelty " << other.novelty << " limit " << model.novelty_limit;
   }
+}
+
+// A short cyclic clip (shorter than the window, like CMU's runs): period 80
+// frames, starting at a random phase; the style is the waveform's shape.
+Clip short_cycle(const std::shared_ptr<const Skeleton>& sk, bool harmonic, int frames, std::mt19937& rng) {
+  Clip c = Clip::zeros(sk, 120, frames);
+  std::uniform_real_distribution<double> start(0, 2 * kPi);
+  std::normal_distribution<double> noise(0, 0.5);
+  const double phase0 = start(rng);
+  for (int ch = 0; ch < c.channels(); ++ch) {
+    if (!is_rotation_channel(c.channel_names()[static_cast<std::size_t>(ch)])) continue;
+    for (int f = 0; f < c.frames(); ++f) {
+      const double x = 2 * kPi * f / 80.0 + phase0 + ch * 0.7;
+      c.at(f, ch) = static_cast<float>(30 * std::sin(x) + (harmonic ? 12 * std::sin(2 * x) : 0.0) + noise(rng));
+    }
+  }
+  return c;
+}
+
+TEST(Recognition, ShortCyclicClipsAreComparedAtEveryShift) {
+  // Whole clips along the length-normalised diagonal compare phases, not
+  // shapes: a clip that starts half a cycle later than a template is far from
+  // it whatever its style. Crops (template sets settle on phases) compared at
+  // every shift name the shape.
+  const auto sk = parse_asf(read_file(test::data_path("cmu/35/35.asf")));
+  std::mt19937 rng(21);
+  std::vector<TrainingClip> training;
+  for (int k = 0; k < 8; ++k) {
+    training.push_back({"p" + std::to_string(k), "s", "plain", short_cycle(sk, false, 130 + 3 * k, rng)});
+    training.push_back({"h" + std::to_string(k), "s", "harmonic", short_cycle(sk, true, 130 + 3 * k, rng)});
+  }
+  Settings s;
+  s.calibration_folds = 4;
+  s.short_crop = 0;
+  const Model whole = train(training, {"plain", "harmonic"}, s);
+  s.short_crop = 96;
+  const Model crops = train(training, {"plain", "harmonic"}, s);
+  s.short_crop = Settings::kAutoShortCrop;
+  const Model chosen = train(training, {"plain", "harmonic"}, s);
+  EXPECT_EQ(whole.short_clips, "whole clips (asked)");
+  EXPECT_EQ(chosen.settings.short_crop, 96) << chosen.short_clips;
+  EXPECT_EQ(chosen.short_clips.rfind("crops of 96 frames (auto: ", 0), 0u) << chosen.short_clips;
+  EXPECT_EQ(chosen.templates, crops.templates);
+  int right_whole = 0, right_crops = 0;
+  const int probes = 20;
+  for (int k = 0; k < probes; ++k) {
+    const bool harmonic = k % 2 == 1;
+    const Clip probe = short_cycle(sk, harmonic, 125 + 2 * k, rng);
+    const char* truth = harmonic ? "harmonic" : "plain";
+    right_whole += whole.styles[static_cast<std::size_t>(recognize(whole, probe).nearest)] == truth ? 1 : 0;
+    const Recognition one = recognize(crops, probe, 1), two = recognize(crops, probe, 2);
+    right_crops += crops.styles[static_cast<std::size_t>(one.nearest)] == truth ? 1 : 0;
+    // The shifted comparisons of the packed templates equal the pair batch's.
+    EXPECT_EQ(one.style_distance, two.style_distance);
+    EXPECT_EQ(one.votes, two.votes);
+  }
+  EXPECT_GE(right_crops, probes - 1);
+  EXPECT_LT(right_whole, right_crops) << "whole clips " << right_whole << ", crops " << right_crops;
+  std::printf("short cyclic clips named right: whole clips %d/%d, crops at every shift %d/%d\n", right_whole, probes,
+              right_crops, probes);
+  // No clip shorter than a window: auto trains once, whole clips.
+  s.window = 120;
+  s.stride = 60;
+  EXPECT_EQ(train(training, {"plain", "harmonic"}, s).short_clips, "no training clip is shorter than a window");
 }
 
 TEST(KMedoids, RecoversSeparatedGroupsDeterministically) {
@@ -382,7 +450,16 @@ TEST(Settings, Validate) {
   s = Settings{};
   s.templates_per_style = 0;
   EXPECT_THROW(s.validate(), Error);
+  s = Settings{};
+  s.short_crop = 1;
+  EXPECT_THROW(s.validate(), Error);
+  s.short_crop = -2;
+  EXPECT_THROW(s.validate(), Error);
   EXPECT_NO_THROW(Settings{}.validate());
+  EXPECT_EQ(parse_short_crop("auto"), Settings::kAutoShortCrop);
+  EXPECT_EQ(parse_short_crop("0"), 0);
+  EXPECT_EQ(parse_short_crop("96"), 96);
+  for (const char* bad : {"1", "-1", "x", "", "96f", " 96"}) EXPECT_THROW(parse_short_crop(bad), Error) << bad;
 }
 
 }  // namespace
