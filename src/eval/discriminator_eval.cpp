@@ -50,8 +50,11 @@ std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known, 
 namespace {
 
 Decision decision(const std::string& split, const DatasetClip& c, bool known, const d::Model& model, const d::Recognition& r) {
-  return {split, c.row->path, c.row->style, known, model.styles[static_cast<std::size_t>(r.nearest)], r.nearest_distance,
-          r.nearest_agreement, r.novelty, model.novelty_limit, r.accepted_calibrated};
+  Decision d{split, c.row->path, c.row->style, known, model.styles[static_cast<std::size_t>(r.nearest)], r.nearest_distance,
+             r.nearest_agreement, r.novelty, model.novelty_limit, r.accepted_calibrated, model.styles, r.style_distance, {}};
+  const double cells = static_cast<double>(model.crucial_channels.size()) * r.windows;
+  for (int v : r.votes) d.style_share.push_back(cells > 0 ? v / cells : 0.0);
+  return d;
 }
 
 // 1-NN-DTW on all feature DOF: every test window takes the label of its
@@ -313,12 +316,24 @@ std::string quoted(const std::string& s) {
 }  // namespace
 
 std::string decisions_csv(const std::vector<Decision>& ds) {
-  std::string out = "split,file,style,known,nearest,distance,agreement,novelty,novelty_limit,accepted\n";
+  std::string out =
+      "split,file,style,known,nearest,distance,agreement,novelty,novelty_limit,accepted,style_distances,style_vote_shares\n";
   char buf[160];
   for (const Decision& d : ds) {
-    std::snprintf(buf, sizeof buf, ",%s,%s,%.6f,%.4f,%.6f,%.6f,%s\n", d.known ? "yes" : "no", quoted(d.nearest).c_str(), d.distance,
+    std::snprintf(buf, sizeof buf, ",%s,%s,%.6f,%.4f,%.6f,%.6f,%s,", d.known ? "yes" : "no", quoted(d.nearest).c_str(), d.distance,
                   d.agreement, d.novelty, d.novelty_limit, d.accepted ? "yes" : "no");
     out += quoted(d.split) + "," + quoted(d.file) + "," + quoted(d.truth) + buf;
+    // "style:value;..." in the model's style order.
+    auto listing = [&](const std::vector<double>& v, const char* fmt) {
+      std::string l;
+      for (std::size_t i = 0; i < v.size() && i < d.styles.size(); ++i) {
+        char num[32];
+        std::snprintf(num, sizeof num, fmt, v[i]);
+        l += (i ? ";" : "") + d.styles[i] + ":" + num;
+      }
+      return eval::quoted(l);
+    };
+    out += listing(d.style_distance, "%.6f") + "," + listing(d.style_share, "%.4f") + "\n";
   }
   return out;
 }

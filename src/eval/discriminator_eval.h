@@ -45,6 +45,9 @@ struct Decision {
   std::string nearest;
   double distance = 0, agreement = 0, novelty = 0, novelty_limit = 0;
   bool accepted = false;
+  std::vector<std::string> styles;     // the model's
+  std::vector<double> style_distance;  // per model style: mean per-cell distance of its nearest set
+  std::vector<double> style_share;     // per model style: share of crucial-DOF votes
 };
 
 struct DiscriminatorReport {
