@@ -584,8 +584,29 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
     if (progress) progress(msg);
   };
   say("clips shorter than a window: training with crops of " + std::to_string(on.short_crop) + " frames and with whole clips");
-  Model cropped = train_one(input, styles, on, progress);
-  Model whole = train_one(input, styles, off, progress);
+  // A candidate that cannot be trained (e.g. no out-of-fold clip named
+  // right) leaves the other; both failing reports the whole-clip error.
+  Model whole, cropped;
+  bool whole_ok = true, cropped_ok = true;
+  try {
+    cropped = train_one(input, styles, on, progress);
+  } catch (const Error& e) {
+    cropped_ok = false;
+    say(std::string("crops: ") + e.what());
+  }
+  try {
+    whole = train_one(input, styles, off, progress);
+  } catch (const Error&) {
+    if (!cropped_ok) throw;
+    whole_ok = false;
+  }
+  if (!whole_ok || !cropped_ok) {
+    Model& only = whole_ok ? whole : cropped;
+    only.short_clips = whole_ok ? "whole clips (auto: crops could not be trained)"
+                                : "crops of " + std::to_string(on.short_crop) + " frames (auto: whole clips could not be trained)";
+    say("kept " + only.short_clips);
+    return std::move(only);
+  }
   const auto rate = [](const Model& m) {
     char ratio[32];
     std::snprintf(ratio, sizeof ratio, "%.3f", m.oof_ratio);
@@ -791,6 +812,7 @@ Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::s
   // gets (far and contested = unknown). One limit, the (1 - target) quantile
   // of the out-of-fold scores of correctly named clips, with a margin.
   std::vector<double> scores;
+  int ratio_clips = 0;
   for (int k = 0; k < folds; ++k) {
     std::map<int, std::vector<const Sample*>> held;
     for (const Sample* smp : fold_held[static_cast<std::size_t>(k)]) held[smp->clip].push_back(smp);
@@ -798,19 +820,23 @@ Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::s
       const ClipScore cs = score_samples(smps, fold_sets[static_cast<std::size_t>(k)], S, C, model.crucial_channels,
                                          settings.band(), thread_count(settings.threads));
       ++model.oof_clips;
-      {
+      {  // (a style with no template set in this fold has an infinite distance: not counted)
         const std::size_t own = static_cast<std::size_t>(clip_style[static_cast<std::size_t>(clip)]);
         double other = std::numeric_limits<double>::infinity();
         for (std::size_t st = 0; st < cs.style_distance.size(); ++st)
           if (st != own) other = std::min(other, cs.style_distance[st]);
-        model.oof_ratio += cs.style_distance[own] / std::max(other, 1e-12);
+        const double ratio = cs.style_distance[own] / std::max(other, 1e-12);
+        if (std::isfinite(ratio)) {
+          model.oof_ratio += ratio;
+          ++ratio_clips;
+        }
       }
       if (cs.nearest != clip_style[static_cast<std::size_t>(clip)]) continue;
       ++model.oof_correct;
       scores.push_back(novelty(cs.nearest_distance, cs.nearest_agreement));
     }
   }
-  if (model.oof_clips > 0) model.oof_ratio /= model.oof_clips;
+  if (ratio_clips > 0) model.oof_ratio /= ratio_clips;
   if (scores.empty()) throw Error("calibration: no out-of-fold clip was named correctly; more training clips are needed");
   // One limit: the (1 - target) quantile of the out-of-fold novelty scores
   // of correctly named clips, with a 10 % margin (out-of-fold data is small
