@@ -313,6 +313,10 @@ int run_reproduce(const ReproduceArgs& a) {
     std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
         {"paper", {"--window", "120", "--stride", "60", "--templates", "1"}}, {"default", {}}};
     if (c.disc_variants) variants.push_back({"expmap-dba", {"--features", "expmap", "--template", "dba", "--templates", "1"}});
+    // HDM05's best measured setting (README): 2.5-s windows, band 5.
+    if (c.disc_variants && ds == "hdm05")
+      variants.push_back({"expmap-dba-w300", {"--features", "expmap", "--template", "dba", "--templates", "1", "--window", "300",
+                                              "--stride", "150", "--band", "5"}});
     for (const auto& [v, extra] : variants) {
       const std::string name = "disc-" + ds + "-" + v, out = ctx.dir + "/" + name;
       Job j{name, "discriminator evaluation, " + ds + " (" + v + ")",

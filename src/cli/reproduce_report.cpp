@@ -75,17 +75,21 @@ void discriminator_section(eval::Report& r, const Results& res, const ReproduceC
               "same splits. The paper reports 99.7 % accuracy (Section 2.3) and SVM below 80 % on similar motions (Fig. 7). "
               "Configurations: the paper's (1-s windows, one template per style and DOF); ours (2-s windows, four template "
               "sets per style: k-medoids clusters of the style's windows, each with its own Alg. 1 template); expmap + DBA "
-              "(flip-free rotations, DBA templates, 2-s windows, one template per style).");
+              "(flip-free rotations, DBA templates, 2-s windows, one template per style); on HDM05 also expmap + DBA with "
+              "2.5-s windows and band radius 5, the best of the settings measured on these actor splits (so optimistic by "
+              "that choice). Clips shorter than a window: crops compared at every shift or whole clips, whichever is "
+              "better out of fold (`--short-crop auto`).");
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> cats;
   std::vector<std::vector<double>> bars(4);
   for (const std::string ds : {"cmu", "hdm05"})
-    for (const std::string v : {"paper", "default", "expmap-dba"}) {
+    for (const std::string v : {"paper", "default", "expmap-dba", "expmap-dba-w300"}) {
       const json j = res.get("disc-" + ds + "-" + v);
       if (j.is_null()) continue;
-      const std::string what = v == "paper"     ? "the paper's: Euler + Alg. 1, one template"
-                               : v == "default" ? "ours: Euler + Alg. 1, 4 template sets"
-                                                : "expmap + DBA, one template";
+      const std::string what = v == "paper"        ? "the paper's: Euler + Alg. 1, one template"
+                               : v == "default"    ? "ours: Euler + Alg. 1, 4 template sets"
+                               : v == "expmap-dba" ? "expmap + DBA, one template"
+                                                   : "expmap + DBA, one template, 2.5-s windows, band 5";
       const std::string label = (ds == "cmu" ? "CMU, " : "HDM05, ") + what +
                                 (ds == "cmu" ? " (random splits by trial)" : " (leave one actor out)");
       auto acc = [&](const char* m) { return pm(100 * at(j, {m, "accuracy", "mean"}), 100 * at(j, {m, "accuracy", "sd"})); };
