@@ -31,6 +31,7 @@ struct TrainArgs {
 };
 
 int run_train(const TrainArgs& a) {
+  const int short_crop = discriminator::parse_short_crop(a.short_crop);  // before any data is read
   const Manifest m = load_manifest(a.manifest);
   DatasetFilter f;
   f.styles = split_list(a.styles);
@@ -51,7 +52,7 @@ int run_train(const TrainArgs& a) {
   s.features = features::kind_from_name(a.features);
   s.crucial_threshold = a.threshold;
   s.templates_per_style = a.templates;
-  s.short_crop = discriminator::parse_short_crop(a.short_crop);
+  s.short_crop = short_crop;
   s.center = a.center;
   s.crucial_by = a.crucial_by == "out-of-fold" ? d::CrucialBy::out_of_fold : d::CrucialBy::training;
   s.threads = a.threads;
@@ -241,8 +242,8 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   train->add_option("--stride", t->stride, "frames between windows (default 120)")->check(CLI::PositiveNumber);
   train->add_option("--band", t->band, "DTW band radius in frames (default 3)")->check(CLI::NonNegativeNumber);
   train->add_option("--short-crop", t->short_crop,
-                    "clips shorter than a window: templates from crops of N frames, compared at every shift; 0: whole clips "
-                 "along the diagonal; auto (default): both, the one better out of fold");
+                    "clips shorter than a window: templates from crops of N frames, compared at every shift; 0: whole "
+                    "clips along the diagonal; auto (default): both, the one better out of fold");
   train->add_flag("--full-band", t->full_band, "classic DTW without a band");
   train->add_option("--crucial-threshold", t->threshold, "Alg. 2 accuracy threshold (default 0.995)");
   train->add_option("--crucial-by", t->crucial_by, "rank DOF for Alg. 2 on the training windows (the paper) or held-out ones")

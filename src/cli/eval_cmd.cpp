@@ -100,6 +100,7 @@ void write_tables_and_figures(const eval::DiscriminatorReport& rep, const std::s
 }
 
 int run_eval(const EvalArgs& a) {
+  const int short_crop = discriminator::parse_short_crop(a.short_crop);  // before any data is read
   const Manifest m = load_manifest(a.manifest);
   std::vector<std::string> styles;
   DatasetFilter known_filter, all_filter;
@@ -125,7 +126,7 @@ int run_eval(const EvalArgs& a) {
   s.crucial_threshold = a.crucial_threshold;
   s.min_crucial_joints = a.min_crucial;
   s.templates_per_style = a.templates;
-  s.short_crop = discriminator::parse_short_crop(a.short_crop);
+  s.short_crop = short_crop;
   s.center = a.center;
   s.crucial_by = a.crucial_by == "out-of-fold" ? discriminator::CrucialBy::out_of_fold : discriminator::CrucialBy::training;
   std::vector<eval::Split> splits;
@@ -246,9 +247,8 @@ void add_eval(CLI::App& app, Registry& registry) {
   ed->add_option("--stride", a->stride, "stride frames");
   ed->add_option("--band", a->band, "DTW band radius (default 3)");
   ed->add_option("--short-crop", a->short_crop,
-                 "clips shorter than a window: templates from crops of N frames, compared at every shift (default 96; 0 = "
-                 "whole clips along the diagonal)")
-      ->check(CLI::NonNegativeNumber);
+                 "clips shorter than a window: templates from crops of N frames, compared at every shift; 0: whole clips "
+                 "along the diagonal; auto (default): both, the one better out of fold");
   ed->add_option("--crucial-threshold", a->crucial_threshold, "Alg. 2 threshold (default 0.995)");
   ed->add_option("--min-crucial", a->min_crucial, "joints taken when too few reach the threshold (default 17)");
   ed->add_option("--threads", a->threads, "threads (default: all cores)");

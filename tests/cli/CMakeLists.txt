@@ -70,6 +70,12 @@ cli_model_test(recognize_corrupt_model 2 - "^motiongen: error: [^ ]*corrupt\\.di
                -- sh -c "cp ${FIX}/hdm.disc ${FIX}/corrupt.disc && printf 'XXXX' | dd of=${FIX}/corrupt.disc bs=1 seek=200 conv=notrunc status=none && ${MG} recognize ${FIX}/corrupt.disc ${CLIP}")
 cli_model_test(recognize_not_a_model 2 - "^motiongen: error: [^ ]*35_01\\.amc: not a motiongen discriminator model" -- ${MG} recognize ${CLIP} ${CLIP})
 cli_test(discriminator_needs_subcommand 2 - "^motiongen: error: " -- ${MG} discriminator)
+cli_model_test(discriminator_show_short_clips 0 "clips shorter than a window: (crops of 96 frames|whole clips) [(]auto: [0-9]+/[0-9]+ out-of-fold clips named right" EMPTY
+               -- ${MG} discriminator show ${FIX}/hdm.disc)
+cli_test(discriminator_bad_short_crop 2 - "^motiongen: error: --short-crop must be auto, 0 or a frame count of at least 2 [(]got '1'[)]$"
+         -- ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat,hop --short-crop 1 -o ${FIX}/x.disc)
+cli_test(eval_bad_short_crop 2 - "^motiongen: error: --short-crop must be auto, 0 or a frame count of at least 2 [(]got 'often'[)]$"
+         -- ${MG} eval discriminator --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --dataset cmu --short-crop often --out ${FIX}/x-eval)
 cli_test(train_one_style 2 - "^motiongen: error: --styles needs at least two styles"
          -- ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat -o ${FIX}/x.disc)
 # A BVH of the same clip, mapped onto the ASF by joint name, is recognised too.
