@@ -44,6 +44,7 @@ void Settings::validate() const {
   if (max_clustered_windows < 2) throw Error("max clustered windows must be >= 2");
   if (short_crop < kAutoShortCrop || short_crop == 1)
     throw Error("short crop must be auto, 0 (off) or at least 2 frames");
+  if (short_crop > 0 && short_crop >= window) throw Error("short crop must be shorter than the window");
   if (short_crop_stride < 1) throw Error("short crop stride must be at least 1 frame");
   if (calibration_folds < 2) throw Error("calibration folds must be >= 2");
   if (!(target_false_reject > 0 && target_false_reject < 1)) throw Error("target false-reject rate must be in (0, 1)");
@@ -106,6 +107,7 @@ void for_each_shift(int n, int m, int step, F&& f) {
   for (int s = 0; s < n - m; s += step) f(s);
   f(n - m);
 }
+// (Full-band DTW keeps both ends fixed and warps freely: no shifts.)
 bool shifts(const Sample& smp, int template_len, const dtw::Band& band) {
   return smp.whole && !band.full && smp.len > template_len;
 }
@@ -272,8 +274,9 @@ void sample_distances(const Sample& smp, const SetsView& ts, int channels, const
 }
 
 // What a DOF's vote compares: the summed cost along the warping path (Eq. 1),
-// i.e. the per-cell distance times the two lengths — for a shifted
-// comparison as if it spanned the whole sample. (Per-cell distances in votes
+// i.e. the per-cell distance times the two lengths (the raw sum up to float
+// rounding) — for a shifted comparison extrapolated as if it spanned the
+// whole sample. (Per-cell distances in votes
 // measured worse on HDM05: 88.7 vs 93.8 % accepted.)
 float vote_cost(float per_cell, const Sample& smp, const std::vector<float>& tmpl) {
   return per_cell * static_cast<float>(smp.len + static_cast<int>(tmpl.size()));
@@ -567,15 +570,25 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
                                             : "whole clips (asked)";
     return m;
   }
-  // Auto: only clips shorter than a window care.
+  // Auto: only clips shorter than a window care (counted at the model's
+  // rate, the first trained clip's, as train_one resamples to it), and only
+  // when a crop is shorter than the window.
   bool any_short = false;
-  for (const TrainingClip& tc : input)
-    any_short = any_short || (std::find(styles.begin(), styles.end(), tc.style) != styles.end() && tc.clip.frames() < settings.window);
+  double model_fps = 0;
+  for (const TrainingClip& tc : input) {
+    if (std::find(styles.begin(), styles.end(), tc.style) == styles.end()) continue;
+    if (model_fps <= 0) model_fps = tc.clip.fps();
+    const double frames = tc.clip.frames() * (tc.clip.fps() > 0 ? model_fps / tc.clip.fps() : 1.0);
+    any_short = any_short || frames < settings.window;
+  }
   Settings off = settings;
   off.short_crop = 0;
-  if (!any_short) {
+  if (!any_short || Settings::kAutoShortCropFrames >= settings.window) {
     Model m = train_one(input, styles, off, progress);
-    m.short_clips = "no training clip is shorter than a window";
+    m.short_clips = any_short ? "whole clips (auto: a window of " + std::to_string(settings.window) +
+                                    " frames is not longer than the crops of " +
+                                    std::to_string(Settings::kAutoShortCropFrames) + ")"
+                              : "no training clip is shorter than a window";
     return m;
   }
   Settings on = settings;
@@ -596,8 +609,9 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   }
   try {
     whole = train_one(input, styles, off, progress);
-  } catch (const Error&) {
+  } catch (const Error& e) {
     if (!cropped_ok) throw;
+    say(std::string("whole clips: ") + e.what());
     whole_ok = false;
   }
   if (!whole_ok || !cropped_ok) {
@@ -820,13 +834,13 @@ Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::s
       const ClipScore cs = score_samples(smps, fold_sets[static_cast<std::size_t>(k)], S, C, model.crucial_channels,
                                          settings.band(), thread_count(settings.threads));
       ++model.oof_clips;
-      {  // (a style with no template set in this fold has an infinite distance: not counted)
+      {  // (a style with no template set in this fold has an infinite distance: such clips are not counted)
         const std::size_t own = static_cast<std::size_t>(clip_style[static_cast<std::size_t>(clip)]);
         double other = std::numeric_limits<double>::infinity();
         for (std::size_t st = 0; st < cs.style_distance.size(); ++st)
           if (st != own) other = std::min(other, cs.style_distance[st]);
         const double ratio = cs.style_distance[own] / std::max(other, 1e-12);
-        if (std::isfinite(ratio)) {
+        if (std::isfinite(other) && std::isfinite(ratio)) {
           model.oof_ratio += ratio;
           ++ratio_clips;
         }

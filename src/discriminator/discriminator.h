@@ -55,13 +55,16 @@ struct Settings {
   // phases), and such a clip is compared with every template shorter than it
   // at every shift (steps of band_radius + 1 frames; the smallest per-cell
   // distance counts), at its own tempo instead of stretched along the
-  // length-normalised diagonal. 0 = off: the whole clip is the template
-  // material and is compared along the diagonal (files without the setting).
+  // length-normalised diagonal (with full_band: along the diagonal, no
+  // shifts). 0 = off: the whole clip is the template material and is
+  // compared along the diagonal (files without the setting). Must be shorter
+  // than the window.
   // kAutoShortCrop: train both ways (crops of kAutoShortCropFrames, and off)
   // and keep the model whose out-of-fold clips are named right more often
   // (on a tie: whose out-of-fold clips are nearer their own style relative
   // to the nearest other one) — crops suit cyclic clips (runs), not single actions
-  // (HDM05's squats and hops); only when some clip is shorter than a window.
+  // (HDM05's squats and hops); only when some clip is shorter than a window
+  // (at the model's rate) and the window is longer than the crops.
   static constexpr int kAutoShortCrop = -1;
   static constexpr int kAutoShortCropFrames = 96;
   int short_crop = kAutoShortCrop;

@@ -403,6 +403,7 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
   Settings s;
   s.calibration_folds = 2;
   s.templates_per_style = 1;  // version 1 had one template per style
+  s.short_crop = 0;           // and whole short clips
   const Model a = discriminator::train(training, {"squat", "hop", "rotate", "grab"}, s);
   const std::string path = ::testing::TempDir() + "/model_v2_to_v1.disc";
   save(a, path);
@@ -413,6 +414,7 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
   j.erase("template_style");
   j.erase("novelty_limit");
   j["settings"].erase("templates_per_style");
+  j["settings"].erase("short_crop");  // files before the setting: whole short clips
   auto write_v1 = [&](double agreement, double distance) {
     j["agreement_threshold"] = agreement;
     j["distance_limit"] = std::vector<double>(a.styles.size(), distance);
@@ -423,6 +425,7 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
   // Both of the old limits decide: neither binds -> accepted; either binds -> rejected.
   const Model open = write_v1(0.0, 1e9);
   EXPECT_TRUE(open.legacy_rule);
+  EXPECT_EQ(open.settings.short_crop, 0);
   EXPECT_EQ(open.template_style, (std::vector<int>{0, 1, 2, 3}));
   const Recognition r = recognize(open, training[0].clip);
   EXPECT_EQ(r.votes, recognize(a, training[0].clip).votes);
@@ -454,6 +457,8 @@ TEST(Settings, Validate) {
   s.short_crop = 1;
   EXPECT_THROW(s.validate(), Error);
   s.short_crop = -2;
+  EXPECT_THROW(s.validate(), Error);
+  s.short_crop = s.window;  // crops must be shorter than the window
   EXPECT_THROW(s.validate(), Error);
   EXPECT_NO_THROW(Settings{}.validate());
   EXPECT_EQ(parse_short_crop("auto"), Settings::kAutoShortCrop);
