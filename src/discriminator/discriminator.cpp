@@ -239,13 +239,20 @@ TemplateSets build_templates(const std::vector<const Sample*>& samples, int styl
   return out;
 }
 
+// Scratch of sample_distances (reused across samples).
+struct PairScratch {
+  std::vector<dtw::Pair> pairs;
+  std::vector<int> owner;  // output cell of each pair
+  std::vector<float> d;    // DTW distance of each pair
+};
+
 // Per-cell distances (DTW over the sum of the two lengths) of one sample to
 // every (set, channel-in-list) template: out[k * sets + set] for channels[k].
 // A whole-clip sample longer than a template: the smallest over its shifts.
 void sample_distances(const Sample& smp, const SetsView& ts, int channels, const std::vector<int>& which,
-                      const dtw::Band& band, int threads, std::vector<dtw::Pair>& pairs, std::vector<int>& owner,
-                      std::vector<float>& d, std::vector<float>& out) {
+                      const dtw::Band& band, int threads, PairScratch& scratch, std::vector<float>& out) {
   const std::size_t T = ts.style.size();
+  auto& [pairs, owner, d] = scratch;
   pairs.clear();
   owner.clear();
   for (std::size_t k = 0; k < which.size(); ++k)
@@ -280,6 +287,18 @@ void sample_distances(const Sample& smp, const SetsView& ts, int channels, const
 // measured worse on HDM05: 88.7 vs 93.8 % accepted.)
 float vote_cost(float per_cell, const Sample& smp, const std::vector<float>& tmpl) {
   return per_cell * static_cast<float>(smp.len + static_cast<int>(tmpl.size()));
+}
+
+// The template set a DOF votes for: the smallest vote_cost over the sets,
+// given the DOF's per-cell distances to every set (dist[set]).
+std::size_t voted_set(const float* dist, const Sample& smp, const SetsView& ts, int channels, int channel) {
+  auto cost = [&](std::size_t set) {
+    return vote_cost(dist[set], smp, ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(channel)]);
+  };
+  std::size_t best = 0;
+  for (std::size_t set = 1; set < ts.style.size(); ++set)
+    if (cost(set) < cost(best)) best = set;
+  return best;
 }
 
 struct ClipScore {
@@ -351,27 +370,21 @@ ClipScore score_samples(const std::vector<const Sample*>& samples, const SetsVie
   const std::size_t S = static_cast<std::size_t>(styles), T = ts.style.size();
   cs.votes.assign(S, 0);
   std::vector<double> dist_sum(S, 0.0), set_dist(T), style_dist(S);
-  std::vector<dtw::Pair> pairs;
-  std::vector<int> owner;
-  std::vector<float> raw, d;
+  PairScratch scratch;
+  std::vector<float> d;
   std::vector<float> rows;
   dtw::LaneWorkspace ws;
   for (const Sample* smp : samples) {
     if (packed)
       packed_sample_distances(*smp, *packed, crucial, band, rows, ws, d);
     else
-      sample_distances(*smp, ts, channels, crucial, band, threads, pairs, owner, raw, d);
+      sample_distances(*smp, ts, channels, crucial, band, threads, scratch, d);
     WindowVotes wv;
     wv.start = smp->start;
     wv.votes.assign(S, 0);
     std::fill(set_dist.begin(), set_dist.end(), 0.0);
-    auto vc = [&](std::size_t k, std::size_t set) {
-      return vote_cost(d[k * T + set], *smp, ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(crucial[k])]);
-    };
     for (std::size_t k = 0; k < crucial.size(); ++k) {
-      std::size_t best = 0;
-      for (std::size_t set = 1; set < T; ++set)
-        if (vc(k, set) < vc(k, best)) best = set;
+      const std::size_t best = voted_set(d.data() + k * T, *smp, ts, channels, crucial[k]);
       ++wv.votes[static_cast<std::size_t>(ts.style[best])];
       for (std::size_t set = 0; set < T; ++set) set_dist[set] += d[k * T + set];
     }
@@ -742,20 +755,13 @@ Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::s
   std::vector<int> every(static_cast<std::size_t>(C));
   std::iota(every.begin(), every.end(), 0);
   auto count_correct = [&](const std::vector<const Sample*>& which, const SetsView& sets, std::vector<long>& correct) {
-    std::vector<dtw::Pair> pairs;
-    std::vector<int> owner;
-    std::vector<float> raw, d;
+    PairScratch scratch;
+    std::vector<float> d;
     const std::size_t T = sets.style.size();
     for (const Sample* smp : which) {
-      sample_distances(*smp, sets, C, every, settings.band(), thread_count(settings.threads), pairs, owner, raw, d);
-      auto vc = [&](int c, std::size_t set) {
-        return vote_cost(d[static_cast<std::size_t>(c) * T + set], *smp,
-                         sets.templates[set * static_cast<std::size_t>(C) + static_cast<std::size_t>(c)]);
-      };
+      sample_distances(*smp, sets, C, every, settings.band(), thread_count(settings.threads), scratch, d);
       for (int c = 0; c < C; ++c) {
-        std::size_t best = 0;
-        for (std::size_t set = 1; set < T; ++set)
-          if (vc(c, set) < vc(c, best)) best = set;
+        const std::size_t best = voted_set(d.data() + static_cast<std::size_t>(c) * T, *smp, sets, C, c);
         if (sets.style[best] == smp->style) ++correct[static_cast<std::size_t>(c)];
       }
     }
