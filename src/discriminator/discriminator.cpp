@@ -609,7 +609,8 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   auto say = [&](const std::string& msg) {
     if (progress) progress(msg);
   };
-  say("clips shorter than a window: training with crops of " + std::to_string(on.short_crop) + " frames and with whole clips");
+  const std::string crops = "crops of " + std::to_string(on.short_crop) + " frames";
+  say("clips shorter than a window: training with " + crops + " and with whole clips");
   // A candidate that cannot be trained (e.g. no out-of-fold clip named
   // right) leaves the other; both failing reports the whole-clip error.
   Model whole, cropped;
@@ -630,7 +631,7 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   if (!whole_ok || !cropped_ok) {
     Model& only = whole_ok ? whole : cropped;
     only.short_clips = whole_ok ? "whole clips (auto: crops could not be trained)"
-                                : "crops of " + std::to_string(on.short_crop) + " frames (auto: whole clips could not be trained)";
+                                : crops + " (auto: whole clips could not be trained)";
     say("kept " + only.short_clips);
     return std::move(only);
   }
@@ -643,10 +644,8 @@ Model train(const std::vector<TrainingClip>& input, const std::vector<std::strin
   const bool crop = cropped.oof_correct != whole.oof_correct ? cropped.oof_correct > whole.oof_correct
                                                              : cropped.oof_ratio < whole.oof_ratio;
   Model& kept = crop ? cropped : whole;
-  kept.short_clips = (crop ? "crops of " + std::to_string(on.short_crop) + " frames (auto: " + rate(cropped) +
-                                 ", whole clips " + rate(whole) + ")"
-                           : "whole clips (auto: " + rate(whole) + ", crops of " + std::to_string(on.short_crop) +
-                                 " frames " + rate(cropped) + ")");
+  kept.short_clips = crop ? crops + " (auto: " + rate(cropped) + ", whole clips " + rate(whole) + ")"
+                          : "whole clips (auto: " + rate(whole) + ", " + crops + " " + rate(cropped) + ")";
   say("kept " + kept.short_clips);
   return std::move(kept);
 }
@@ -685,12 +684,16 @@ Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::s
   std::vector<const Clip*> ptrs;
   for (const Clip& c : feats) ptrs.push_back(&c);
   model.normalizer.fit(ptrs);
-  std::vector<Sample> samples, material;  // recognised by / templates built from
+  // Samples recognised by, and (with crops) the samples templates are built
+  // from; without crops the templates come from the samples themselves.
+  std::vector<Sample> samples, crops;
   for (std::size_t i = 0; i < feats.size(); ++i) {
     model.normalizer.apply(feats[i]);
     for (auto& s : cut_samples(feats[i], static_cast<int>(i), clip_style[i], settings)) samples.push_back(std::move(s));
-    for (auto& s : template_samples(feats[i], static_cast<int>(i), clip_style[i], settings)) material.push_back(std::move(s));
+    if (settings.short_crop > 0)
+      for (auto& s : template_samples(feats[i], static_cast<int>(i), clip_style[i], settings)) crops.push_back(std::move(s));
   }
+  const std::vector<Sample>& material = settings.short_crop > 0 ? crops : samples;
   model.training_clips = static_cast<int>(feats.size());
   model.training_windows = static_cast<int>(samples.size());
   const int S = static_cast<int>(styles.size());
