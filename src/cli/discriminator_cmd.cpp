@@ -25,7 +25,7 @@ struct TrainArgs {
   std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler";
   int window = discriminator::Settings{}.window, stride = discriminator::Settings{}.stride, threads = 0, band = 3, templates = discriminator::Settings{}.templates_per_style;
   std::string short_crop = "auto";
-  bool full_band = false, center = false;
+  bool full_band = false, center = false, root_motion = false;
   double threshold = 0.995;
   std::string crucial_by = "training";
 };
@@ -54,6 +54,7 @@ int run_train(const TrainArgs& a) {
   s.templates_per_style = a.templates;
   s.short_crop = short_crop;
   s.center = a.center;
+  s.root_motion = a.root_motion;
   s.crucial_by = a.crucial_by == "out-of-fold" ? d::CrucialBy::out_of_fold : d::CrucialBy::training;
   s.threads = a.threads;
   const d::Model model = d::train(train, f.styles, s, [](const std::string& msg) {
@@ -66,9 +67,10 @@ int run_train(const TrainArgs& a) {
     for (const auto& t : train) n += t.style == model.styles[i] ? 1 : 0;
     std::printf(" %s (%d clips)%s", model.styles[i].c_str(), n, i + 1 < model.styles.size() ? "," : "\n");
   }
-  std::printf("training: %d clips, %d windows of %d frames (stride %d), %zu %s features, templates: %s\n",
+  std::printf("training: %d clips, %d windows of %d frames (stride %d), %zu %s features%s, templates: %s\n",
               model.training_clips, model.training_windows, s.window, s.stride, model.channels.size(),
-              features::kind_name(s.features).c_str(), d::method_name(s.method).c_str());
+              features::kind_name(s.features).c_str(), s.root_motion ? " (with root motion)" : "",
+              d::method_name(s.method).c_str());
   std::printf("crucial joints (%zu, %zu DOF): ", model.crucial_joints.size(), model.crucial_channels.size());
   for (std::size_t i = 0; i < model.crucial_joints.size(); ++i)
     std::printf("%s%s", model.crucial_joints[i].c_str(), i + 1 < model.crucial_joints.size() ? " " : "\n");
@@ -189,6 +191,7 @@ int run_show(const ShowArgs& a) {
   j["templates_per_style"] = m.settings.templates_per_style;
   j["template_sets"] = m.sets();
   j["short_crop"] = m.settings.short_crop;
+  j["root_motion"] = m.settings.root_motion;
   j["short_clips"] = m.short_clips;
   nlohmann::json acc = nlohmann::json::object();
   for (std::size_t c = 0; c < m.channels.size(); ++c) acc[m.channels[c]] = m.channel_accuracy[c];
@@ -203,8 +206,9 @@ int run_show(const ShowArgs& a) {
     std::cout << j.dump() << "\n";
     return 0;
   }
-  std::printf("styles: %zu, training: %d clips / %d windows, features %s, templates %s\n", m.styles.size(),
+  std::printf("styles: %zu, training: %d clips / %d windows, features %s%s, templates %s\n", m.styles.size(),
               m.training_clips, m.training_windows, features::kind_name(m.settings.features).c_str(),
+              m.settings.root_motion ? " + root motion" : "",
               d::method_name(m.settings.method).c_str());
   std::printf("%-16s %8s%s %s\n", "DOF", "Alg.2 R", oof ? " held-out R (ranks)" : "", "");
   for (std::size_t c = 0; c < m.channels.size(); ++c) {
@@ -238,6 +242,8 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   train->add_option("--templates", t->templates, "template sets per style (clusters of its windows; 1 = the paper's one)")
       ->check(CLI::PositiveNumber);
   train->add_flag("--center", t->center, "subtract each clip's mean pose per DOF before normalising");
+  train->add_flag("--root-motion", t->root_motion,
+                  "add the root's horizontal speed and vertical velocity (leg lengths per second) as two more DOF");
   train->add_option("--window", t->window, "window length in frames (default 240)")->check(CLI::PositiveNumber);
   train->add_option("--stride", t->stride, "frames between windows (default 120)")->check(CLI::PositiveNumber);
   train->add_option("--band", t->band, "DTW band radius in frames (default 3)")->check(CLI::NonNegativeNumber);

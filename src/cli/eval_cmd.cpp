@@ -29,6 +29,7 @@ struct EvalArgs {
       templates = discriminator::Settings{}.templates_per_style;
   std::string short_crop = "auto";
   bool center = discriminator::Settings{}.center;
+  bool root_motion = discriminator::Settings{}.root_motion;
   std::string crucial_by = "training";
   double crucial_threshold = 0.995;
 };
@@ -128,6 +129,7 @@ int run_eval(const EvalArgs& a) {
   s.templates_per_style = a.templates;
   s.short_crop = short_crop;
   s.center = a.center;
+  s.root_motion = a.root_motion;
   s.crucial_by = a.crucial_by == "out-of-fold" ? discriminator::CrucialBy::out_of_fold : discriminator::CrucialBy::training;
   std::vector<eval::Split> splits;
   if (a.dataset == "cmu") {
@@ -243,6 +245,8 @@ void add_eval(CLI::App& app, Registry& registry) {
   ed->add_option("--crucial-by", a->crucial_by, "rank DOF for Alg. 2 on the training windows or held-out ones")
       ->check(CLI::IsMember({"training", "out-of-fold"}));
   ed->add_flag("--center", a->center, "subtract each clip's mean pose per DOF before normalising");
+  ed->add_flag("--root-motion", a->root_motion,
+               "add the root's horizontal speed and vertical velocity (leg lengths per second) as two more DOF");
   ed->add_option("--window", a->window, "window frames");
   ed->add_option("--stride", a->stride, "stride frames");
   ed->add_option("--band", a->band, "DTW band radius (default 3)");

@@ -557,10 +557,19 @@ std::vector<float> build_template(const std::vector<std::vector<float>>& seqs, T
   return e;
 }
 
+namespace {
+// The features a model compares, before normalisation.
+Clip feature_clip(const Clip& clip, const Settings& settings) {
+  Clip f = features::extract(clip, settings.features);
+  if (settings.center) features::center_channels(f);
+  if (settings.root_motion) f = features::append_channels(f, features::root_motion(clip));
+  return f;
+}
+}  // namespace
+
 Clip model_features(const Model& model, const Clip& clip) {
   const bool other_rate = std::abs(clip.fps() - model.fps) > 1e-6;
-  Clip f = features::extract(other_rate ? resample(clip, model.fps) : clip, model.settings.features);
-  if (model.settings.center) features::center_channels(f);
+  Clip f = feature_clip(other_rate ? resample(clip, model.fps) : clip, model.settings);
   if (f.channel_names() != model.channels) {
     std::vector<std::string> names = model.channels;
     f = select_channels(f, names);  // throws naming a missing channel
@@ -672,8 +681,7 @@ Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::s
     if (it == style_index.end()) continue;
     if (used.empty()) model.fps = tc.clip.fps();
     Clip c = std::abs(tc.clip.fps() - model.fps) > 1e-6 ? resample(tc.clip, model.fps) : tc.clip;
-    feats.push_back(features::extract(c, settings.features));
-    if (settings.center) features::center_channels(feats.back());
+    feats.push_back(feature_clip(c, settings));
     clip_style.push_back(it->second);
     used.push_back(&tc);
   }

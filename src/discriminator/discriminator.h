@@ -35,6 +35,11 @@ struct Settings {
   TemplateMethod method = TemplateMethod::paper;
   features::Kind features = features::Kind::euler;
   bool center = false;          // subtract each clip's mean pose per channel before normalising
+  // Append features::root_motion (the root's horizontal speed and vertical
+  // velocity in leg lengths per second) to the rotational features: two more
+  // channels of a joint "root_motion", ranked, voting and normalised like
+  // the others. Off: the paper's rotational DOF only (files without it).
+  bool root_motion = false;
   double crucial_threshold = 0.995;  // Alg. 2 (the paper's 99.5 %)
   CrucialBy crucial_by = CrucialBy::training;
   int min_crucial_joints = 17;  // fewer joints over the threshold: take this many best-ranked (the paper found 17)

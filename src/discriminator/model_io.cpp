@@ -30,6 +30,7 @@ json settings_json(const Settings& s) {
           {"dba_iterations", s.dba_iterations},
           {"templates_per_style", s.templates_per_style},
           {"center", s.center},
+          {"root_motion", s.root_motion},
           {"max_clustered_windows", s.max_clustered_windows},
           {"short_crop", s.short_crop},
           {"short_crop_stride", s.short_crop_stride},
@@ -51,6 +52,7 @@ Settings settings_from(const json& j) {
   s.dba_iterations = j.at("dba_iterations").get<int>();
   s.templates_per_style = j.value("templates_per_style", 1);
   s.center = j.value("center", false);
+  s.root_motion = j.value("root_motion", false);
   s.max_clustered_windows = j.value("max_clustered_windows", 600);
   s.short_crop = j.value("short_crop", 0);  // files before the setting: whole short clips
   s.short_crop_stride = j.value("short_crop_stride", 8);

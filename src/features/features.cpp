@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "mocap/error.h"
+#include "mocap/fk.h"
 
 namespace motiongen::features {
 
@@ -129,6 +130,62 @@ Clip extract(const Clip& clip, Kind kind) {
   // Single-DOF channels are Euler angles: give them the same median shift.
   wrap_median(result);
   return result;
+}
+
+double rest_leg_length(const Skeleton& skeleton) {
+  std::shared_ptr<const Skeleton> view(std::shared_ptr<const Skeleton>{}, &skeleton);  // non-owning
+  const JointPositions rest = forward_kinematics(Clip::zeros(view, 120, 1));
+  if (rest.points == 0) throw Error("the skeleton has no bones");
+  double lowest = rest.at(0, 0)[1];
+  for (int p = 1; p < rest.points; ++p) lowest = std::min(lowest, rest.at(0, p)[1]);
+  const double leg = rest.at(0, 0)[1] - lowest;
+  if (!(leg > 0))
+    throw Error("no point of the skeleton's rest pose lies below its root: root motion cannot be scaled to leg lengths");
+  return leg;
+}
+
+Clip root_motion(const Clip& clip) {
+  if (!clip.skeleton()) throw Error("root motion needs a clip with its skeleton");
+  const Skeleton& sk = *clip.skeleton();
+  if (sk.bone_count() == 0) throw Error("root motion: the skeleton has no root");
+  const std::string& root = sk.bone(0).name;
+  std::array<int, 3> ch{};
+  const char* names[3] = {".tx", ".ty", ".tz"};
+  for (int k = 0; k < 3; ++k) {
+    ch[static_cast<std::size_t>(k)] = clip.find_channel(root + names[k]);
+    if (ch[static_cast<std::size_t>(k)] < 0)
+      throw Error("root motion needs the root's translation channel '" + root + names[k] + "'");
+  }
+  const double leg = rest_leg_length(sk);
+  const int n = clip.frames();
+  const int half = std::max(1, static_cast<int>(std::lround(kRootMotionHalfSpan * clip.fps())));
+  std::vector<float> data(static_cast<std::size_t>(n) * 2, 0.0f);
+  for (int f = 0; f < n; ++f) {
+    const int a = std::max(0, f - half), b = std::min(n - 1, f + half);
+    if (b == a) continue;  // a single frame does not move
+    const double scale = clip.fps() / ((b - a) * leg);
+    const float* ra = clip.row(a);
+    const float* rb = clip.row(b);
+    const double dx = rb[ch[0]] - ra[ch[0]], dy = rb[ch[1]] - ra[ch[1]], dz = rb[ch[2]] - ra[ch[2]];
+    data[static_cast<std::size_t>(f) * 2] = static_cast<float>(std::hypot(dx, dz) * scale);
+    data[static_cast<std::size_t>(f) * 2 + 1] = static_cast<float>(dy * scale);
+  }
+  return Clip(clip.skeleton(), {"root_motion.speed", "root_motion.vy"}, clip.fps(), std::move(data), AngleUnit::degrees);
+}
+
+Clip append_channels(const Clip& features, const Clip& extra) {
+  if (features.frames() != extra.frames() || std::abs(features.fps() - extra.fps()) > 1e-9)
+    throw Error("appended channels need the same frames and rate");
+  std::vector<std::string> names = features.channel_names();
+  names.insert(names.end(), extra.channel_names().begin(), extra.channel_names().end());
+  const int a = features.channels(), b = extra.channels();
+  std::vector<float> data(static_cast<std::size_t>(features.frames()) * static_cast<std::size_t>(a + b));
+  for (int f = 0; f < features.frames(); ++f) {
+    float* out = data.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(a + b);
+    std::copy(features.row(f), features.row(f) + a, out);
+    std::copy(extra.row(f), extra.row(f) + b, out + a);
+  }
+  return Clip(features.skeleton(), std::move(names), features.fps(), std::move(data), features.angle_unit());
 }
 
 void Normalizer::fit(const std::vector<const Clip*>& clips) {

@@ -35,6 +35,25 @@ Vec3 rotation_log(const Mat3& r);
 // motion about the performer's own mean pose.
 void center_channels(Clip& clip);
 
+// How fast the body travels, a cue the rotational DOF lack (tempo tells walk
+// from slow walk only in part: CMU's slow walks go at 0.4-1.05 leg lengths
+// per second, its walks at 1.2-1.7, its run/jogs at 2.8-3.7 and runs at
+// 3.6-3.8; a forward jump's root rises and falls, a slow walk's barely).
+// Two channels per frame, in leg lengths per second so that performers of
+// different size compare: "root_motion.speed", the root's horizontal speed
+// (X-Z plane; Y is up), and "root_motion.vy", its vertical velocity, each a
+// central difference over +-kRootMotionHalfSpan seconds (one-sided at the
+// ends). The leg length is the root's height above the lowest point of the
+// rest pose (rest_leg_length). Needs the root's three translation channels
+// in the clip; throws Error naming what is missing.
+constexpr double kRootMotionHalfSpan = 0.05;
+Clip root_motion(const Clip& clip);
+// Root height above the lowest point of the skeleton's rest pose (all
+// channels zero), in its length unit; throws Error when not positive.
+double rest_leg_length(const Skeleton& skeleton);
+// `features` with the channels of `extra` appended (same frames and rate).
+Clip append_channels(const Clip& features, const Clip& extra);
+
 // Min-max normalisation to [0, 1] per channel, ranges from training data.
 struct Normalizer {
   std::vector<float> min, max;

@@ -152,7 +152,11 @@ TEST_F(RealData, ModelFileRoundTripAndCorruption) {
   const std::vector<TrainingClip> training = actor("bd");
   Settings s;
   s.calibration_folds = 2;
+  s.root_motion = true;  // two more channels, kept by the file
   const Model a = discriminator::train(training, {"squat", "hop", "rotate", "grab"}, s);
+  ASSERT_GE(a.channels.size(), 2u);
+  EXPECT_EQ(a.channels[a.channels.size() - 2], "root_motion.speed");
+  EXPECT_EQ(a.channels.back(), "root_motion.vy");
   const std::string path = ::testing::TempDir() + "/model.disc";
   save(a, path);
   const Model b = load(path);
@@ -163,6 +167,7 @@ TEST_F(RealData, ModelFileRoundTripAndCorruption) {
   EXPECT_EQ(a.template_style, b.template_style);
   EXPECT_DOUBLE_EQ(a.novelty_limit, b.novelty_limit);
   EXPECT_GT(a.novelty_limit, 0.0);
+  EXPECT_TRUE(b.settings.root_motion);
   EXPECT_EQ(a.settings.short_crop, b.settings.short_crop);
   EXPECT_NE(a.settings.short_crop, Settings::kAutoShortCrop);  // files hold what was chosen
   EXPECT_EQ(a.short_clips, b.short_clips);
@@ -415,6 +420,7 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
   j.erase("novelty_limit");
   j["settings"].erase("templates_per_style");
   j["settings"].erase("short_crop");  // files before the setting: whole short clips
+  j["settings"].erase("root_motion");  // and rotational features only
   auto write_v1 = [&](double agreement, double distance) {
     j["agreement_threshold"] = agreement;
     j["distance_limit"] = std::vector<double>(a.styles.size(), distance);
@@ -426,6 +432,7 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
   const Model open = write_v1(0.0, 1e9);
   EXPECT_TRUE(open.legacy_rule);
   EXPECT_EQ(open.settings.short_crop, 0);
+  EXPECT_FALSE(open.settings.root_motion);
   EXPECT_EQ(open.template_style, (std::vector<int>{0, 1, 2, 3}));
   const Recognition r = recognize(open, training[0].clip);
   EXPECT_EQ(r.votes, recognize(a, training[0].clip).votes);

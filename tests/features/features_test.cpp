@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "mocap/asf.h"
 #include "mocap/error.h"
 #include "mocap/motion_file.h"
 #include "support/test_data.h"
@@ -116,6 +117,95 @@ TEST(RootHeading, ARootWithoutThreeRotationsIsRefused) {
   raw.root.dofs = {"TX", "TY", "TZ", "RY"};
   const auto sk = SkeletonBuilder::build(raw);
   EXPECT_THROW(RootHeading{*sk}, Error);
+}
+
+// A root with a leg hanging 10 units below it, a foot pointing forward and a
+// neck pointing up: the rest pose's lowest point is 10 below the root.
+std::string leg_asf(const char* leg_direction) {
+  return std::string(":version 1.10\n:name leg\n:units\n  length 1\n  angle deg\n:root\n   order TX TY TZ RX RY RZ\n"
+                     "   axis XYZ\n   position 0 0 0\n   orientation 0 0 0\n:bonedata\n"
+                     "  begin\n   id 1\n   name leg\n   direction ") +
+         leg_direction +
+         "\n   length 10\n   axis 0 0 0 XYZ\n   dof rx\n  end\n"
+         "  begin\n   id 2\n   name foot\n   direction 0 0 1\n   length 3\n   axis 0 0 0 XYZ\n  end\n"
+         "  begin\n   id 3\n   name neck\n   direction 0 1 0\n   length 4\n   axis 0 0 0 XYZ\n  end\n"
+         ":hierarchy\n  begin\n    root leg neck\n    leg foot\n  end\n";
+}
+
+TEST(RootMotion, SpeedAndVerticalVelocityAreInLegLengthsPerSecond) {
+  const auto sk = parse_asf(leg_asf("0 -1 0"));
+  EXPECT_DOUBLE_EQ(rest_leg_length(*sk), 10.0);
+  // 100 fps; the root moves 0.2 and 0.15 units a frame over the ground (25
+  // units a second: 2.5 leg lengths) and rises 0.1 a frame (1 leg length a
+  // second); the leg's own rotation does not count.
+  Clip clip = Clip::zeros(sk, 100, 40);
+  for (int f = 0; f < clip.frames(); ++f) {
+    clip.at(f, clip.find_channel("root.tx")) = 0.2f * f;
+    clip.at(f, clip.find_channel("root.tz")) = -0.15f * f;
+    clip.at(f, clip.find_channel("root.ty")) = 5 + 0.1f * f;
+    clip.at(f, clip.find_channel("leg.rx")) = 30.0f * std::sin(0.3f * f);
+  }
+  const Clip m = root_motion(clip);
+  ASSERT_EQ(m.channels(), 2);
+  EXPECT_EQ(m.channel_names()[0], "root_motion.speed");
+  EXPECT_EQ(m.channel_names()[1], "root_motion.vy");
+  ASSERT_EQ(m.frames(), 40);
+  for (int f = 0; f < m.frames(); ++f) {  // the ends (one-sided) too
+    EXPECT_NEAR(m.at(f, 0), 2.5, 1e-4) << "frame " << f;
+    EXPECT_NEAR(m.at(f, 1), 1.0, 1e-4) << "frame " << f;
+  }
+  // Appended after the features, frame for frame.
+  const Clip both = append_channels(extract(clip, Kind::euler), m);
+  ASSERT_EQ(both.channels(), extract(clip, Kind::euler).channels() + 2);
+  EXPECT_EQ(both.channel_names().back(), "root_motion.vy");
+  EXPECT_FLOAT_EQ(both.at(7, both.channels() - 2), m.at(7, 0));
+}
+
+TEST(RootMotion, CmuWalkAndRunGoAtTheirKnownSpeeds) {
+  // 35_01 walks at about 1.3 leg lengths a second, 09_01 runs at about 3.7
+  // (the manifest reads both with 35.asf, whose root is 17.26 units above
+  // the right foot's end in the rest pose: the y parts of rhipjoint, rfemur,
+  // rtibia and rfoot's direction * length, -1.89 - 7.15 - 7.51 - 0.70; femur
+  // and tibia are 15.3 units long).
+  LoadOptions o;
+  o.asf = test::data_path("cmu/35/35.asf");
+  const Clip walk = load_motion(test::data_path("cmu/35/35_01.amc"), o);
+  const Clip run = load_motion(test::data_path("cmu/09/09_01.amc"), o);
+  auto median_speed = [](const Clip& c) {
+    const Clip m = root_motion(c);
+    std::vector<float> v;
+    for (int f = 0; f < m.frames(); ++f) v.push_back(m.at(f, 0));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_NEAR(rest_leg_length(*walk.skeleton()), 17.258, 0.002);
+  EXPECT_NEAR(median_speed(walk), 1.3, 0.1);
+  EXPECT_NEAR(median_speed(run), 3.7, 0.15);
+}
+
+TEST(RootMotion, InvalidInputIsRefused) {
+  {
+    SCOPED_TRACE("nothing below the root in the rest pose");
+    const auto sk = parse_asf(leg_asf("0 1 0"));
+    EXPECT_THROW(rest_leg_length(*sk), Error);
+    EXPECT_THROW(root_motion(Clip::zeros(sk, 100, 5)), Error);
+  }
+  {
+    SCOPED_TRACE("no root translation channels");
+    const auto sk = parse_asf(leg_asf("0 -1 0"));
+    const Clip rotations = extract(Clip::zeros(sk, 100, 5), Kind::euler);
+    try {
+      root_motion(rotations);
+      FAIL() << "no error";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("root.tx"), std::string::npos) << e.what();
+    }
+  }
+  {
+    SCOPED_TRACE("appending channels of another length");
+    const auto sk = parse_asf(leg_asf("0 -1 0"));
+    EXPECT_THROW(append_channels(Clip::zeros(sk, 100, 5), root_motion(Clip::zeros(sk, 100, 6))), Error);
+  }
 }
 
 }  // namespace
