@@ -33,7 +33,7 @@ set_tests_properties(dtw.Avx2Path PROPERTIES LABELS "unit" ENVIRONMENT "MOTIONGE
 motiongen_tests(discriminator LIBS motiongen_discriminator SOURCES discriminator/discriminator_test.cpp)
 motiongen_tests(generator LIBS motiongen_generator SOURCES generator/generator_test.cpp TIMEOUT 120)
 motiongen_tests(data LIBS motiongen_data PkgConfig::HTTPLIB SOURCES data/fetch_test.cpp)
-motiongen_tests(eval LIBS motiongen_eval SOURCES eval/cmu_mocap_test.cpp eval/report_test.cpp)
+motiongen_tests(eval LIBS motiongen_eval SOURCES eval/cmu_mocap_test.cpp eval/discriminator_eval_test.cpp eval/report_test.cpp)
 motiongen_tests(eval_generator LIBS motiongen_eval_generator SOURCES eval/generator_experiments_test.cpp TIMEOUT 120)
 
 add_subdirectory(cli)

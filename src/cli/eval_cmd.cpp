@@ -176,6 +176,7 @@ int run_eval(const EvalArgs& a) {
   write_file_atomic(summary, summary_json.dump(2) + "\n");
   std::printf("wrote %s\n", summary.c_str());
   write_file_atomic(a.out + "/decisions.csv", eval::decisions_csv(rep.decisions));
+  if (!rep.open_set.empty()) write_file_atomic(a.out + "/open_set.csv", eval::open_set_csv(rep.open_set));
   write_tables_and_figures(rep, a.out);
   return 0;
 }

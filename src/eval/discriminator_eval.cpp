@@ -236,12 +236,17 @@ std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& know
     const d::Model model = d::train(train, trained, settings);
     int rej[2] = {0, 0}, fr[2] = {0, 0};
     const std::string split = "open set, " + run.left_out + " left out";
+    std::map<std::string, int> nearest;
     for (const DatasetClip* c : unknown) {
       const d::Recognition r = d::recognize(model, c->clip, settings.threads);
       if (decisions) decisions->push_back(decision(split, *c, false, model, r));
       rej[0] += r.accepted_paper ? 0 : 1;
       rej[1] += r.accepted_calibrated ? 0 : 1;
+      ++nearest[model.styles[static_cast<std::size_t>(r.nearest)]];
     }
+    run.taken_for.assign(nearest.begin(), nearest.end());
+    std::stable_sort(run.taken_for.begin(), run.taken_for.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
     for (const DatasetClip* c : test) {
       const d::Recognition r = d::recognize(model, c->clip, settings.threads);
       if (decisions) decisions->push_back(decision(split, *c, true, model, r));
@@ -261,6 +266,21 @@ std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& know
       log(buf);
     }
     out.push_back(run);
+  }
+  return out;
+}
+
+std::string open_set_csv(const std::vector<OpenSetRun>& runs) {
+  std::string out =
+      "left_out,held_out_subject,unknown_clips,unknown_rejected_calibrated,unknown_rejected_paper,"
+      "known_rejected_calibrated,known_rejected_paper,taken_for\n";
+  char buf[160];
+  for (const OpenSetRun& o : runs) {
+    std::string taken;
+    for (const auto& [style, n] : o.taken_for) taken += (taken.empty() ? "" : ";") + style + ":" + std::to_string(n);
+    std::snprintf(buf, sizeof buf, ",%d,%.4f,%.4f,%.4f,%.4f,", o.unknown_clips, o.unknown_reject_calibrated,
+                  o.unknown_reject_paper, o.false_reject_calibrated, o.false_reject_paper);
+    out += "\"" + o.left_out + "\",\"" + o.held_out_subject + "\"" + buf + "\"" + taken + "\"\n";
   }
   return out;
 }
@@ -293,7 +313,8 @@ std::string report_json(const DiscriminatorReport& r) {
                       {"unknown_reject_paper", o.unknown_reject_paper},
                       {"unknown_reject_calibrated", o.unknown_reject_calibrated},
                       {"false_reject_paper", o.false_reject_paper},
-                      {"false_reject_calibrated", o.false_reject_calibrated}});
+                      {"false_reject_calibrated", o.false_reject_calibrated},
+                      {"taken_for", o.taken_for}});
       ur.push_back(o.unknown_reject_calibrated);
       fr.push_back(o.false_reject_calibrated);
     }

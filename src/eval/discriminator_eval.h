@@ -35,7 +35,15 @@ struct OpenSetRun {
   int unknown_clips = 0;
   double unknown_reject_paper = 0, unknown_reject_calibrated = 0;
   double false_reject_paper = 0, false_reject_calibrated = 0;
+  // Known styles the left-out clips came nearest to (the calibrated rule's
+  // `nearest`), most frequent first, with their clip counts: what an unseen
+  // style is taken for when it is not rejected.
+  std::vector<std::pair<std::string, int>> taken_for;
 };
+
+// One row per run: left-out style, held-out subject, clips, rejected (both
+// rules), known rejected, and the styles the left-out clips came nearest to.
+std::string open_set_csv(const std::vector<OpenSetRun>& runs);
 
 // One clip's calibrated-rule decision (for decisions.csv): what the
 // discriminator named, the scores behind it, and whether it was accepted.
