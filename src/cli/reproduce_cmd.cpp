@@ -317,6 +317,12 @@ int run_reproduce(const ReproduceArgs& a) {
     if (c.disc_variants && ds == "hdm05")
       variants.push_back({"expmap-dba-w300", {"--features", "expmap", "--template", "dba", "--templates", "1", "--window", "300",
                                               "--stride", "150", "--band", "5"}});
+    // The same with the root's speed and vertical velocity as two more DOF.
+    if (c.disc_variants)
+      variants.push_back({"root-motion", ds == "cmu" ? std::vector<std::string>{"--root-motion"}
+                                                     : std::vector<std::string>{"--features", "expmap", "--template", "dba",
+                                                                                "--templates", "1", "--window", "300", "--stride",
+                                                                                "150", "--band", "5", "--root-motion"}});
     for (const auto& [v, extra] : variants) {
       const std::string name = "disc-" + ds + "-" + v, out = ctx.dir + "/" + name;
       Job j{name, "discriminator evaluation, " + ds + " (" + v + ")",

@@ -83,13 +83,15 @@ void discriminator_section(eval::Report& r, const Results& res, const ReproduceC
   std::vector<std::string> cats;
   std::vector<std::vector<double>> bars(4);
   for (const std::string ds : {"cmu", "hdm05"})
-    for (const std::string v : {"paper", "default", "expmap-dba", "expmap-dba-w300"}) {
+    for (const std::string v : {"paper", "default", "expmap-dba", "expmap-dba-w300", "root-motion"}) {
       const json j = res.get("disc-" + ds + "-" + v);
       if (j.is_null()) continue;
-      const std::string what = v == "paper"        ? "the paper's: Euler + Alg. 1, one template"
-                               : v == "default"    ? "ours: Euler + Alg. 1, 4 template sets"
-                               : v == "expmap-dba" ? "expmap + DBA, one template"
-                                                   : "expmap + DBA, one template, 2.5-s windows, band 5";
+      const std::string what = v == "paper"             ? "the paper's: Euler + Alg. 1, one template"
+                               : v == "default"         ? "ours: Euler + Alg. 1, 4 template sets"
+                               : v == "expmap-dba"      ? "expmap + DBA, one template"
+                               : v == "expmap-dba-w300" ? "expmap + DBA, one template, 2.5-s windows, band 5"
+                               : ds == "cmu"            ? "ours + root motion (speed, vertical velocity)"
+                                                        : "expmap + DBA, 2.5-s windows, band 5, + root motion";
       const std::string label = (ds == "cmu" ? "CMU, " : "HDM05, ") + what +
                                 (ds == "cmu" ? " (random splits by trial)" : " (leave one actor out)");
       auto acc = [&](const char* m) { return pm(100 * at(j, {m, "accuracy", "mean"}), 100 * at(j, {m, "accuracy", "sd"})); };
@@ -112,6 +114,22 @@ void discriminator_section(eval::Report& r, const Results& res, const ReproduceC
     if (eval::plot_bars(png, cats, {"discriminator (calibrated)", "discriminator (closed set)", "RBF-SVM", "1-NN-DTW"}, bars,
                         "Discriminator against the baselines (like the paper's Fig. 7)", "accuracy %"))
       r.figure(rel(ctx.dir, png), "Fig. 7: recognition accuracy of the discriminator and the baselines");
+  }
+  // What each HDM05 class is taken for when it is left out of training.
+  for (const std::string v : {"expmap-dba-w300", "root-motion"}) {
+    const json j = res.get("disc-hdm05-" + v);
+    if (j.is_null() || !j.contains("open_set")) continue;
+    std::vector<std::vector<std::string>> os;
+    for (const json& run : j["open_set"].value("runs", json::array())) {
+      std::string taken;
+      for (const json& t : run.value("taken_for", json::array()))
+        taken += (taken.empty() ? "" : ", ") + t[0].get<std::string>() + " " + std::to_string(t[1].get<int>());
+      os.push_back({run.value("left_out", ""), run.value("held_out_subject", ""), std::to_string(run.value("unknown_clips", 0)),
+                    percent(run.value("unknown_reject_calibrated", 0.0)), percent(run.value("false_reject_calibrated", 0.0)),
+                    taken});
+    }
+    r.table({"HDM05 class left out (" + v + ")", "actor held out", "clips", "rejected", "known rejected", "nearest known class"},
+            os, "Open set, one class left out of training in turn (calibrated rule).");
   }
   const json cmu = res.get("disc-cmu-paper");
   const json cmu_ours = res.get("disc-cmu-default");
