@@ -210,14 +210,14 @@ int run_show(const ShowArgs& a) {
               m.training_clips, m.training_windows, features::kind_name(m.settings.features).c_str(),
               m.settings.root_motion ? " + root motion" : "",
               d::method_name(m.settings.method).c_str());
-  std::printf("%-16s %8s%s %s\n", "DOF", "Alg.2 R", oof ? " held-out R (ranks)" : "", "");
+  std::printf("%-18s %8s%s %s\n", "DOF", "Alg.2 R", oof ? " held-out R (ranks)" : "", "");
   for (std::size_t c = 0; c < m.channels.size(); ++c) {
     const bool crucial = std::find(m.crucial_channels.begin(), m.crucial_channels.end(), static_cast<int>(c)) != m.crucial_channels.end();
     if (oof)
-      std::printf("%-16s %8.3f %18.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], m.channel_accuracy_oof[c],
+      std::printf("%-18s %8.3f %18.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], m.channel_accuracy_oof[c],
                   crucial ? "crucial" : "");
     else
-      std::printf("%-16s %8.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], crucial ? "crucial" : "");
+      std::printf("%-18s %8.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], crucial ? "crucial" : "");
   }
   std::printf("crucial joints: %s\n", m.crucial_rule.c_str());
   std::printf("clips shorter than a window: %s\n", m.short_clips.c_str());
@@ -243,7 +243,7 @@ void add_discriminator(CLI::App& app, Registry& registry) {
       ->check(CLI::PositiveNumber);
   train->add_flag("--center", t->center, "subtract each clip's mean pose per DOF before normalising");
   train->add_flag("--root-motion", t->root_motion,
-                  "add the root's horizontal speed and vertical velocity (leg lengths per second) as two more DOF");
+                  "add the root's horizontal speed and vertical velocity (leg lengths per second) as two more DOF (not centred)");
   train->add_option("--window", t->window, "window length in frames (default 240)")->check(CLI::PositiveNumber);
   train->add_option("--stride", t->stride, "frames between windows (default 120)")->check(CLI::PositiveNumber);
   train->add_option("--band", t->band, "DTW band radius in frames (default 3)")->check(CLI::NonNegativeNumber);

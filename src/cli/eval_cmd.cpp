@@ -247,7 +247,7 @@ void add_eval(CLI::App& app, Registry& registry) {
       ->check(CLI::IsMember({"training", "out-of-fold"}));
   ed->add_flag("--center", a->center, "subtract each clip's mean pose per DOF before normalising");
   ed->add_flag("--root-motion", a->root_motion,
-               "add the root's horizontal speed and vertical velocity (leg lengths per second) as two more DOF");
+               "add the root's horizontal speed and vertical velocity (leg lengths per second) as two more DOF (not centred)");
   ed->add_option("--window", a->window, "window frames");
   ed->add_option("--stride", a->stride, "stride frames");
   ed->add_option("--band", a->band, "DTW band radius (default 3)");

@@ -37,8 +37,9 @@ struct Settings {
   bool center = false;          // subtract each clip's mean pose per channel before normalising
   // Append features::root_motion (the root's horizontal speed and vertical
   // velocity in leg lengths per second) to the rotational features: two more
-  // channels of a joint "root_motion", ranked, voting and normalised like
-  // the others. Off: the paper's rotational DOF only (files without it).
+  // channels of a joint "root_motion", normalised and ranked by Alg. 2 like
+  // the others (they vote when that joint is crucial); `center` leaves them
+  // alone. Off: the paper's rotational DOF only (files without it).
   bool root_motion = false;
   double crucial_threshold = 0.995;  // Alg. 2 (the paper's 99.5 %)
   CrucialBy crucial_by = CrucialBy::training;

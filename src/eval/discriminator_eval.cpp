@@ -270,6 +270,14 @@ std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& know
   return out;
 }
 
+namespace {
+std::string csv_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+}  // namespace
+
 std::string open_set_csv(const std::vector<OpenSetRun>& runs) {
   std::string out =
       "left_out,held_out_subject,unknown_clips,unknown_rejected_calibrated,unknown_rejected_paper,"
@@ -280,7 +288,7 @@ std::string open_set_csv(const std::vector<OpenSetRun>& runs) {
     for (const auto& [style, n] : o.taken_for) taken += (taken.empty() ? "" : ";") + style + ":" + std::to_string(n);
     std::snprintf(buf, sizeof buf, ",%d,%.4f,%.4f,%.4f,%.4f,", o.unknown_clips, o.unknown_reject_calibrated,
                   o.unknown_reject_paper, o.false_reject_calibrated, o.false_reject_paper);
-    out += "\"" + o.left_out + "\",\"" + o.held_out_subject + "\"" + buf + "\"" + taken + "\"\n";
+    out += csv_quoted(o.left_out) + "," + csv_quoted(o.held_out_subject) + buf + csv_quoted(taken) + "\n";
   }
   return out;
 }
@@ -329,11 +337,6 @@ std::string report_json(const DiscriminatorReport& r) {
 }
 
 namespace {
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 }  // namespace
 
 std::string decisions_csv(const std::vector<Decision>& ds) {
@@ -341,9 +344,9 @@ std::string decisions_csv(const std::vector<Decision>& ds) {
       "split,file,style,known,nearest,distance,agreement,novelty,novelty_limit,accepted,style_distances,style_vote_shares\n";
   char buf[160];
   for (const Decision& d : ds) {
-    std::snprintf(buf, sizeof buf, ",%s,%s,%.6f,%.4f,%.6f,%.6f,%s,", d.known ? "yes" : "no", quoted(d.nearest).c_str(), d.distance,
+    std::snprintf(buf, sizeof buf, ",%s,%s,%.6f,%.4f,%.6f,%.6f,%s,", d.known ? "yes" : "no", csv_quoted(d.nearest).c_str(), d.distance,
                   d.agreement, d.novelty, d.novelty_limit, d.accepted ? "yes" : "no");
-    out += quoted(d.split) + "," + quoted(d.file) + "," + quoted(d.truth) + buf;
+    out += csv_quoted(d.split) + "," + csv_quoted(d.file) + "," + csv_quoted(d.truth) + buf;
     // "style:value;..." in the model's style order.
     auto listing = [&](const std::vector<double>& v, const char* fmt) {
       std::string l;
@@ -352,7 +355,7 @@ std::string decisions_csv(const std::vector<Decision>& ds) {
         std::snprintf(num, sizeof num, fmt, v[i]);
         l += (i ? ";" : "") + d.styles[i] + ":" + num;
       }
-      return eval::quoted(l);
+      return eval::csv_quoted(l);
     };
     out += listing(d.style_distance, "%.6f") + "," + listing(d.style_share, "%.4f") + "\n";
   }

@@ -36,8 +36,8 @@ struct OpenSetRun {
   double unknown_reject_paper = 0, unknown_reject_calibrated = 0;
   double false_reject_paper = 0, false_reject_calibrated = 0;
   // Known styles the left-out clips came nearest to (the calibrated rule's
-  // `nearest`), most frequent first, with their clip counts: what an unseen
-  // style is taken for when it is not rejected.
+  // `nearest`), most frequent first, with their clip counts, rejected clips
+  // included: what an unseen style resembles most.
   std::vector<std::pair<std::string, int>> taken_for;
 };
 

@@ -170,7 +170,7 @@ Clip root_motion(const Clip& clip) {
     data[static_cast<std::size_t>(f) * 2] = static_cast<float>(std::hypot(dx, dz) * scale);
     data[static_cast<std::size_t>(f) * 2 + 1] = static_cast<float>(dy * scale);
   }
-  return Clip(clip.skeleton(), {"root_motion.speed", "root_motion.vy"}, clip.fps(), std::move(data), AngleUnit::degrees);
+  return Clip(clip.skeleton(), {"root_motion.speed", "root_motion.vy"}, clip.fps(), std::move(data), clip.angle_unit());
 }
 
 Clip append_channels(const Clip& features, const Clip& extra) {

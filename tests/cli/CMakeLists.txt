@@ -66,6 +66,9 @@ cli_model_test(discriminator_show 0 "crucial joints" EMPTY -- ${MG} discriminato
 # --crucial-by out-of-fold: show prints the held-out accuracy that ranked the DOF.
 cli_model_test(discriminator_show_out_of_fold 0 "^crucial joints: .*[(]accuracy on held-out windows[)]$" EMPTY
                -- sh -c "${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat,hop --exclude-subjects mm --crucial-by out-of-fold -o ${FIX}/oof.disc --threads 2 >/dev/null && ${MG} discriminator show ${FIX}/oof.disc")
+# --root-motion: the model keeps the setting and its two channels.
+cli_model_test(discriminator_root_motion 0 "root_motion[.]speed.:.*.root_motion.:true" EMPTY
+               -- sh -c "${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat,hop --exclude-subjects mm --root-motion -o ${FIX}/rm.disc --threads 2 >/dev/null && ${MG} discriminator show ${FIX}/rm.disc --json")
 cli_model_test(recognize_corrupt_model 2 - "^motiongen: error: [^ ]*corrupt\\.disc: discriminator model checksum mismatch"
                -- sh -c "cp ${FIX}/hdm.disc ${FIX}/corrupt.disc && printf 'XXXX' | dd of=${FIX}/corrupt.disc bs=1 seek=200 conv=notrunc status=none && ${MG} recognize ${FIX}/corrupt.disc ${CLIP}")
 cli_model_test(recognize_not_a_model 2 - "^motiongen: error: [^ ]*35_01\\.amc: not a motiongen discriminator model" -- ${MG} recognize ${CLIP} ${CLIP})

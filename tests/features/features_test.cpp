@@ -135,12 +135,15 @@ std::string leg_asf(const char* leg_direction) {
 TEST(RootMotion, SpeedAndVerticalVelocityAreInLegLengthsPerSecond) {
   const auto sk = parse_asf(leg_asf("0 -1 0"));
   EXPECT_DOUBLE_EQ(rest_leg_length(*sk), 10.0);
-  // 100 fps; the root moves 0.2 and 0.15 units a frame over the ground (25
-  // units a second: 2.5 leg lengths) and rises 0.1 a frame (1 leg length a
-  // second); the leg's own rotation does not count.
+  // 100 fps, a central difference over +-5 frames (one-sided at the ends).
+  // Over the ground the root moves 0.15 units a frame along z and
+  // accelerates along x (x = 0.01 f^2: 2 f units a second in the middle,
+  // 5 at frame 0, 73 at frame 39, whose differences span frames 34-39); it
+  // rises 0.1 a frame (1 leg length a second); the leg's own rotation does
+  // not count.
   Clip clip = Clip::zeros(sk, 100, 40);
   for (int f = 0; f < clip.frames(); ++f) {
-    clip.at(f, clip.find_channel("root.tx")) = 0.2f * f;
+    clip.at(f, clip.find_channel("root.tx")) = 0.01f * f * f;
     clip.at(f, clip.find_channel("root.tz")) = -0.15f * f;
     clip.at(f, clip.find_channel("root.ty")) = 5 + 0.1f * f;
     clip.at(f, clip.find_channel("leg.rx")) = 30.0f * std::sin(0.3f * f);
@@ -150,10 +153,10 @@ TEST(RootMotion, SpeedAndVerticalVelocityAreInLegLengthsPerSecond) {
   EXPECT_EQ(m.channel_names()[0], "root_motion.speed");
   EXPECT_EQ(m.channel_names()[1], "root_motion.vy");
   ASSERT_EQ(m.frames(), 40);
-  for (int f = 0; f < m.frames(); ++f) {  // the ends (one-sided) too
-    EXPECT_NEAR(m.at(f, 0), 2.5, 1e-4) << "frame " << f;
-    EXPECT_NEAR(m.at(f, 1), 1.0, 1e-4) << "frame " << f;
-  }
+  for (int f = 5; f < 35; ++f) EXPECT_NEAR(m.at(f, 0), std::hypot(2.0 * f, 15.0) / 10, 1e-3) << "frame " << f;
+  EXPECT_NEAR(m.at(0, 0), std::hypot(5.0, 15.0) / 10, 1e-3);
+  EXPECT_NEAR(m.at(39, 0), std::hypot(73.0, 15.0) / 10, 1e-3);
+  for (int f = 0; f < m.frames(); ++f) EXPECT_NEAR(m.at(f, 1), 1.0, 1e-4) << "frame " << f;
   // Appended after the features, frame for frame.
   const Clip both = append_channels(extract(clip, Kind::euler), m);
   ASSERT_EQ(both.channels(), extract(clip, Kind::euler).channels() + 2);
