@@ -17,3 +17,7 @@ add_executable(generator_bench generator_bench.cpp)
 target_link_libraries(generator_bench PRIVATE motiongen_generator)
 target_compile_options(generator_bench PRIVATE ${MOTIONGEN_WARNINGS})
 target_compile_definitions(generator_bench PRIVATE MOTIONGEN_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_executable(openset_probe openset_probe.cpp)
+target_link_libraries(openset_probe PRIVATE motiongen_discriminator)
+target_compile_options(openset_probe PRIVATE ${MOTIONGEN_WARNINGS})
