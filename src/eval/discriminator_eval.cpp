@@ -336,9 +336,6 @@ std::string report_json(const DiscriminatorReport& r) {
   return j.dump(2);
 }
 
-namespace {
-}  // namespace
-
 std::string decisions_csv(const std::vector<Decision>& ds) {
   std::string out =
       "split,file,style,known,nearest,distance,agreement,novelty,novelty_limit,accepted,style_distances,style_vote_shares\n";
@@ -355,7 +352,7 @@ std::string decisions_csv(const std::vector<Decision>& ds) {
         std::snprintf(num, sizeof num, fmt, v[i]);
         l += (i ? ";" : "") + d.styles[i] + ":" + num;
       }
-      return eval::csv_quoted(l);
+      return csv_quoted(l);
     };
     out += listing(d.style_distance, "%.6f") + "," + listing(d.style_share, "%.4f") + "\n";
   }
