@@ -132,18 +132,6 @@ Clip extract(const Clip& clip, Kind kind) {
   return result;
 }
 
-double rest_leg_length(const Skeleton& skeleton) {
-  std::shared_ptr<const Skeleton> view(std::shared_ptr<const Skeleton>{}, &skeleton);  // non-owning
-  const JointPositions rest = forward_kinematics(Clip::zeros(view, 120, 1));
-  if (rest.points == 0) throw Error("the skeleton has no bones");
-  double lowest = rest.at(0, 0)[1];
-  for (int p = 1; p < rest.points; ++p) lowest = std::min(lowest, rest.at(0, p)[1]);
-  const double leg = rest.at(0, 0)[1] - lowest;
-  if (!(leg > 0))
-    throw Error("no point of the skeleton's rest pose lies below its root: root motion cannot be scaled to leg lengths");
-  return leg;
-}
-
 Clip root_motion(const Clip& clip) {
   if (!clip.skeleton()) throw Error("root motion needs a clip with its skeleton");
   const Skeleton& sk = *clip.skeleton();

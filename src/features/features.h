@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "mocap/clip.h"
+#include "mocap/fk.h"
 #include "mocap/math.h"
 
 namespace motiongen::features {
@@ -44,13 +45,10 @@ void center_channels(Clip& clip);
 // (X-Z plane; Y is up), and "root_motion.vy", its vertical velocity, each a
 // central difference over +-kRootMotionHalfSpan seconds (one-sided at the
 // ends). The leg length is the root's height above the lowest point of the
-// rest pose (rest_leg_length). Needs the root's three translation channels
+// rest pose (rest_leg_length, mocap/fk.h). Needs the root's three translation channels
 // in the clip; throws Error naming what is missing.
 constexpr double kRootMotionHalfSpan = 0.05;
 Clip root_motion(const Clip& clip);
-// Root height above the lowest point of the skeleton's rest pose (all
-// channels zero), in its length unit; throws Error when not positive.
-double rest_leg_length(const Skeleton& skeleton);
 // `features` with the channels of `extra` appended (same frames and rate).
 Clip append_channels(const Clip& features, const Clip& extra);
 

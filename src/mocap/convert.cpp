@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "mocap/error.h"
+#include "mocap/fk.h"
 
 namespace motiongen {
 
@@ -244,6 +245,11 @@ Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr) 
   }
   const double to_rad = deg2rad(1.0);
   const double unit = asf.units().angle == AngleUnit::degrees ? 1.0 : deg2rad(1.0);
+  // Translations in the ASF's body size: scaled by the ratio of rest leg
+  // lengths unless that is 1 to within float rounding (a BVH written from
+  // this ASF).
+  double length_scale = rest_leg_length(asf) / rest_leg_length(src);
+  if (std::abs(length_scale - 1) < 1e-4) length_scale = 1;
   std::vector<float> values(static_cast<std::size_t>(bvh.frames()) * static_cast<std::size_t>(asf.channel_count()));
   std::vector<std::array<double, 3>> previous(static_cast<std::size_t>(asf.bone_count()), {0, 0, 0});
   for (int f = 0; f < bvh.frames(); ++f) {
@@ -255,11 +261,11 @@ Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr) 
       if (mp.joint < 0) continue;
       const Bone& joint = src.bone(mp.joint);
       Mat3 m = Mat3::identity();
-      Vec3 position = joint.offset;
+      Vec3 position = length_scale * joint.offset;
       for (std::size_t d = 0; d < joint.dofs.size(); ++d) {
         const double v = in[static_cast<std::size_t>(joint.first_channel) + d];
         if (is_rotation(joint.dofs[d])) m = m * axis_rotation(dof_axis(joint.dofs[d]), v * to_rad);
-        else if (is_translation(joint.dofs[d])) position[dof_axis(joint.dofs[d])] = v;
+        else if (is_translation(joint.dofs[d])) position[dof_axis(joint.dofs[d])] = v * length_scale;
       }
       const Mat3 r = bone.axis_matrix_inv * m * bone.axis_matrix;
       auto& prev = previous[static_cast<std::size_t>(b)];

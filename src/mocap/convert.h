@@ -25,7 +25,12 @@ Clip bvh_to_acclaim(const Clip& clip);
 // acclaim_to_bvh, e.g. a CMU clip converted to BVH, read back as the CMU
 // ASF's 62 AMC channels): each bone's rotation is C^-1 * M * C of the BVH
 // joint of the same name, decomposed in the bone's DOF order frame by frame
-// without jumps. Throws Error naming a bone with DOF that has no joint.
+// without jumps. Root translations are scaled by the ratio of the two
+// skeletons' rest leg lengths (rest_leg_length), so a BVH in other units
+// (centimetres) or of a taller performer moves as far, in the ASF's body
+// size, as it does in its own (a ratio within 1e-4 of 1, as for a BVH
+// written from this ASF, is taken as 1). Throws Error naming a bone with DOF
+// that has no joint, or a skeleton with nothing below its root.
 Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf);
 
 // The motion mirrored left for right (across the vertical plane x = 0): each

@@ -1,5 +1,8 @@
 #include "mocap/fk.h"
 
+#include <algorithm>
+#include <memory>
+
 #include "mocap/error.h"
 
 namespace motiongen {
@@ -79,6 +82,18 @@ JointPositions forward_kinematics(const Clip& clip) {
     }
   }
   return out;
+}
+
+double rest_leg_length(const Skeleton& skeleton) {
+  std::shared_ptr<const Skeleton> view(std::shared_ptr<const Skeleton>{}, &skeleton);  // non-owning
+  const JointPositions rest = forward_kinematics(Clip::zeros(view, 120, 1));
+  if (rest.points == 0) throw Error("the skeleton has no bones");
+  double lowest = rest.at(0, 0)[1];
+  for (int p = 1; p < rest.points; ++p) lowest = std::min(lowest, rest.at(0, p)[1]);
+  const double leg = rest.at(0, 0)[1] - lowest;
+  if (!(leg > 0))
+    throw Error("no point of the skeleton's rest pose lies below its root: no leg length to scale root motion by");
+  return leg;
 }
 
 }  // namespace motiongen

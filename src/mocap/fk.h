@@ -31,4 +31,10 @@ struct JointPositions {
 
 JointPositions forward_kinematics(const Clip& clip);
 
+// The root's height above the lowest point of the skeleton's rest pose (all
+// channels zero: Acclaim's bone directions, BVH's OFFSETs and End Sites), in
+// the skeleton's length unit: a leg length for scaling root motion between
+// skeletons and units. Throws Error when no point lies below the root.
+double rest_leg_length(const Skeleton& skeleton);
+
 }  // namespace motiongen

@@ -2,6 +2,7 @@
 // trips, and conversion checked by forward kinematics on real clips.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -162,6 +163,65 @@ TEST(SharedData, BvhOntoTheAsfGivesTheAmcPositionsBack) {
     for (int f = 0; f < amc.frames(); ++f) angle = std::max(angle, std::abs(static_cast<double>(amc.at(f, c)) - back.at(f, c)));
     EXPECT_LT(angle, 1e-2);
   }
+}
+
+// A BVH in centimetres (every OFFSET and root position times 2.54) maps onto
+// the ASF as the BVH in the ASF's own units does: its translation is scaled
+// by the ratio of the rest leg lengths, its rotations are untouched.
+TEST(SharedData, BvhInOtherUnitsMapsOntoTheAsfsBodySize) {
+  const ManifestRow* row = test::manifest().find("cmu/35/35_01.amc");
+  ASSERT_NE(row, nullptr);
+  const auto sk = skeleton_for(*row);
+  const std::string text = write_bvh(acclaim_to_bvh(load_amc(data_path(row->path), sk)));
+  // Scale the OFFSET lines and the first three values (root X Y Z position)
+  // of every frame line.
+  std::string scaled;
+  bool motion = false;
+  int frame_lines = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    std::string line = text.substr(start, end - start);
+    start = end + 1;
+    const std::size_t at = line.find("OFFSET");
+    if (!motion && at != std::string::npos) {
+      double x = 0, y = 0, z = 0;
+      ASSERT_EQ(std::sscanf(line.c_str() + at + 6, "%lf %lf %lf", &x, &y, &z), 3) << line;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "OFFSET %.9g %.9g %.9g", 2.54 * x, 2.54 * y, 2.54 * z);
+      line = line.substr(0, at) + buf;
+    } else if (line.rfind("Frame Time", 0) == 0) {
+      motion = true;
+    } else if (motion && !line.empty()) {
+      double v[3];
+      int used = 0;
+      ASSERT_EQ(std::sscanf(line.c_str(), "%lf %lf %lf%n", &v[0], &v[1], &v[2], &used), 3) << line;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g", 2.54 * v[0], 2.54 * v[1], 2.54 * v[2]);
+      line = buf + line.substr(static_cast<std::size_t>(used));
+      ++frame_lines;
+    }
+    scaled += line + "\n";
+  }
+  ASSERT_GT(frame_lines, 100);
+  ASSERT_NE(text.find("ROOT root\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition"), std::string::npos);
+  const Clip same = bvh_onto_acclaim(parse_bvh(text), sk);
+  const Clip cm = bvh_onto_acclaim(parse_bvh(scaled), sk);
+  EXPECT_NEAR(rest_leg_length(*parse_bvh(scaled).skeleton()), 2.54 * rest_leg_length(*sk), 1e-4);
+  ASSERT_EQ(cm.channel_names(), same.channel_names());
+  ASSERT_EQ(cm.frames(), same.frames());
+  double worst = 0;
+  for (std::size_t k = 0; k < same.data().size(); ++k)
+    worst = std::max(worst, std::abs(static_cast<double>(cm.data()[k]) - same.data()[k]));
+  EXPECT_LT(worst, 1e-3);  // every channel, translations and angles, to within float rounding
+  // Unscaled, the walk would have been 2.54 times as long.
+  const int tx = sk->find_channel("root.tx"), tz = sk->find_channel("root.tz");
+  auto walked = [&](const Clip& c) {
+    const int last = c.frames() - 1;
+    return std::hypot(c.at(last, tx) - c.at(0, tx), c.at(last, tz) - c.at(0, tz));
+  };
+  EXPECT_GT(walked(same), 30.0);
+  EXPECT_NEAR(walked(cm), walked(same), 1e-3);
 }
 
 TEST(SharedData, AmcWithoutItsOwnAsfFindsTheManifestSkeleton) {
