@@ -115,7 +115,10 @@ int run_recognize(const RecognizeArgs& a) {
       if (a.asf.empty())
         throw Error("a BVH needs --asf PATH: the ASF skeleton (e.g. a CMU ASF) whose bone names its joints carry", file);
       try {
-        clip = bvh_onto_acclaim(clip, load_asf(a.asf));
+        BvhMapping mapping;
+        clip = bvh_onto_acclaim(clip, load_asf(a.asf), &mapping);
+        if (!mapping.note.empty() && model.settings.root_motion)  // only root motion reads the translation
+          std::fprintf(stderr, "motiongen: warning: %s: %s\n", file.c_str(), mapping.note.c_str());
       } catch (const Error& e) {
         if (!e.file().empty()) throw;
         throw Error(e.reason() + " (this BVH does not have the skeleton the model was trained on)", file);

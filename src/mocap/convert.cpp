@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <unordered_set>
 
 #include "mocap/error.h"
@@ -210,7 +211,7 @@ Clip bvh_to_acclaim(const Clip& clip) {
   return Clip(asf, asf->channel_names(), clip.fps(), std::move(values), clip.angle_unit());
 }
 
-Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr) {
+Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr, BvhMapping* mapping) {
   if (!bvh.skeleton() || !bvh.has_full_layout() || bvh.skeleton()->convention() != Convention::bvh)
     throw Error("bvh_onto_acclaim needs a BVH clip with its full layout");
   const Skeleton& src = *bvh.skeleton();
@@ -248,8 +249,21 @@ Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr) 
   // Translations in the ASF's body size: scaled by the ratio of rest leg
   // lengths unless that is 1 to within float rounding (a BVH written from
   // this ASF).
-  double length_scale = rest_leg_length(asf) / rest_leg_length(src);
-  if (std::abs(length_scale - 1) < 1e-4) length_scale = 1;
+  double length_scale = 1;
+  std::string note;
+  try {
+    const double ratio = rest_leg_length(asf) / rest_leg_length(src);
+    if (!(ratio > 1.0 / 20 && ratio < 20)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "the ASF's rest leg length is %g times the BVH's", ratio);
+      note = "root translation left in the BVH's units: " + std::string(buf);
+    } else if (std::abs(ratio - 1) >= 1e-4) {
+      length_scale = ratio;
+    }
+  } catch (const Error& e) {
+    note = "root translation left in the BVH's units: " + e.reason();
+  }
+  if (mapping) *mapping = {length_scale, note};
   std::vector<float> values(static_cast<std::size_t>(bvh.frames()) * static_cast<std::size_t>(asf.channel_count()));
   std::vector<std::array<double, 3>> previous(static_cast<std::size_t>(asf.bone_count()), {0, 0, 0});
   for (int f = 0; f < bvh.frames(); ++f) {

@@ -14,6 +14,8 @@
 // with one segment names it (so a converted CMU clip keeps its bone names).
 #pragma once
 
+#include <string>
+
 #include "mocap/clip.h"
 
 namespace motiongen {
@@ -29,9 +31,15 @@ Clip bvh_to_acclaim(const Clip& clip);
 // skeletons' rest leg lengths (rest_leg_length), so a BVH in other units
 // (centimetres) or of a taller performer moves as far, in the ASF's body
 // size, as it does in its own (a ratio within 1e-4 of 1, as for a BVH
-// written from this ASF, is taken as 1). Throws Error naming a bone with DOF
-// that has no joint, or a skeleton with nothing below its root.
-Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf);
+// written from this ASF, is taken as 1). When a leg length cannot be had
+// (nothing below the root in a rest pose, e.g. a Z-up BVH) or the ratio is
+// beyond 1/20..20, the translation stays in the BVH's units and `mapping`
+// says why. Throws Error naming a bone with DOF that has no joint.
+struct BvhMapping {
+  double length_scale = 1;  // applied to the BVH's root translation
+  std::string note;         // non-empty when the translation could not be scaled
+};
+Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf, BvhMapping* mapping = nullptr);
 
 // The motion mirrored left for right (across the vertical plane x = 0): each
 // bone takes the values of its partner ("lfemur" <-> "rfemur", "l"/"r"

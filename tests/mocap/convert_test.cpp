@@ -119,6 +119,32 @@ TEST(Convert, AcclaimToBvhKeepsPositions) {
   expect_same_positions(forward_kinematics(amc), *amc.skeleton(), forward_kinematics(bvh), 1e-4);
 }
 
+TEST(Convert, BvhOntoAcclaimScalesTheRootTranslationOnlyWhenLegLengthsDiffer) {
+  {
+    SCOPED_TRACE("a BVH written from the ASF: nothing scaled");
+    const Clip amc = one_frame("root 1 2 3 10 -20 30\narm 45\nhand 10 70 -30\n");
+    BvhMapping m;
+    const Clip back = bvh_onto_acclaim(parse_bvh(write_bvh(acclaim_to_bvh(amc))), amc.skeleton(), &m);
+    EXPECT_EQ(m.length_scale, 1.0);
+    EXPECT_EQ(m.note, "");
+    for (const char* c : {"root.tx", "root.ty", "root.tz"})
+      EXPECT_NEAR(back.at(0, back.find_channel(c)), amc.at(0, amc.find_channel(c)), 1e-5) << c;
+  }
+  {
+    SCOPED_TRACE("nothing below the root in the rest pose (a leg pointing up): kept, and said");
+    std::string up = kAsf;
+    const std::size_t at = up.find("direction 0 -1 0");
+    ASSERT_NE(at, std::string::npos);
+    up.replace(at, 16, "direction 0 1 0");
+    const Clip amc = parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 3 10 -20 30\narm 45\nhand 10 70 -30\n", parse_asf(up));
+    BvhMapping m;
+    const Clip back = bvh_onto_acclaim(acclaim_to_bvh(amc), amc.skeleton(), &m);
+    EXPECT_EQ(m.length_scale, 1.0);
+    EXPECT_NE(m.note.find("left in the BVH's units"), std::string::npos) << m.note;
+    EXPECT_NEAR(back.at(0, back.find_channel("root.ty")), 2.0, 1e-5);
+  }
+}
+
 TEST(Convert, BvhToAcclaimKeepsPositionsAndLoadsAgain) {
   const Clip amc = one_frame("root 1 2 3 10 -20 30\narm 45\nhand 10 70 -30\n");
   const Clip bvh = parse_bvh(write_bvh(acclaim_to_bvh(amc)));

@@ -173,6 +173,8 @@ TEST(SharedData, BvhInOtherUnitsMapsOntoTheAsfsBodySize) {
   ASSERT_NE(row, nullptr);
   const auto sk = skeleton_for(*row);
   const std::string text = write_bvh(acclaim_to_bvh(load_amc(data_path(row->path), sk)));
+  // The root's position channels come first on every frame line.
+  ASSERT_NE(text.find("ROOT root\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition"), std::string::npos);
   // Scale the OFFSET lines and the first three values (root X Y Z position)
   // of every frame line.
   std::string scaled;
@@ -204,9 +206,11 @@ TEST(SharedData, BvhInOtherUnitsMapsOntoTheAsfsBodySize) {
     scaled += line + "\n";
   }
   ASSERT_GT(frame_lines, 100);
-  ASSERT_NE(text.find("ROOT root\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition"), std::string::npos);
   const Clip same = bvh_onto_acclaim(parse_bvh(text), sk);
-  const Clip cm = bvh_onto_acclaim(parse_bvh(scaled), sk);
+  BvhMapping mapping;
+  const Clip cm = bvh_onto_acclaim(parse_bvh(scaled), sk, &mapping);
+  EXPECT_NEAR(mapping.length_scale, 1 / 2.54, 1e-6);
+  EXPECT_EQ(mapping.note, "");
   EXPECT_NEAR(rest_leg_length(*parse_bvh(scaled).skeleton()), 2.54 * rest_leg_length(*sk), 1e-4);
   ASSERT_EQ(cm.channel_names(), same.channel_names());
   ASSERT_EQ(cm.frames(), same.frames());
