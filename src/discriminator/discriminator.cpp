@@ -562,7 +562,7 @@ namespace {
 Clip feature_clip(const Clip& clip, const Settings& settings) {
   Clip f = features::extract(clip, settings.features);
   if (settings.center) features::center_channels(f);
-  if (settings.root_motion) f = features::append_channels(f, features::root_motion(clip));
+  if (settings.root_motion) f = concat_channels(f, features::root_motion(clip));
   return f;
 }
 }  // namespace

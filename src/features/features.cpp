@@ -161,21 +161,6 @@ Clip root_motion(const Clip& clip) {
   return Clip(clip.skeleton(), {"root_motion.speed", "root_motion.vy"}, clip.fps(), std::move(data), clip.angle_unit());
 }
 
-Clip append_channels(const Clip& features, const Clip& extra) {
-  if (features.frames() != extra.frames() || std::abs(features.fps() - extra.fps()) > 1e-9)
-    throw Error("appended channels need the same frames and rate");
-  std::vector<std::string> names = features.channel_names();
-  names.insert(names.end(), extra.channel_names().begin(), extra.channel_names().end());
-  const int a = features.channels(), b = extra.channels();
-  std::vector<float> data(static_cast<std::size_t>(features.frames()) * static_cast<std::size_t>(a + b));
-  for (int f = 0; f < features.frames(); ++f) {
-    float* out = data.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(a + b);
-    std::copy(features.row(f), features.row(f) + a, out);
-    std::copy(extra.row(f), extra.row(f) + b, out + a);
-  }
-  return Clip(features.skeleton(), std::move(names), features.fps(), std::move(data), features.angle_unit());
-}
-
 void Normalizer::fit(const std::vector<const Clip*>& clips) {
   if (clips.empty()) throw Error("no training clips to normalise");
   const int c = clips[0]->channels();

@@ -49,8 +49,6 @@ void center_channels(Clip& clip);
 // in the clip; throws Error naming what is missing.
 constexpr double kRootMotionHalfSpan = 0.05;
 Clip root_motion(const Clip& clip);
-// `features` with the channels of `extra` appended (same frames and rate).
-Clip append_channels(const Clip& features, const Clip& extra);
 
 // Min-max normalisation to [0, 1] per channel, ranges from training data.
 struct Normalizer {

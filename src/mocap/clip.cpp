@@ -134,6 +134,21 @@ Clip concat_frames(const Clip& a, const Clip& b) {
   return Clip(a.skeleton(), a.channel_names(), a.fps(), std::move(d), a.angle_unit());
 }
 
+Clip concat_channels(const Clip& features, const Clip& extra) {
+  if (features.frames() != extra.frames() || std::abs(features.fps() - extra.fps()) > 1e-9)
+    throw Error("appended channels need the same frames and rate");
+  std::vector<std::string> names = features.channel_names();
+  names.insert(names.end(), extra.channel_names().begin(), extra.channel_names().end());
+  const int a = features.channels(), b = extra.channels();
+  std::vector<float> data(static_cast<std::size_t>(features.frames()) * static_cast<std::size_t>(a + b));
+  for (int f = 0; f < features.frames(); ++f) {
+    float* out = data.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(a + b);
+    std::copy(features.row(f), features.row(f) + a, out);
+    std::copy(extra.row(f), extra.row(f) + b, out + a);
+  }
+  return Clip(features.skeleton(), std::move(names), features.fps(), std::move(data), features.angle_unit());
+}
+
 std::vector<int> bone_channels(const Clip& clip, const std::vector<std::string>& bones) {
   std::vector<int> out;
   for (const std::string& b : bones) {

@@ -98,6 +98,10 @@ Clip frame_range(const Clip& clip, int first, int count);
 
 // The frames of `a` followed by those of `b` (same channels; throws Error otherwise).
 Clip concat_frames(const Clip& a, const Clip& b);
+// The channels of `features` followed by those of `extra`, frame for frame
+// (same frames and rate; throws Error otherwise); skeleton and angle unit
+// of `features`.
+Clip concat_channels(const Clip& features, const Clip& extra);
 
 // The channels of the named bones (in the skeleton's layout), bone by bone;
 // throws Error for an unknown bone or a bone without DOF.

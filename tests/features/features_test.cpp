@@ -158,7 +158,7 @@ TEST(RootMotion, SpeedAndVerticalVelocityAreInLegLengthsPerSecond) {
   EXPECT_NEAR(m.at(39, 0), std::hypot(73.0, 15.0) / 10, 1e-3);
   for (int f = 0; f < m.frames(); ++f) EXPECT_NEAR(m.at(f, 1), 1.0, 1e-4) << "frame " << f;
   // Appended after the features, frame for frame.
-  const Clip both = append_channels(extract(clip, Kind::euler), m);
+  const Clip both = concat_channels(extract(clip, Kind::euler), m);
   ASSERT_EQ(both.channels(), extract(clip, Kind::euler).channels() + 2);
   EXPECT_EQ(both.channel_names().back(), "root_motion.vy");
   EXPECT_FLOAT_EQ(both.at(7, both.channels() - 2), m.at(7, 0));
@@ -207,7 +207,7 @@ TEST(RootMotion, InvalidInputIsRefused) {
   {
     SCOPED_TRACE("appending channels of another length");
     const auto sk = parse_asf(leg_asf("0 -1 0"));
-    EXPECT_THROW(append_channels(Clip::zeros(sk, 100, 5), root_motion(Clip::zeros(sk, 100, 6))), Error);
+    EXPECT_THROW(concat_channels(Clip::zeros(sk, 100, 5), root_motion(Clip::zeros(sk, 100, 6))), Error);
   }
 }
 
