@@ -14,10 +14,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/io.h"
-#include "mocap/manifest.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/manifest.h"
 
 using namespace motiongen;
 

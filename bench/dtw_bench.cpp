@@ -10,9 +10,9 @@
 #include <random>
 #include <string>
 
-#include "dtw/dtw.h"
+#include "motiongen/dtw/dtw.h"
 #include "dtw/reference_dtw.h"
-#include "mocap/io.h"
+#include "motiongen/mocap/io.h"
 
 using namespace motiongen;
 

@@ -6,15 +6,68 @@
 // Goals: training step <= 1.0x Python's time; generation >= 1.2x Python's rate.
 //
 // usage: generator_bench [--threads N] [--reps N]
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <random>
 #include <string>
+#include <vector>
 
-#include "generator/generator.h"
+#include "generator/bench_probes.h"
+#include "generator/fast_gru.h"
+#include "motiongen/generator/generator.h"
 
 using namespace motiongen;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Seconds per training step, the best of `reps` (after one that warms up).
+double time_training_step(const generator::Settings& settings, int features, int batch, int frames, int reps) {
+  generator::keep_training_buffers_resident();
+  generator::TrainingStepProbe probe(settings, features, batch, frames);
+  double best = 1e30;
+  for (int r = 0; r < reps + 1; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    probe.step();
+    const double t = seconds_since(t0);
+    if (r > 0) best = std::min(best, t);  // the first step warms up
+  }
+  return best;
+}
+
+// Generated frames per second at batch 1 (one GRU step per frame, state
+// carried) on the given inference path.
+double generation_frames_per_second(const generator::Settings& settings, int features, int frames,
+                                    generator::Inference inference) {
+  if (inference == generator::Inference::fast) {
+    const generator::FastNet fast = generator::random_fast_net(settings, features);
+    generator::FastNet::State st = fast.make_state();
+    std::vector<float> x(static_cast<std::size_t>(features)), y(x.size());
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (float& v : x) v = u(rng);
+    fast.step(x.data(), st, y.data());
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < frames; ++k) {
+      std::swap(x, y);  // the output fed back in (swapping the buffers allocates nothing)
+      fast.step(x.data(), st, y.data());
+    }
+    return frames / seconds_since(t0);
+  }
+  generator::LibtorchStepProbe probe(settings, features);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < frames; ++k) probe.step();
+  return frames / seconds_since(t0);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   int threads = 2, reps = 5;
@@ -22,18 +75,18 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
   }
-  const int F = 62, H = 240, L = 2, B = 32, T = 240, G = 2000;
+  const int features = 62, hidden = 240, layers = 2, batch = 32, frames = 240, generated = 2000;
   generator::Settings s = generator::Settings::paper();
   s.threads = threads;
-  const double step = generator::time_training_step(s, F, B, T, reps);
+  const double step = time_training_step(s, features, batch, frames, reps);
   // Generation on the hand-written batch-1 step (what generate() runs) and,
   // for reference, on the libtorch module.
-  const double fps = generator::generation_frames_per_second(s, F, G, generator::Inference::fast);
-  const double torch_fps = generator::generation_frames_per_second(s, F, G, generator::Inference::libtorch);
+  const double fps = generation_frames_per_second(s, features, generated, generator::Inference::fast);
+  const double torch_fps = generation_frames_per_second(s, features, generated, generator::Inference::libtorch);
   // Python reference in the same run.
   const std::string cmd = std::string("/usr/bin/python3 ") + MOTIONGEN_BENCH_DIR + "/generator_bench.py " +
-                          std::to_string(F) + " " + std::to_string(H) + " " + std::to_string(L) + " " + std::to_string(B) +
-                          " " + std::to_string(T) + " " + std::to_string(threads) + " " + std::to_string(G);
+                          std::to_string(features) + " " + std::to_string(hidden) + " " + std::to_string(layers) + " " + std::to_string(batch) +
+                          " " + std::to_string(frames) + " " + std::to_string(threads) + " " + std::to_string(generated);
   double py_step = 0, py_fps = 0;
   if (FILE* p = popen(cmd.c_str(), "r")) {
     char line[256];
@@ -45,9 +98,9 @@ int main(int argc, char** argv) {
   }
   // GRU cost per generated frame: per layer 3 gates x (in + hidden) x hidden
   // multiply-adds, plus the dense layer; 2 flops per multiply-add.
-  const double flops = 2.0 * (3.0 * (F + H) * H + 3.0 * (H + H) * H + H * F);
-  std::printf("2 x %d GRU, %d features, %d threads\n", H, F, threads);
-  std::printf("training step, batch %d x %d frames: motiongen %.1f ms, Python %.1f ms: ratio %.2fx (goal <= 1.0x: %s)\n", B, T,
+  const double flops = 2.0 * (3.0 * (features + hidden) * hidden + 3.0 * (hidden + hidden) * hidden + hidden * features);
+  std::printf("2 x %d GRU, %d features, %d threads\n", hidden, features, threads);
+  std::printf("training step, batch %d x %d frames: motiongen %.1f ms, Python %.1f ms: ratio %.2fx (goal <= 1.0x: %s)\n", batch, frames,
               step * 1e3, py_step * 1e3, py_step > 0 ? step / py_step : 0.0,
               py_step > 0 && step <= py_step ? "met" : "NOT met");
   std::printf("generation, batch 1: motiongen %.0f frames/s, Python %.0f frames/s: %.2fx (goal >= 1.2x: %s); %.2f MFLOP/frame -> %.2f GFLOP/s\n",

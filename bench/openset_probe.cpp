@@ -20,10 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "discriminator/discriminator.h"
-#include "dtw/dtw.h"
-#include "mocap/dataset.h"
-#include "mocap/manifest.h"
+#include "motiongen/discriminator/discriminator.h"
+#include "motiongen/dtw/dtw.h"
+#include "motiongen/eval/protocols.h"
+#include "motiongen/mocap/dataset.h"
+#include "motiongen/mocap/manifest.h"
 
 using namespace motiongen;
 namespace d = discriminator;
@@ -54,8 +55,8 @@ static std::vector<double> per_dof(const d::Model& m, const Clip& raw, int set) 
 int main(int argc, char** argv) {
   const std::string manifest = argc > 1 ? argv[1] : "../shared/mocap/MANIFEST.tsv";
   const Manifest man = load_manifest(manifest);
-  const std::vector<std::string> styles = {"deposit", "elbow", "grab", "hop", "jog", "lie", "rotate", "sneak", "squat", "throw"};
-  const std::vector<std::string> subjects = {"bd", "bk", "dg", "mm"};
+  const std::vector<std::string>& styles = eval::hdm05_styles();
+  const std::vector<std::string>& subjects = eval::hdm05_actors();
   DatasetFilter f;
   f.dataset = "HDM05";
   f.styles = styles;

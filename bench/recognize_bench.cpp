@@ -8,9 +8,10 @@
 #include <cstdio>
 #include <cstring>
 
-#include "discriminator/discriminator.h"
-#include "mocap/dataset.h"
-#include "mocap/manifest.h"
+#include "motiongen/discriminator/discriminator.h"
+#include "motiongen/eval/protocols.h"
+#include "motiongen/mocap/dataset.h"
+#include "motiongen/mocap/manifest.h"
 
 using namespace motiongen;
 
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   const Manifest m = load_manifest(data + "/MANIFEST.tsv");
   DatasetFilter f;
   f.dataset = "CMU";
-  f.styles = {"walk", "slow walk", "run", "run/jog", "jump", "forward jump"};
+  f.styles = eval::cmu_styles();
   const auto clips = load_dataset(m, m.root, f);
   std::vector<discriminator::TrainingClip> train;
   for (const auto& c : clips) train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
         best_short = std::min(best_short, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       }
       std::printf("%-7s %-6s features: %d-frame clip (shorter than a window; short clips: %s): %.3f ms\n", cfg.name,
-                  features, shortest_long->frames(), model.short_clips.c_str(), best_short * 1e3);
+                  features, shortest_long->frames(), model.diagnostics.short_clips.c_str(), best_short * 1e3);
     }
   }
   return 0;

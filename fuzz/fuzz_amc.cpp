@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/error.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/error.h"
 
 namespace {
 const char* kAsf = R"(:version 1.10

@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "mocap/asf.h"
-#include "mocap/error.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

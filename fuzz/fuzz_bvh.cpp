@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "mocap/bvh.h"
-#include "mocap/error.h"
-#include "mocap/fk.h"
+#include "motiongen/mocap/bvh.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/fk.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -7,34 +7,77 @@ target_include_directories(motiongen_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tes
 target_link_libraries(motiongen_test_support PUBLIC motiongen_mocap)
 target_compile_definitions(motiongen_test_support PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
 
-# One gtest binary per source folder (tests mirror src/), label "unit".
+# One gtest binary per source folder (tests mirror src/: FOLDER/NAME_test.cpp
+# for src/FOLDER/NAME.cpp), label "unit". PATTERN: the files of the folder
+# that go into this binary (default FOLDER/*_test.cpp).
 function(motiongen_tests name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name}_tests ${T_SOURCES})
+  cmake_parse_arguments(T "" "TIMEOUT;PATTERN" "LIBS;EXCLUDE" ${ARGN})
+  if(NOT T_PATTERN)
+    set(T_PATTERN ${name}/*_test.cpp)
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${T_PATTERN})
+  foreach(pattern IN LISTS T_EXCLUDE)
+    list(FILTER sources EXCLUDE REGEX "${pattern}")
+  endforeach()
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name}_tests ${sources})
+  target_include_directories(${name}_tests PRIVATE ${MOTIONGEN_PRIVATE_DIR})
   target_link_libraries(${name}_tests PRIVATE ${T_LIBS} motiongen_test_support nlohmann_json::nlohmann_json
                                               GTest::gtest GTest::gtest_main)
   target_compile_options(${name}_tests PRIVATE ${MOTIONGEN_WARNINGS})
   target_compile_definitions(${name}_tests PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}"
-                                                   MOTIONGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                                   MOTIONGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 60)
   endif()
   gtest_discover_tests(${name}_tests TEST_PREFIX "${name}." PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT ${T_TIMEOUT})
 endfunction()
 
-motiongen_tests(mocap LIBS motiongen_mocap SOURCES
-  mocap/amc_test.cpp mocap/asf_test.cpp mocap/bvh_test.cpp mocap/clip_test.cpp mocap/convert_test.cpp
-  mocap/fk_golden_test.cpp mocap/math_test.cpp mocap/shared_data_test.cpp mocap/text_test.cpp)
-motiongen_tests(features LIBS motiongen_features SOURCES features/features_test.cpp)
-motiongen_tests(dtw LIBS motiongen_dtw SOURCES dtw/dtw_test.cpp)
+motiongen_tests(mocap LIBS motiongen_mocap)
+motiongen_tests(features LIBS motiongen_features)
+motiongen_tests(dtw LIBS motiongen_dtw)
 # The lane kernel's AVX2 path (taken on CPUs without AVX-512), forced here.
 add_test(NAME dtw.Avx2Path COMMAND dtw_tests --gtest_filter=*Lane*:*Batch*)
 set_tests_properties(dtw.Avx2Path PROPERTIES LABELS "unit" ENVIRONMENT "MOTIONGEN_DTW_AVX2=1")
-motiongen_tests(discriminator LIBS motiongen_discriminator SOURCES discriminator/discriminator_test.cpp)
-motiongen_tests(generator LIBS motiongen_generator SOURCES generator/generator_test.cpp TIMEOUT 120)
-motiongen_tests(data LIBS motiongen_data PkgConfig::HTTPLIB SOURCES data/fetch_test.cpp)
-motiongen_tests(eval LIBS motiongen_eval SOURCES eval/cmu_mocap_test.cpp eval/discriminator_eval_test.cpp eval/report_test.cpp)
-motiongen_tests(eval_generator LIBS motiongen_eval_generator SOURCES eval/generator_experiments_test.cpp TIMEOUT 120)
+motiongen_tests(discriminator LIBS motiongen_discriminator)
+motiongen_tests(generator LIBS motiongen_generator TIMEOUT 120)
+motiongen_tests(data LIBS motiongen_data PkgConfig::HTTPLIB)
+# eval/: the torch-free protocols in one binary, the generator's in another.
+motiongen_tests(eval LIBS motiongen_eval EXCLUDE "/generator_")
+motiongen_tests(eval_generator LIBS motiongen_eval_generator PATTERN eval/generator_*_test.cpp TIMEOUT 120)
+foreach(floor pipeline reproduce)
+  if(TARGET motiongen_${floor})
+    motiongen_tests(${floor} LIBS motiongen_${floor} TIMEOUT 120)
+  endif()
+endforeach()
+
+# Without the shared data, the command-line tests that read it are reported
+# as skipped (exit 77) with the reason, instead of failing: those whose
+# arguments name the data folder or the fixtures made from it. (The gtests
+# skip themselves: MOTIONGEN_REQUIRE_DATA in support/test_data.h.)
+if(NOT EXISTS ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv)
+  set(MOTIONGEN_NO_DATA_REASON "needs the shared mocap data: no MANIFEST.tsv in ${MOTIONGEN_DATA_DIR} (-DMOTIONGEN_DATA_DIR=...)")
+  message(STATUS "Tests that read the shared data are reported as skipped: ${MOTIONGEN_NO_DATA_REASON}")
+  function(add_test)
+    cmake_parse_arguments(A "" "NAME" "" ${ARGN})
+    string(FIND "${ARGN}" "${MOTIONGEN_DATA_DIR}" at_data)
+    string(FIND "${ARGN}" "/fixtures" at_fixtures)
+    if(A_NAME AND (at_data GREATER -1 OR at_fixtures GREATER -1))
+      _add_test(NAME ${A_NAME} COMMAND sh -c "echo 'skipped: ${MOTIONGEN_NO_DATA_REASON}'; exit 77")
+      set_property(TEST ${A_NAME} PROPERTY SKIP_RETURN_CODE 77)
+    else()
+      _add_test(${ARGN})
+    endif()
+  endfunction()
+endif()
 
 add_subdirectory(cli)
 add_subdirectory(interop)
+
+# find_package(motiongen) from an installed prefix, label "install".
+add_test(NAME install.find_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer ${CMAKE_CURRENT_BINARY_DIR}/install_work)
+set_tests_properties(install.find_package PROPERTIES LABELS "install" TIMEOUT 300)

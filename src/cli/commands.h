@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/defaults.h"
 #include "cli/output.h"
 
 #include <functional>

@@ -2,13 +2,13 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/bvh.h"
-#include "mocap/convert.h"
-#include "mocap/error.h"
-#include "mocap/io.h"
-#include "mocap/motion_file.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/bvh.h"
+#include "motiongen/mocap/convert.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/motion_file.h"
 
 namespace motiongen::cli {
 namespace {
@@ -56,7 +56,7 @@ void add_convert(CLI::App& app, Registry& registry) {
   sub->add_option("OUT", args->out, "output .amc or .bvh (BVH -> AMC also writes OUT.asf)")->required();
   sub->add_option("--asf", args->asf, "skeleton for an AMC input (default: found beside it or via MANIFEST.tsv)");
   sub->add_option("--fps", args->fps, "resample to this frame rate")->check(CLI::PositiveNumber);
-  sub->add_option("--input-fps", args->input_fps, "frame rate of an AMC input (default: its '# fps' comment, else 120)")
+  sub->add_option("--input-fps", args->input_fps, "frame rate of an AMC input (default: its '# fps' comment, else " + number_text(kDefaultAmcFps) + ")")
       ->check(CLI::PositiveNumber);
   registry.commands.emplace_back(sub, [args] { return run_convert(*args); });
 }

@@ -3,14 +3,14 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "data/fetch.h"
-#include "mocap/dataset.h"
+#include "motiongen/data/fetch.h"
+#include "motiongen/mocap/dataset.h"
 
 namespace motiongen::cli {
 namespace {
 
 struct FetchArgs {
-  std::string subjects, trials, to, base_url = "http://mocap.cs.cmu.edu", index;
+  std::string subjects, trials, to, base_url = data::FetchSettings{}.base_url, index, list;
 };
 
 int run_fetch(const FetchArgs& a) {
@@ -20,6 +20,9 @@ int run_fetch(const FetchArgs& a) {
   s.to = a.to;
   s.base_url = a.base_url;
   s.index = a.index;
+  s.list = a.list;
+  // Nothing asked for: the default set that comes with motiongen.
+  if (s.subjects.empty() && s.trials.empty() && s.list.empty()) s.list = MOTIONGEN_DEFAULT_CMU_SET;
   const bool tty = stderr_is_terminal();
   const data::FetchReport r = data::fetch_cmu(s, [tty](const std::string& m) {
     if (tty) std::fprintf(stderr, "%s\n", m.c_str());
@@ -42,9 +45,12 @@ void add_data(CLI::App& app, Registry& registry) {
   cmu->add_option("--subjects", a->subjects, "subjects, comma-separated (their trials are probed 01, 02, ... up to the first missing)");
   cmu->add_option("--trials", a->trials, "trials, comma-separated (e.g. 35_01,09_05)");
   cmu->add_option("--to", a->to, "destination folder")->required();
-  cmu->add_option("--base-url", a->base_url, "site with the subjects/NN/ layout (default http://mocap.cs.cmu.edu)");
+  cmu->add_option("--list", a->list, "trial<TAB>style file: fetch these trials with these labels (default, when no "
+                                     "--subjects or --trials: " MOTIONGEN_DEFAULT_CMU_SET ")");
+  cmu->add_option("--base-url", a->base_url, "site with the subjects/NN/ layout")->capture_default_str();
   cmu->add_option("--index", a->index, "trial<TAB>description file for the style labels (default: unknown)");
-  cmu->footer("Exit 0 when everything asked for was fetched or already there, 1 when files were missing (each named on stderr).");
+  cmu->footer("Exit 0 when everything asked for was fetched or already there, 1 when files were missing (each named on "
+              "stderr), 2 on bad arguments or when the site cannot be reached (one line).");
   registry.commands.emplace_back(cmu, [a] { return run_fetch(*a); });
 }
 

@@ -7,31 +7,28 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "discriminator/discriminator.h"
-#include "mocap/asf.h"
-#include "mocap/convert.h"
-#include "mocap/dataset.h"
-#include "mocap/error.h"
-#include "mocap/io.h"
-#include "mocap/manifest.h"
-#include "mocap/motion_file.h"
+#include "cli/discriminator_options.h"
+#include "motiongen/discriminator/discriminator.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/convert.h"
+#include "motiongen/mocap/dataset.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/manifest.h"
+#include "motiongen/mocap/motion_file.h"
 
 namespace motiongen::cli {
 namespace {
 
-namespace d = discriminator;
-
+// `discriminator train`: the options bound to the library's settings, and the ones parsed into them.
 struct TrainArgs {
-  std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler";
-  int window = discriminator::Settings{}.window, stride = discriminator::Settings{}.stride, threads = 0, band = 3, templates = discriminator::Settings{}.templates_per_style;
-  std::string short_crop = "auto";
-  bool full_band = false, center = false, root_motion = false;
-  double threshold = 0.995;
-  std::string crucial_by = "training";
+  std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler", short_crop = "auto",
+      crucial_by = "training";
+  discriminator::Settings settings;
 };
 
 int run_train(const TrainArgs& a) {
-  const int short_crop = discriminator::parse_short_crop(a.short_crop);  // before any data is read
+  const int short_crop = discriminator::parse_short_crop(a.short_crop, "--short-crop");  // before any data is read
   const Manifest m = load_manifest(a.manifest);
   DatasetFilter f;
   f.styles = split_list(a.styles);
@@ -41,26 +38,17 @@ int run_train(const TrainArgs& a) {
   const std::string root = a.root.empty() ? m.root : a.root;
   if (stderr_is_terminal()) std::fprintf(stderr, "loading clips ...\n");
   const auto clips = load_dataset(m, root, f);
-  std::vector<d::TrainingClip> train;
+  std::vector<discriminator::TrainingClip> train;
   for (const auto& c : clips) train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
-  d::Settings s;
-  s.window = a.window;
-  s.stride = a.stride;
-  s.band_radius = a.band;
-  s.full_band = a.full_band;
-  s.method = a.method == "dba" ? d::TemplateMethod::dba : d::TemplateMethod::paper;
+  discriminator::Settings s = a.settings;
+  s.method = enum_from_name(template_methods(), a.method);
   s.features = features::kind_from_name(a.features);
-  s.crucial_threshold = a.threshold;
-  s.templates_per_style = a.templates;
   s.short_crop = short_crop;
-  s.center = a.center;
-  s.root_motion = a.root_motion;
-  s.crucial_by = a.crucial_by == "out-of-fold" ? d::CrucialBy::out_of_fold : d::CrucialBy::training;
-  s.threads = a.threads;
-  const d::Model model = d::train(train, f.styles, s, [](const std::string& msg) {
+  s.crucial_by = enum_from_name(crucial_rankings(), a.crucial_by);
+  const discriminator::Model model = discriminator::train(train, f.styles, s, [](const std::string& msg) {
     if (stderr_is_terminal()) std::fprintf(stderr, "%s\n", msg.c_str());
   });
-  d::save(model, a.out);
+  discriminator::save(model, a.out);
   std::printf("styles:");
   for (std::size_t i = 0; i < model.styles.size(); ++i) {
     int n = 0;
@@ -68,35 +56,35 @@ int run_train(const TrainArgs& a) {
     std::printf(" %s (%d clips)%s", model.styles[i].c_str(), n, i + 1 < model.styles.size() ? "," : "\n");
   }
   std::printf("training: %d clips, %d windows of %d frames (stride %d), %zu %s features%s, templates: %s\n",
-              model.training_clips, model.training_windows, s.window, s.stride, model.channels.size(),
+              model.diagnostics.training_clips, model.diagnostics.training_windows, s.window, s.stride, model.channels.size(),
               features::kind_name(s.features).c_str(), s.root_motion ? " (with root motion)" : "",
-              d::method_name(s.method).c_str());
+              discriminator::method_name(s.method).c_str());
   std::printf("crucial joints (%zu, %zu DOF): ", model.crucial_joints.size(), model.crucial_channels.size());
   for (std::size_t i = 0; i < model.crucial_joints.size(); ++i)
     std::printf("%s%s", model.crucial_joints[i].c_str(), i + 1 < model.crucial_joints.size() ? " " : "\n");
-  std::printf("  rule: %s\n", model.crucial_rule.c_str());
+  std::printf("  rule: %s\n", model.diagnostics.crucial_rule.c_str());
   if (!model.paper_rule_can_accept())
     std::printf("  note: the paper's threshold (9/5) h = %.1f votes exceeds the %zu crucial DOF: "
                 "the paper rule can never accept with this model; use --rule calibrated\n",
                 model.paper_threshold_per_window(), model.crucial_channels.size());
   std::printf("calibrated rule: novelty (distance / vote share) <= %.4f, %s\n", model.novelty_limit,
-              model.calibration.c_str());
-  std::printf("clips shorter than a window: %s\n", model.short_clips.c_str());
+              model.diagnostics.calibration.c_str());
+  std::printf("clips shorter than a window: %s\n", model.diagnostics.short_clips.c_str());
   std::printf("wrote %s\n", a.out.c_str());
   return 0;
 }
 
 struct RecognizeArgs {
-  std::string model, manifest, asf, rule;
+  std::string model, manifest, asf, rule = "calibrated";
   std::vector<std::string> files;
   bool json = false;
   int threads = 1;
 };
 
 int run_recognize(const RecognizeArgs& a) {
-  const d::Model model = d::load(a.model);
+  const discriminator::Model model = discriminator::load(a.model);
   // Default: the calibrated rule, the better-measured one (README).
-  const d::Rule rule = a.rule == "paper" ? d::Rule::paper : d::Rule::calibrated;
+  const discriminator::Rule rule = enum_from_name(decision_rules(), a.rule);
   std::unique_ptr<Manifest> manifest;
   if (!a.manifest.empty()) manifest = std::make_unique<Manifest>(load_manifest(a.manifest));
   for (const std::string& file : a.files) {
@@ -124,7 +112,7 @@ int run_recognize(const RecognizeArgs& a) {
         throw Error(e.reason() + " (this BVH does not have the skeleton the model was trained on)", file);
       }
     }
-    const d::Recognition r = d::recognize(model, clip, a.threads);
+    const discriminator::Recognition r = discriminator::recognize(model, clip, a.threads);
     const bool accepted = r.accepted(rule);
     const std::string best = model.styles[static_cast<std::size_t>(r.style(rule))];
     if (a.json) {
@@ -133,12 +121,12 @@ int run_recognize(const RecognizeArgs& a) {
       j["style"] = accepted ? nlohmann::json(best) : nlohmann::json(nullptr);
       j["accepted"] = accepted;
       j["nearest_style"] = best;
-      j["rule"] = d::rule_name(rule);
+      j["rule"] = discriminator::rule_name(rule);
       nlohmann::json votes = nlohmann::json::object();
       for (std::size_t i = 0; i < model.styles.size(); ++i) votes[model.styles[i]] = r.votes[i];
       j["votes"] = votes;
       // Calibrated: the votes the nearest style needs at this distance.
-      j["threshold"] = rule == d::Rule::paper ? r.paper_threshold : d::calibrated_vote_threshold(model, r);
+      j["threshold"] = rule == discriminator::Rule::paper ? r.paper_threshold : discriminator::calibrated_vote_threshold(model, r);
       j["paper"] = {{"accepted", r.accepted_paper}, {"threshold", r.paper_threshold}};
       j["paper"]["style"] = model.styles[static_cast<std::size_t>(r.best)];
       j["calibrated"] = {{"accepted", r.accepted_calibrated},
@@ -163,7 +151,7 @@ int run_recognize(const RecognizeArgs& a) {
       std::cout << j.dump() << "\n";
     } else {
       std::printf("%s: %s (%s rule; nearest %s with %d of %d votes, %d window%s)\n", file.c_str(),
-                  accepted ? best.c_str() : "not in the database", d::rule_name(rule).c_str(), best.c_str(),
+                  accepted ? best.c_str() : "not in the database", discriminator::rule_name(rule).c_str(), best.c_str(),
                   r.votes[static_cast<std::size_t>(r.style(rule))], static_cast<int>(model.crucial_channels.size()) * r.windows,
                   r.windows, r.windows == 1 ? "" : "s");
     }
@@ -177,32 +165,32 @@ struct ShowArgs {
 };
 
 int run_show(const ShowArgs& a) {
-  const d::Model m = d::load(a.model);
+  const discriminator::Model m = discriminator::load(a.model);
   nlohmann::json j;
   j["styles"] = m.styles;
   j["features"] = features::kind_name(m.settings.features);
-  j["template"] = d::method_name(m.settings.method);
+  j["template"] = discriminator::method_name(m.settings.method);
   j["window"] = m.settings.window;
   j["stride"] = m.settings.stride;
   j["band_radius"] = m.settings.band_radius;
-  j["training_clips"] = m.training_clips;
-  j["training_windows"] = m.training_windows;
+  j["training_clips"] = m.diagnostics.training_clips;
+  j["training_windows"] = m.diagnostics.training_windows;
   j["crucial_joints"] = m.crucial_joints;
-  j["crucial_rule"] = m.crucial_rule;
+  j["crucial_rule"] = m.diagnostics.crucial_rule;
   j["paper_rule_can_accept"] = m.paper_rule_can_accept();
   j["novelty_limit"] = m.novelty_limit;
   j["templates_per_style"] = m.settings.templates_per_style;
   j["template_sets"] = m.sets();
   j["short_crop"] = m.settings.short_crop;
   j["root_motion"] = m.settings.root_motion;
-  j["short_clips"] = m.short_clips;
+  j["short_clips"] = m.diagnostics.short_clips;
   nlohmann::json acc = nlohmann::json::object();
-  for (std::size_t c = 0; c < m.channels.size(); ++c) acc[m.channels[c]] = m.channel_accuracy[c];
+  for (std::size_t c = 0; c < m.channels.size(); ++c) acc[m.channels[c]] = m.diagnostics.channel_accuracy[c];
   j["dof_accuracy"] = acc;
-  const bool oof = !m.channel_accuracy_oof.empty();
+  const bool oof = !m.diagnostics.channel_accuracy_oof.empty();
   if (oof) {  // what ranked the crucial joints (--crucial-by out-of-fold)
     nlohmann::json held = nlohmann::json::object();
-    for (std::size_t c = 0; c < m.channels.size(); ++c) held[m.channels[c]] = m.channel_accuracy_oof[c];
+    for (std::size_t c = 0; c < m.channels.size(); ++c) held[m.channels[c]] = m.diagnostics.channel_accuracy_oof[c];
     j["dof_accuracy_out_of_fold"] = held;
   }
   if (a.json) {
@@ -210,20 +198,20 @@ int run_show(const ShowArgs& a) {
     return 0;
   }
   std::printf("styles: %zu, training: %d clips / %d windows, features %s%s, templates %s\n", m.styles.size(),
-              m.training_clips, m.training_windows, features::kind_name(m.settings.features).c_str(),
+              m.diagnostics.training_clips, m.diagnostics.training_windows, features::kind_name(m.settings.features).c_str(),
               m.settings.root_motion ? " + root motion" : "",
-              d::method_name(m.settings.method).c_str());
+              discriminator::method_name(m.settings.method).c_str());
   std::printf("%-18s %8s%s %s\n", "DOF", "Alg.2 R", oof ? " held-out R (ranks)" : "", "");
   for (std::size_t c = 0; c < m.channels.size(); ++c) {
     const bool crucial = std::find(m.crucial_channels.begin(), m.crucial_channels.end(), static_cast<int>(c)) != m.crucial_channels.end();
     if (oof)
-      std::printf("%-18s %8.3f %18.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], m.channel_accuracy_oof[c],
+      std::printf("%-18s %8.3f %18.3f %s\n", m.channels[c].c_str(), m.diagnostics.channel_accuracy[c], m.diagnostics.channel_accuracy_oof[c],
                   crucial ? "crucial" : "");
     else
-      std::printf("%-18s %8.3f %s\n", m.channels[c].c_str(), m.channel_accuracy[c], crucial ? "crucial" : "");
+      std::printf("%-18s %8.3f %s\n", m.channels[c].c_str(), m.diagnostics.channel_accuracy[c], crucial ? "crucial" : "");
   }
-  std::printf("crucial joints: %s\n", m.crucial_rule.c_str());
-  std::printf("clips shorter than a window: %s\n", m.short_clips.c_str());
+  std::printf("crucial joints: %s\n", m.diagnostics.crucial_rule.c_str());
+  std::printf("clips shorter than a window: %s\n", m.diagnostics.short_clips.c_str());
   return 0;
 }
 
@@ -242,22 +230,23 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   train->add_option("--exclude-subjects", t->exclude, "leave these subjects out");
   train->add_option("--template", t->method, "paper (Alg. 1) or dba")->check(CLI::IsMember({"paper", "dba"}));
   train->add_option("--features", t->features, "euler (the paper's 59 DOF) or expmap")->check(CLI::IsMember({"euler", "expmap"}));
-  train->add_option("--templates", t->templates, "template sets per style (clusters of its windows; 1 = the paper's one)")
+  train->add_option("--templates", t->settings.templates_per_style, "template sets per style (clusters of its windows; 1 = the paper's one)")
       ->check(CLI::PositiveNumber);
-  train->add_flag("--center", t->center, "subtract each clip's mean pose per DOF before normalising");
-  train->add_flag("--root-motion", t->root_motion,
+  train->add_flag("--center", t->settings.center, "subtract each clip's mean pose per DOF before normalising");
+  train->add_flag("--root-motion", t->settings.root_motion,
                   "add the root's horizontal speed and vertical velocity (leg lengths per second) as two more DOF (not centred)");
-  train->add_option("--window", t->window, "window length in frames (default 240)")->check(CLI::PositiveNumber);
-  train->add_option("--stride", t->stride, "frames between windows (default 120)")->check(CLI::PositiveNumber);
-  train->add_option("--band", t->band, "DTW band radius in frames (default 3)")->check(CLI::NonNegativeNumber);
+  train->add_option("--window", t->settings.window, "window length in frames (default " + number_text(t->settings.window) + ")")->check(CLI::PositiveNumber);
+  train->add_option("--stride", t->settings.stride, "frames between windows (default " + number_text(t->settings.stride) + ")")->check(CLI::PositiveNumber);
+  train->add_option("--band", t->settings.band_radius, "DTW band radius in frames (default " + number_text(t->settings.band_radius) + ")")->check(CLI::NonNegativeNumber);
   train->add_option("--short-crop", t->short_crop,
                     "clips shorter than a window: templates from crops of N frames, compared at every shift; 0: whole "
                     "clips along the diagonal; auto (default): both, the one better out of fold");
-  train->add_flag("--full-band", t->full_band, "classic DTW without a band");
-  train->add_option("--crucial-threshold", t->threshold, "Alg. 2 accuracy threshold (default 0.995)");
+  train->add_flag("--full-band", t->settings.full_band, "classic DTW without a band");
+  train->add_option("--crucial-threshold", t->settings.crucial_threshold,
+                    "Alg. 2 accuracy threshold (default " + number_text(t->settings.crucial_threshold) + ")");
   train->add_option("--crucial-by", t->crucial_by, "rank DOF for Alg. 2 on the training windows (the paper) or held-out ones")
       ->check(CLI::IsMember({"training", "out-of-fold"}));
-  train->add_option("--threads", t->threads, "threads (default: all cores)");
+  train->add_option("--threads", t->settings.threads, "threads (default: all cores)");
   registry.commands.emplace_back(train, [t] { return run_train(*t); });
   auto sh = std::make_shared<ShowArgs>();
   CLI::App* show = group->add_subcommand("show", "Print a model's styles, per-DOF accuracy (Alg. 2) and crucial joints");
@@ -271,9 +260,9 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   rec->add_option("FILE", r->files, "clips")->required();
   rec->add_option("--manifest", r->manifest, "resolve skeletons of files listed in this manifest");
   rec->add_option("--asf", r->asf, "skeleton for the AMC files");
-  rec->add_option("--rule", r->rule, "paper or calibrated (default: calibrated)")->check(CLI::IsMember({"paper", "calibrated"}));
+  rec->add_option("--rule", r->rule, "paper or calibrated (default: " + r->rule + ")")->check(CLI::IsMember({"paper", "calibrated"}));
   rec->add_flag("--json", r->json, "one JSON object per line per file");
-  rec->add_option("--threads", r->threads, "threads (default 1)");
+  rec->add_option("--threads", r->threads, "threads (default " + number_text(r->threads) + ")");
   registry.commands.emplace_back(rec, [r] { return run_recognize(*r); });
 }
 

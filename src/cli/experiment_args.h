@@ -5,24 +5,29 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/defaults.h"
+#include "motiongen/eval/generator_experiments.h"
+
 namespace motiongen::cli {
 
 struct ReconArgs {
   std::string model, manifest, style, trials, curve;
-  int context = 60, stride = 1, ahead = 4;
+  int context = eval::ReconstructionSettings{}.context, stride = eval::ReconstructionSettings{}.stride,
+      ahead = eval::ReconstructionSettings{}.ahead;
   bool json = false;
 };
 
 struct RepairEvalArgs {
-  std::string model, manifest, style, trials, gaps = "10,30,60,120", joints = "1,2,3";
-  int cases = 4;
-  unsigned seed = 1;
+  std::string model, manifest, style, trials, gaps = number_list_text(eval::RepairExperimentSettings{}.gaps),
+      joints = number_list_text(eval::RepairExperimentSettings{}.joints);
+  int cases = eval::RepairExperimentSettings{}.cases;
+  unsigned seed = eval::RepairExperimentSettings{}.seed;
   bool json = false;
 };
 
 struct TransitionArgs {
   std::string bank, manifest, styles, trials;
-  int frames = 240, seed_frames = 120;
+  int frames = eval::TransitionSettings{}.frames, seed_frames = eval::TransitionSettings{}.seed_frames;
   bool json = false;
 };
 

@@ -7,8 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "mocap/io.h"
-#include "mocap/motion_file.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/motion_file.h"
 
 namespace motiongen::cli {
 
@@ -114,7 +115,7 @@ void add_info(CLI::App& app, Registry& registry) {
   CLI::App* sub = app.add_subcommand("info", "Describe a motion file: skeleton, frames, fps, value ranges");
   sub->add_option("FILE", args->file, "an .amc, .bvh or .asf file")->required();
   sub->add_option("--asf", args->asf, "skeleton for an AMC (default: found beside it or via MANIFEST.tsv)");
-  sub->add_option("--input-fps", args->fps, "frame rate of an AMC (default: its '# fps' comment, else 120)")
+  sub->add_option("--input-fps", args->fps, "frame rate of an AMC (default: its '# fps' comment, else " + number_text(kDefaultAmcFps) + ")")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--json", args->json, "print one JSON object");
   registry.commands.emplace_back(sub, [args] { return run_info(*args); });

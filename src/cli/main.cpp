@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 #include "motiongen_version.h"
 
 int main(int argc, char** argv) {

@@ -6,15 +6,25 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/defaults.h"
+#include "motiongen/eval/benchmark_model_settings.h"
+#include "motiongen/eval/generator_eval.h"
+#include "motiongen/generator/generator.h"
+#include "motiongen/pipeline/pipeline.h"
+
 namespace motiongen::cli {
 
+// Defaults: the residual preset's (Settings{}); sentinels where the arch's
+// preset decides.
 struct TrainArgs {
   std::string manifest, style, out, root, subjects, exclude, trials, arch = "residual", resume;
-  int layers = 2, hidden = 240, window = 0, epochs = 30, batch = 32, threads = 2;
-  double dropout = 0.5, lr = 1e-3, weight_decay = 1e-5, max_minutes = 0;
-  unsigned seed = 1;
+  int layers = generator::Settings{}.layers, hidden = generator::Settings{}.hidden, window = 0,
+      epochs = generator::Settings{}.epochs, batch = generator::Settings{}.batch, threads = generator::Settings{}.threads;
+  double dropout = generator::Settings{}.dropout, lr = generator::Settings{}.lr, weight_decay = generator::Settings{}.weight_decay,
+         max_minutes = generator::Settings{}.max_minutes;
+  unsigned seed = generator::Settings{}.seed;
   // The residual recipe's ingredients, each switchable (0 / -1: the arch's default).
-  int rollout = 0, rate_step = 0, relative_mean = -1;
+  int rollout = generator::Settings::kAutoRollout, rate_step = 0, relative_mean = -1;
   double clip_grad = -1;
   std::string root_frame;  // "" : the arch's default
   std::string tempo;       // "0.8,1,1.25"; "" : the default
@@ -33,26 +43,34 @@ struct RepairArgs {
 };
 
 struct GenEvalArgs {
-  std::string model, manifest, style, trials, database, horizons = "100,200,400";
-  int seed_frames = 240;
+  std::string model, manifest, style, trials, database, horizons = number_list_text(eval::GeneratorEvalSettings{}.horizons);
+  int seed_frames = eval::GeneratorEvalSettings{}.seed_frames;
   bool json = false;
 };
 
 // `motiongen eval benchmark cmu-mocap`: train (or load) a generator on the
-// train split, score the test split next to zero-velocity.
+// train split, score the test split next to zero-velocity. Defaults: the
+// benchmark recipe on the residual preset.
 struct CmuBenchmarkArgs {
-  std::string data, arch = "residual", out, model, norm = "uniform";
-  unsigned seed = 1;
-  int threads = 1, layers = 1, hidden = 256, epochs = 200, batch = 32, window_stride = 2, max_train_files = 0;
-  double dropout = 0.1, lr = 1e-3, max_minutes = 12, clip_grad = 1.0;
-  bool json = false, no_model = false, log = false, zero_init = true, velocity_inputs = true, no_clamp = false;
-  double clamp_margin = 0.25;
+  static const eval::BenchmarkModelSettings& recipe() {
+    static const eval::BenchmarkModelSettings settings = eval::benchmark_model_settings(generator::Settings{});
+    return settings;
+  }
+  std::string data, arch = "residual", out, model, norm = recipe().generator.uniform_scale ? "uniform" : "minmax";
+  unsigned seed = recipe().generator.seed;
+  int threads = recipe().generator.threads, layers = recipe().generator.layers, hidden = recipe().generator.hidden,
+      epochs = recipe().generator.epochs, batch = recipe().generator.batch, window_stride = recipe().generator.window_stride,
+      max_train_files = recipe().max_train_files;
+  double dropout = recipe().generator.dropout, lr = recipe().generator.lr, max_minutes = recipe().generator.max_minutes;
+  bool json = false, no_model = false, log = false, zero_init = recipe().generator.zero_init_output,
+       velocity_inputs = recipe().velocity_inputs, no_clamp = false;
+  double clamp_margin = recipe().clamp_margin;
 };
 
 // `motiongen run`: recognise, then continue in the recognised style.
 struct RunArgs {
-  std::string clip, asf, discriminator, bank, out, style, rule = "calibrated";
-  int frames = 0;
+  std::string clip, asf, discriminator, bank, out, style, rule = discriminator::rule_name(pipeline::PipelineSettings{}.rule);
+  int frames = pipeline::PipelineSettings{}.frames;
   bool json = false;
 };
 
@@ -63,8 +81,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjec
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, epochs, batch,
-                                   window_stride, max_train_files, dropout, lr, max_minutes, clip_grad, json, no_model, log, norm, zero_init, velocity_inputs, no_clamp,
-                                   clamp_margin)
+                                   window_stride, max_train_files, dropout, lr, max_minutes, json, no_model, log, norm, zero_init,
+                                   velocity_inputs, no_clamp, clamp_margin)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, database, horizons, seed_frames, json)
 
 // Runs a torch command ("generator_train", "generate", "repair",

@@ -5,11 +5,11 @@
 #include <cstdlib>
 
 #include "cli/experiment_args.h"
-#include "eval/generator_experiments.h"
-#include "generator/generator.h"
-#include "mocap/dataset.h"
-#include "mocap/error.h"
-#include "mocap/manifest.h"
+#include "motiongen/eval/generator_experiments.h"
+#include "motiongen/generator/generator.h"
+#include "motiongen/mocap/dataset.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/manifest.h"
 
 namespace motiongen::cli {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cli/torch_args.h"
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::cli {
 

@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "mocap/error.h"
-#include "mocap/fk.h"
-#include "mocap/io.h"
-#include "mocap/motion_file.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/fk.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/motion_file.h"
 
 namespace motiongen::cli {
 namespace {
@@ -100,7 +100,7 @@ void add_view(CLI::App& app, Registry& registry) {
   v->add_option("FILE", a->files, "AMC or BVH clips")->required();
   v->add_option("--asf", a->asf, "skeleton for the AMC files");
   v->add_option("--label", a->labels, "label of each clip, in order (default: the style in FILE.json, else the file name)");
-  v->add_option("--port", a->port, "port on 127.0.0.1 (default 8080; 0: any free port)");
+  v->add_option("--port", a->port, "port on 127.0.0.1 (default " + number_text(a->port) + "; 0: any free port)");
   registry.commands.emplace_back(v, [a] { return run_view(*a); });
 }
 

@@ -1,4 +1,4 @@
-#include "data/fetch.h"
+#include "motiongen/data/fetch.h"
 
 #include <httplib.h>
 #include <openssl/evp.h>
@@ -10,11 +10,11 @@
 #include <memory>
 #include <set>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/error.h"
-#include "mocap/io.h"
-#include "mocap/text.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/text.h"
 
 namespace motiongen::data {
 
@@ -22,11 +22,11 @@ namespace fs = std::filesystem;
 
 void FetchSettings::validate() const {
   if (to.empty()) throw Error("fetch needs a destination folder (--to DIR)");
-  if (subjects.empty() && trials.empty()) throw Error("fetch needs --subjects or --trials");
+  if (subjects.empty() && trials.empty() && list.empty()) throw Error("fetch needs subjects, trials or a trial list");
   for (const std::string& t : trials)
     if (t.find('_') == std::string::npos) throw Error("trial '" + t + "' is not SUBJECT_NN (e.g. 35_01)");
   if (base_url.rfind("http://", 0) != 0 && base_url.rfind("https://", 0) != 0)
-    throw Error("--base-url must start with http:// or https://, not '" + base_url + "'");
+    throw Error("the base URL must start with http:// or https://, not '" + base_url + "'");
 }
 
 namespace {
@@ -60,6 +60,7 @@ std::string two_digits(int k) {
 struct Remote {
   std::unique_ptr<httplib::Client> client;
   std::string prefix;  // path part of the base URL
+  std::string host_;   // scheme, host and port
   explicit Remote(const std::string& base) {
     const std::size_t scheme_end = base.find("://") + 3;
     const std::size_t slash = base.find('/', scheme_end);
@@ -67,6 +68,7 @@ struct Remote {
     prefix = slash == std::string::npos ? "" : base.substr(slash);
     while (!prefix.empty() && prefix.back() == '/') prefix.pop_back();
     client = std::make_unique<httplib::Client>(host);
+    host_ = host;
     client->set_connection_timeout(10);
     client->set_read_timeout(60);
     client->set_follow_location(true);
@@ -74,6 +76,8 @@ struct Remote {
   // Body on HTTP 200; otherwise sets `why` and returns false.
   bool get(const std::string& path, std::string& body, std::string& why) {
     auto res = client->Get((prefix + "/" + path).c_str());
+    if (!res && (res.error() == httplib::Error::Connection || res.error() == httplib::Error::ConnectionTimeout))
+      throw Error("cannot reach " + host_ + " (" + httplib::to_string(res.error()) + "; no network?)");
     if (!res) {
       why = "no answer (" + httplib::to_string(res.error()) + ")";
       return false;
@@ -109,19 +113,27 @@ FetchReport fetch_cmu(const FetchSettings& s, const std::function<void(const std
     if (e.is_regular_file() && e.path().filename().string().find(".tmp-motiongen-") != std::string::npos)
       fs::remove(e.path());
   std::map<std::string, std::string> descriptions;
-  if (!s.index.empty()) {
-    const std::string text = read_file(s.index);
+  std::vector<std::string> trials_wanted = s.trials;
+  auto read_labels = [&](const std::string& path, bool add_trials) {
+    const std::string text = read_file(path);
     text::LineReader r(text);
     std::string_view line;
     while (r.next(line)) {
       const std::size_t tab = line.find('\t');
-      if (tab == std::string_view::npos) continue;
-      descriptions[std::string(line.substr(0, tab))] = std::string(text::trim(line.substr(tab + 1)));
+      if (tab == std::string_view::npos || line.front() == '#') continue;
+      const std::string trial(line.substr(0, tab));
+      if (add_trials && trial.find('_') == std::string::npos)
+        throw Error("trial '" + trial + "' is not SUBJECT_NN (e.g. 35_01)", path, r.line_number());
+      descriptions[trial] = std::string(text::trim(line.substr(tab + 1)));
+      if (add_trials && std::find(trials_wanted.begin(), trials_wanted.end(), trial) == trials_wanted.end())
+        trials_wanted.push_back(trial);
     }
-  }
+  };
+  if (!s.index.empty()) read_labels(s.index, false);
+  if (!s.list.empty()) read_labels(s.list, true);
   std::vector<std::string> subjects = s.subjects;
   std::map<std::string, std::vector<std::string>> listed;
-  for (const std::string& t : s.trials) {
+  for (const std::string& t : trials_wanted) {
     const std::string subj = t.substr(0, t.find('_'));
     if (std::find(subjects.begin(), subjects.end(), subj) == subjects.end()) subjects.push_back(subj);
     listed[subj].push_back(t);

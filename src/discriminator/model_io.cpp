@@ -4,9 +4,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "discriminator/discriminator.h"
-#include "mocap/container.h"
-#include "mocap/error.h"
+#include "motiongen/discriminator/model_io.h"
+#include "motiongen/mocap/container.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::discriminator {
 
@@ -53,9 +53,9 @@ Settings settings_from(const json& j) {
   s.templates_per_style = j.value("templates_per_style", 1);
   s.center = j.value("center", false);
   s.root_motion = j.value("root_motion", false);
-  s.max_clustered_windows = j.value("max_clustered_windows", 600);
+  s.max_clustered_windows = j.value("max_clustered_windows", s.max_clustered_windows);
   s.short_crop = j.value("short_crop", 0);  // files before the setting: whole short clips
-  s.short_crop_stride = j.value("short_crop_stride", 8);
+  s.short_crop_stride = j.value("short_crop_stride", s.short_crop_stride);
   const std::string by = j.value("crucial_by", std::string("training"));
   if (by != "training" && by != "out-of-fold") throw Error("unknown crucial_by '" + by + "'");
   s.crucial_by = by == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;
@@ -77,19 +77,19 @@ void save(const Model& m, const std::string& path) {
   j["norm_max"] = m.normalizer.max;
   j["templates"] = m.templates;
   j["template_style"] = m.template_style;
-  j["channel_accuracy"] = m.channel_accuracy;
-  j["channel_accuracy_oof"] = m.channel_accuracy_oof;
+  j["channel_accuracy"] = m.diagnostics.channel_accuracy;
+  j["channel_accuracy_oof"] = m.diagnostics.channel_accuracy_oof;
   j["crucial_joints"] = m.crucial_joints;
   j["crucial_channels"] = m.crucial_channels;
-  j["crucial_rule"] = m.crucial_rule;
+  j["crucial_rule"] = m.diagnostics.crucial_rule;
   j["novelty_limit"] = m.novelty_limit;
-  j["calibration"] = m.calibration;
-  j["oof_clips"] = m.oof_clips;
-  j["oof_correct"] = m.oof_correct;
-  j["oof_ratio"] = m.oof_ratio;
-  j["short_clips"] = m.short_clips;
-  j["training_clips"] = m.training_clips;
-  j["training_windows"] = m.training_windows;
+  j["calibration"] = m.diagnostics.calibration;
+  j["oof_clips"] = m.diagnostics.oof_clips;
+  j["oof_correct"] = m.diagnostics.oof_correct;
+  j["oof_ratio"] = m.diagnostics.oof_ratio;
+  j["short_clips"] = m.diagnostics.short_clips;
+  j["training_clips"] = m.diagnostics.training_clips;
+  j["training_windows"] = m.diagnostics.training_windows;
   const std::vector<std::uint8_t> cbor = json::to_cbor(j);
   write_container(path, kKind, std::string(cbor.begin(), cbor.end()));
 }
@@ -112,11 +112,12 @@ Model load(const std::string& path) {
     } else {
       for (std::size_t st = 0; st < m.styles.size(); ++st) m.template_style.push_back(static_cast<int>(st));
     }
-    m.channel_accuracy = j.at("channel_accuracy").get<std::vector<double>>();
-    if (j.contains("channel_accuracy_oof")) m.channel_accuracy_oof = j.at("channel_accuracy_oof").get<std::vector<double>>();
+    m.diagnostics.channel_accuracy = j.at("channel_accuracy").get<std::vector<double>>();
+    if (j.contains("channel_accuracy_oof"))
+      m.diagnostics.channel_accuracy_oof = j.at("channel_accuracy_oof").get<std::vector<double>>();
     m.crucial_joints = j.at("crucial_joints").get<std::vector<std::string>>();
     m.crucial_channels = j.at("crucial_channels").get<std::vector<int>>();
-    m.crucial_rule = j.at("crucial_rule").get<std::string>();
+    m.diagnostics.crucial_rule = j.at("crucial_rule").get<std::string>();
     if (version >= 2) {
       m.novelty_limit = j.at("novelty_limit").get<double>();
     } else {
@@ -124,24 +125,27 @@ Model load(const std::string& path) {
       m.agreement_threshold = j.at("agreement_threshold").get<double>();
       m.distance_limit = j.at("distance_limit").get<std::vector<double>>();
     }
-    m.calibration = j.at("calibration").get<std::string>();
-    m.oof_clips = j.value("oof_clips", 0);
-    m.oof_correct = j.value("oof_correct", 0);
-    m.oof_ratio = j.value("oof_ratio", 0.0);
-    m.short_clips = j.value("short_clips", std::string("whole clips"));
-    m.training_clips = j.at("training_clips").get<int>();
-    m.training_windows = j.at("training_windows").get<int>();
+    m.diagnostics.calibration = j.at("calibration").get<std::string>();
+    m.diagnostics.oof_clips = j.value("oof_clips", 0);
+    m.diagnostics.oof_correct = j.value("oof_correct", 0);
+    m.diagnostics.oof_ratio = j.value("oof_ratio", 0.0);
+    m.diagnostics.short_clips = j.value("short_clips", std::string("whole clips"));
+    m.diagnostics.training_clips = j.at("training_clips").get<int>();
+    m.diagnostics.training_windows = j.at("training_windows").get<int>();
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("corrupt discriminator model: ") + e.what(), path);
   }
-  const std::size_t S = m.styles.size(), C = m.channels.size();
-  bool ok = S >= 2 && C > 0 && !m.template_style.empty() && m.templates.size() == m.template_style.size() * C && m.normalizer.min.size() == C &&
-            m.normalizer.max.size() == C && !m.crucial_channels.empty() &&
-            m.channel_accuracy.size() == C && (m.channel_accuracy_oof.empty() || m.channel_accuracy_oof.size() == C) &&
-            (version >= 2 ? std::isfinite(m.novelty_limit) && m.novelty_limit > 0 : m.distance_limit.size() == S);
-  for (int c : m.crucial_channels) ok = ok && c >= 0 && static_cast<std::size_t>(c) < C;
-  for (int st : m.template_style) ok = ok && st >= 0 && static_cast<std::size_t>(st) < S;
-  for (std::size_t st = 0; st < S; ++st) ok = ok && m.first_set(static_cast<int>(st)) >= 0;
+  const std::size_t style_count = m.styles.size(), channel_count = m.channels.size();
+  const TrainingDiagnostics& diagnostics = m.diagnostics;
+  bool ok = style_count >= 2 && channel_count > 0 && !m.template_style.empty() &&
+            m.templates.size() == m.template_style.size() * channel_count && m.normalizer.min.size() == channel_count &&
+            m.normalizer.max.size() == channel_count && !m.crucial_channels.empty() &&
+            diagnostics.channel_accuracy.size() == channel_count &&
+            (diagnostics.channel_accuracy_oof.empty() || diagnostics.channel_accuracy_oof.size() == channel_count) &&
+            (version >= 2 ? std::isfinite(m.novelty_limit) && m.novelty_limit > 0 : m.distance_limit.size() == style_count);
+  for (int c : m.crucial_channels) ok = ok && c >= 0 && static_cast<std::size_t>(c) < channel_count;
+  for (int st : m.template_style) ok = ok && st >= 0 && static_cast<std::size_t>(st) < style_count;
+  for (std::size_t st = 0; st < style_count; ++st) ok = ok && m.first_set(static_cast<int>(st)) >= 0;
   for (const auto& t : m.templates) ok = ok && !t.empty();
   if (!ok) throw Error("inconsistent discriminator model (sizes do not agree)", path);
   pack_templates(m);

@@ -12,8 +12,8 @@
 #include <limits>
 #include <numeric>
 
-#include "dtw/dtw.h"
-#include "mocap/error.h"
+#include "motiongen/dtw/dtw.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::dtw {
 

@@ -1,10 +1,10 @@
-#include "dtw/dtw.h"
+#include "motiongen/dtw/dtw.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::dtw {
 

@@ -1,4 +1,4 @@
-#include "eval/cmu_mocap.h"
+#include "motiongen/eval/cmu_mocap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::eval {
 

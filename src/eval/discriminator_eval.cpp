@@ -1,4 +1,4 @@
-#include "eval/discriminator_eval.h"
+#include "motiongen/eval/discriminator_eval.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,13 +8,11 @@
 #include <numeric>
 #include <random>
 
-#include "dtw/dtw.h"
-#include "eval/svm_baseline.h"
-#include "mocap/error.h"
+#include "motiongen/dtw/dtw.h"
+#include "motiongen/eval/svm_baseline.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::eval {
-
-namespace d = discriminator;
 
 std::vector<Split> random_splits(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
                                  int repeats, unsigned seed, double train_fraction) {
@@ -49,7 +47,7 @@ std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known, 
 
 namespace {
 
-Decision decision(const std::string& split, const DatasetClip& c, bool known, const d::Model& model, const d::Recognition& r) {
+Decision decision(const std::string& split, const DatasetClip& c, bool known, const discriminator::Model& model, const discriminator::Recognition& r) {
   Decision d{split, c.row->path, c.row->style, known, model.styles[static_cast<std::size_t>(r.nearest)], r.nearest_distance,
              r.nearest_agreement, r.novelty, model.novelty_limit, r.accepted_calibrated, model.styles, r.style_distance, {}};
   const double cells = static_cast<double>(model.crucial_channels.size()) * r.windows;
@@ -60,7 +58,7 @@ Decision decision(const std::string& split, const DatasetClip& c, bool known, co
 // 1-NN-DTW on all feature DOF: every test window takes the label of its
 // nearest training window (sum of per-DOF banded DTW); a clip takes the
 // majority of its windows. It never rejects (closed set).
-int nn_dtw_label(const d::Model& model, const std::vector<Clip>& train_feats, const std::vector<int>& train_style,
+int nn_dtw_label(const discriminator::Model& model, const std::vector<Clip>& train_feats, const std::vector<int>& train_style,
                  const Clip& test_feat, int styles) {
   const auto test_windows = windows(test_feat, model.settings.window, model.settings.stride);
   std::vector<int> votes(static_cast<std::size_t>(styles), 0);
@@ -121,7 +119,7 @@ double sd(const std::vector<double>& v) {
 
 DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known, const std::vector<DatasetClip>& unknown,
                                            const std::vector<std::string>& styles, const std::vector<Split>& splits,
-                                           const d::Settings& settings, const Log& log) {
+                                           const discriminator::Settings& settings, const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
   DiscriminatorReport rep;
   rep.styles = styles;
@@ -133,7 +131,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
   for (auto& m : rep.methods) m.confusion.assign(static_cast<std::size_t>(S), std::vector<int>(static_cast<std::size_t>(S) + 1, 0));
   for (const Split& sp : splits) {
     rep.splits.push_back(sp.name);
-    std::vector<d::TrainingClip> train;
+    std::vector<discriminator::TrainingClip> train;
     for (int i : sp.train) {
       const DatasetClip& c = known[static_cast<std::size_t>(i)];
       train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
@@ -141,24 +139,24 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
     // Styles present on the training side of this split.
     std::vector<std::string> present;
     for (const std::string& s : styles)
-      if (std::any_of(train.begin(), train.end(), [&](const d::TrainingClip& t) { return t.style == s; })) present.push_back(s);
+      if (std::any_of(train.begin(), train.end(), [&](const discriminator::TrainingClip& t) { return t.style == s; })) present.push_back(s);
     if (present.size() < 2) continue;
-    const d::Model model = d::train(train, present, settings);
+    const discriminator::Model model = discriminator::train(train, present, settings);
     if (rep.crucial_joints.empty()) {
       rep.crucial_joints = model.crucial_joints;
-      rep.crucial_rule = model.crucial_rule;
+      rep.crucial_rule = model.diagnostics.crucial_rule;
       rep.first_model = model;
     }
     std::vector<Clip> train_feats;
     std::vector<int> train_style;
     for (const auto& t : train) {
-      train_feats.push_back(d::model_features(model, t.clip));
+      train_feats.push_back(discriminator::model_features(model, t.clip));
       train_style.push_back(sidx[t.style]);
     }
     int correct[5] = {0, 0, 0, 0, 0}, rejected[5] = {0, 0, 0, 0, 0};
     // RBF-SVM on the same split (closed set), features as the model sees them.
     std::vector<Clip> test_feats;
-    for (int i : sp.test) test_feats.push_back(d::model_features(model, known[static_cast<std::size_t>(i)].clip));
+    for (int i : sp.test) test_feats.push_back(discriminator::model_features(model, known[static_cast<std::size_t>(i)].clip));
     std::vector<const Clip*> svm_train, svm_test;
     for (const Clip& c : train_feats) svm_train.push_back(&c);
     for (const Clip& c : test_feats) svm_test.push_back(&c);
@@ -167,7 +165,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
     for (int i : sp.test) {
       const DatasetClip& c = known[static_cast<std::size_t>(i)];
       const int truth = sidx[c.row->style];
-      const d::Recognition r = d::recognize(model, c.clip, settings.threads);
+      const discriminator::Recognition r = discriminator::recognize(model, c.clip, settings.threads);
       rep.decisions.push_back(
           decision(sp.name, c, std::find(present.begin(), present.end(), c.row->style) != present.end(), model, r));
       const bool acc[2] = {r.accepted_paper, r.accepted_calibrated};
@@ -189,7 +187,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
     }
     int unknown_rej[2] = {0, 0};
     for (const DatasetClip& u : unknown) {
-      const d::Recognition r = d::recognize(model, u.clip, settings.threads);
+      const discriminator::Recognition r = discriminator::recognize(model, u.clip, settings.threads);
       rep.decisions.push_back(decision(sp.name, u, false, model, r));
       unknown_rej[0] += r.accepted_paper ? 0 : 1;
       unknown_rej[1] += r.accepted_calibrated ? 0 : 1;
@@ -207,7 +205,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
                     sp.name.c_str(), correct[3] / n, correct[0] / n, rejected[0] / n, correct[1] / n, rejected[1] / n,
                     unknown.empty() ? 0.0 : unknown_rej[1] / static_cast<double>(unknown.size()), correct[2] / n,
                     correct[4] / n);
-      log(buf + std::string("; clips shorter than a window: ") + model.short_clips);
+      log(buf + std::string("; clips shorter than a window: ") + model.diagnostics.short_clips);
     }
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -215,7 +213,7 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
 }
 
 std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
-                                            const std::vector<std::string>& subjects, const d::Settings& settings,
+                                            const std::vector<std::string>& subjects, const discriminator::Settings& settings,
                                             const Log& log, std::vector<Decision>* decisions) {
   std::vector<OpenSetRun> out;
   for (std::size_t k = 0; k < styles.size(); ++k) {
@@ -225,7 +223,7 @@ std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& know
     std::vector<std::string> trained;
     for (const std::string& s : styles)
       if (s != run.left_out) trained.push_back(s);
-    std::vector<d::TrainingClip> train;
+    std::vector<discriminator::TrainingClip> train;
     std::vector<const DatasetClip*> test, unknown;
     for (const DatasetClip& c : known) {
       if (c.row->style == run.left_out) unknown.push_back(&c);
@@ -233,12 +231,12 @@ std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& know
       else train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
     }
     if (unknown.empty() || test.empty()) continue;
-    const d::Model model = d::train(train, trained, settings);
+    const discriminator::Model model = discriminator::train(train, trained, settings);
     int rej[2] = {0, 0}, fr[2] = {0, 0};
     const std::string split = "open set, " + run.left_out + " left out";
     std::map<std::string, int> nearest;
     for (const DatasetClip* c : unknown) {
-      const d::Recognition r = d::recognize(model, c->clip, settings.threads);
+      const discriminator::Recognition r = discriminator::recognize(model, c->clip, settings.threads);
       if (decisions) decisions->push_back(decision(split, *c, false, model, r));
       rej[0] += r.accepted_paper ? 0 : 1;
       rej[1] += r.accepted_calibrated ? 0 : 1;
@@ -248,7 +246,7 @@ std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& know
     std::stable_sort(run.taken_for.begin(), run.taken_for.end(),
                      [](const auto& a, const auto& b) { return a.second > b.second; });
     for (const DatasetClip* c : test) {
-      const d::Recognition r = d::recognize(model, c->clip, settings.threads);
+      const discriminator::Recognition r = discriminator::recognize(model, c->clip, settings.threads);
       if (decisions) decisions->push_back(decision(split, *c, true, model, r));
       fr[0] += r.accepted_paper ? 0 : 1;
       fr[1] += r.accepted_calibrated ? 0 : 1;

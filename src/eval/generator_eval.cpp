@@ -1,11 +1,11 @@
-#include "eval/generator_eval.h"
+#include "motiongen/eval/generator_eval.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::eval {
 
@@ -86,6 +86,21 @@ std::vector<double> normalised_scales(const generator::Model& model, const Clip&
     if (span >= floor) scale[static_cast<std::size_t>(c)] = 1.0 / span;
   }
   return scale;
+}
+
+GeneratorEvalClips split_generator_eval_clips(const std::vector<DatasetClip>& clips, const std::vector<std::string>& trials,
+                                              const std::vector<std::string>& database_trials) {
+  auto listed = [](const std::vector<std::string>& list, const ManifestRow& row) {
+    return std::find(list.begin(), list.end(), trial_id(row)) != list.end();
+  };
+  GeneratorEvalClips out;
+  for (const auto& c : clips) {
+    if (trials.empty() || listed(trials, *c.row)) out.test.push_back(c);
+    // Never another held-out clip in the database.
+    if (!database_trials.empty() ? listed(database_trials, *c.row) : (trials.empty() || !listed(trials, *c.row)))
+      out.database.push_back(c);
+  }
+  return out;
 }
 
 GeneratorReport evaluate_generator(const generator::Model& model, const std::vector<DatasetClip>& test,

@@ -1,12 +1,13 @@
-#include "eval/generator_experiments.h"
+#include "motiongen/eval/generator_experiments.h"
 
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "eval/generator_eval.h"
-#include "mocap/error.h"
+#include "motiongen/eval/generator_eval.h"
+#include "motiongen/eval/repair_baselines.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::eval {
 
@@ -167,8 +168,8 @@ RepairReport repair_experiment(const generator::Model& model, const std::vector<
         const int first = std::uniform_int_distribution<int>(s.context, hi)(rng);
         const int last = first + cell.gap - 1;
         const std::vector<int> chans = bone_channels(clip, bones);
-        const Clip fills[3] = {generator::repair(model, clip, bones, first, last), generator::repair_linear(clip, bones, first, last),
-                               generator::repair_cubic(clip, bones, first, last)};
+        const Clip fills[3] = {generator::repair(model, clip, bones, first, last), repair_linear(clip, bones, first, last),
+                               repair_cubic(clip, bones, first, last)};
         double err[3] = {0, 0, 0};
         for (int m = 0; m < 3; ++m) {
           double sum = 0;

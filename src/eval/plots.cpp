@@ -1,10 +1,10 @@
-#include "eval/plots.h"
+#include "motiongen/eval/plots.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-#include "mocap/io.h"
+#include "motiongen/mocap/io.h"
 
 namespace motiongen::eval {
 

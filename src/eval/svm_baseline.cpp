@@ -1,4 +1,4 @@
-#include "eval/svm_baseline.h"
+#include "motiongen/eval/svm_baseline.h"
 
 #include <libsvm/svm.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <memory>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::eval {
 

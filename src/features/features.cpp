@@ -1,11 +1,11 @@
-#include "features/features.h"
+#include "motiongen/features/features.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "mocap/error.h"
-#include "mocap/fk.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/fk.h"
 
 namespace motiongen::features {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::generator {
 

@@ -3,7 +3,7 @@
 // products on contiguous float arrays, copied once from the trained weights.
 // One step allocates nothing; the weights are immutable after construction,
 // so one FastNet serves any number of threads, each with its own FastState.
-// No torch here: generator.cpp fills it from the libtorch module, which stays
+// No torch here: net.cpp (fast_net) fills it from the libtorch module, which stays
 // the reference (see Model::set_inference).
 #pragma once
 

@@ -1,10 +1,10 @@
-#include "mocap/amc.h"
+#include "motiongen/mocap/amc.h"
 
 #include <cmath>
 
-#include "mocap/error.h"
-#include "mocap/io.h"
-#include "mocap/text.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/text.h"
 
 namespace motiongen {
 namespace {

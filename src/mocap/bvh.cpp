@@ -1,12 +1,12 @@
-#include "mocap/bvh.h"
+#include "motiongen/mocap/bvh.h"
 
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 
-#include "mocap/error.h"
-#include "mocap/io.h"
-#include "mocap/text.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/text.h"
 
 namespace motiongen {
 namespace {

@@ -1,9 +1,9 @@
-#include "mocap/clip.h"
+#include "motiongen/mocap/clip.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen {
 

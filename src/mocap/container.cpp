@@ -1,11 +1,11 @@
-#include "mocap/container.h"
+#include "motiongen/mocap/container.h"
 
 #include <zlib.h>
 
 #include <cstring>
 
-#include "mocap/error.h"
-#include "mocap/io.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
 
 namespace motiongen {
 

@@ -1,12 +1,12 @@
-#include "mocap/convert.h"
+#include "motiongen/mocap/convert.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <unordered_set>
 
-#include "mocap/error.h"
-#include "mocap/fk.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/fk.h"
 
 namespace motiongen {
 

@@ -1,14 +1,14 @@
-#include "mocap/dataset.h"
+#include "motiongen/mocap/dataset.h"
 
 #include <algorithm>
 #include <cctype>
 #include <map>
 #include <memory>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/error.h"
-#include "mocap/io.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
 
 namespace motiongen {
 

@@ -1,4 +1,4 @@
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen {
 namespace {

@@ -1,8 +1,8 @@
-#include "mocap/expmap_txt.h"
+#include "motiongen/mocap/expmap_txt.h"
 
-#include "mocap/error.h"
-#include "mocap/io.h"
-#include "mocap/text.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/text.h"
 
 namespace motiongen {
 

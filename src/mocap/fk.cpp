@@ -1,9 +1,9 @@
-#include "mocap/fk.h"
+#include "motiongen/mocap/fk.h"
 
 #include <algorithm>
 #include <memory>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen {
 

@@ -1,4 +1,4 @@
-#include "mocap/io.h"
+#include "motiongen/mocap/io.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen {
 

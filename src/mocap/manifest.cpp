@@ -1,11 +1,11 @@
-#include "mocap/manifest.h"
+#include "motiongen/mocap/manifest.h"
 
 #include <filesystem>
 #include <unordered_map>
 
-#include "mocap/error.h"
-#include "mocap/io.h"
-#include "mocap/text.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/text.h"
 
 namespace motiongen {
 

@@ -1,4 +1,4 @@
-#include "mocap/math.h"
+#include "motiongen/mocap/math.h"
 
 namespace motiongen {
 namespace {

@@ -1,13 +1,13 @@
-#include "mocap/motion_file.h"
+#include "motiongen/mocap/motion_file.h"
 
 #include <filesystem>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/bvh.h"
-#include "mocap/error.h"
-#include "mocap/io.h"
-#include "mocap/manifest.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/bvh.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/manifest.h"
 
 namespace motiongen {
 

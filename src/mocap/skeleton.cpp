@@ -1,10 +1,10 @@
-#include "mocap/skeleton.h"
+#include "motiongen/mocap/skeleton.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen {
 

@@ -1,10 +1,10 @@
-#include "mocap/text.h"
+#include "motiongen/mocap/text.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstring>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen::text {
 

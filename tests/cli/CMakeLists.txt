@@ -120,6 +120,9 @@ cli_gen_test(eval_generator_bad_horizon 2 - "^motiongen: error: --horizons takes
              -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10,-5)
 cli_gen_test(eval_generator_horizon_suffix 2 - "^motiongen: error: --horizons takes numbers, not '10x'"
              -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10x)
+# --rollout 0 is the automatic rollout (the residual preset's default), and the help says so.
+cli_test(generator_train_rollout_auto_help 0 "rollout INT:NONNEGATIVE +model steps of the rollout loss. 0 [(]default[)]: auto" EMPTY
+         -- ${MG} generator train --help)
 cli_test(generator_train_bad_tempo 2 - "^motiongen: error: training tempo must be in \\[0.25, 4\\]" --absent ${FIX}/never5.gen
          -- ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35 --tempo 1,9 -o ${FIX}/never5.gen --epochs 1)
 cli_gen_test(generate_bank_sequence 0 "^wrote [^ ]*seq\\.amc \\(200 seed frames \\+ 150 generated, walk 100 -> walk 50, 120 fps\\)" EMPTY
@@ -136,6 +139,10 @@ add_test(NAME cli.reproduce_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_c
 set_tests_properties(cli.reproduce_tiny PROPERTIES LABELS "cli" TIMEOUT 600)
 add_test(NAME cli.data_fetch_cmu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fetch_work)
 set_tests_properties(cli.data_fetch_cmu PROPERTIES LABELS "cli" TIMEOUT 60)
+add_test(NAME cli.data_fetch_cmu_default
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_default_cli.sh ${MG} ${MOTIONGEN_DATA_DIR}
+                 ${PROJECT_SOURCE_DIR}/data/cmu-default.tsv ${CMAKE_CURRENT_BINARY_DIR}/fetch_default_work)
+set_tests_properties(cli.data_fetch_cmu_default PROPERTIES LABELS "cli" TIMEOUT 120)
 
 # The browser viewer in headless Chromium (label "browser").
 find_program(CHROMIUM_EXECUTABLE chromium)
@@ -182,3 +189,6 @@ cli_gen_test(benchmark_cmu_mocap_not_a_benchmark_model 2 - "^motiongen: error: .
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --model ${FIX}/walk.gen)
 cli_test(benchmark_cmu_mocap_missing_data 2 - "^motiongen: error: [^ ]*basketball_1\\.txt: cannot open"
          -- ${MG} eval benchmark cmu-mocap --data ${FIX}/nowhere)
+# Every long option of every subcommand's --help is documented in docs/cli.md.
+add_test(NAME cli.docs_cover_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_docs_test.sh $<TARGET_FILE:motiongen> ${PROJECT_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(cli.docs_cover_help PROPERTIES LABELS "cli")

@@ -1,7 +1,7 @@
 // `fetch_cmu` against a local HTTP server on 127.0.0.1 that serves
 // ../shared/mocap/cmu in the CMU site's layout (subjects/35/35_01.amc); no
 // test touches the internet.
-#include "data/fetch.h"
+#include "motiongen/data/fetch.h"
 
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -10,11 +10,11 @@
 #include <filesystem>
 #include <thread>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/error.h"
-#include "mocap/io.h"
-#include "mocap/manifest.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/manifest.h"
 #include "support/test_data.h"
 
 namespace motiongen::data {
@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 class LocalCmu : public ::testing::Test {
  protected:
   void SetUp() override {
+    MOTIONGEN_REQUIRE_DATA();  // the server serves the shared CMU files
     ASSERT_TRUE(server_.set_mount_point("/subjects", test::data_path("cmu")));
     port_ = server_.bind_to_any_port("127.0.0.1");
     ASSERT_GT(port_, 0);
@@ -36,7 +37,7 @@ class LocalCmu : public ::testing::Test {
   }
   void TearDown() override {
     server_.stop();
-    thread_.join();
+    if (thread_.joinable()) thread_.join();  // not started when SetUp skipped
   }
   FetchSettings settings() const {
     FetchSettings s;
@@ -120,6 +121,44 @@ TEST_F(LocalCmu, ResumeRemovesTemporariesAndRefetchesBrokenFiles) {
   EXPECT_EQ(load_amc(dir_ + "/35/35_01.amc", load_asf(dir_ + "/35/35.asf")).frames(), 358);
 }
 
+// A trial list: its trials are fetched as listed (no probing), labelled with
+// its styles; lines starting with # are comments.
+TEST_F(LocalCmu, ATrialListIsFetchedAndLabelsItsTrials) {
+  const std::string list = dir_ + "-list.tsv";
+  write_file_atomic(list, "# trial\tstyle\n35_03\twalk\n35_02\tslow walk\n");
+  FetchSettings s = settings();
+  s.list = list;
+  const FetchReport r = fetch_cmu(s);
+  EXPECT_EQ(r.downloaded, 3);  // 35.asf, 35_03, 35_02
+  EXPECT_TRUE(r.missing.empty());
+  const Manifest m = load_manifest(dir_ + "/MANIFEST.tsv");
+  EXPECT_EQ(m.rows.size(), 3u);
+  ASSERT_NE(m.find("35/35_02.amc"), nullptr);
+  EXPECT_EQ(m.find("35/35_02.amc")->style, "slow walk");
+  EXPECT_EQ(m.find("35/35_03.amc")->style, "walk");
+  EXPECT_EQ(m.find("35/35_01.amc"), nullptr);
+  EXPECT_FALSE(fs::exists(dir_ + "/35/35_01.amc"));
+}
+
+TEST(Fetch, ATrialListNamesTheFileAndLineOfABadTrial) {
+  const std::string dir = ::testing::TempDir() + "/fetch-bad-list";
+  fs::create_directories(dir);
+  const std::string list = dir + "/list.tsv";
+  write_file_atomic(list, "# trial\tstyle\n35_01\twalk\n3502\twalk\n");
+  FetchSettings s;
+  s.base_url = "http://127.0.0.1:9";  // never reached: the list is read first
+  s.to = dir + "/out";
+  s.list = list;
+  try {
+    fetch_cmu(s);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), list);
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.reason(), "trial '3502' is not SUBJECT_NN (e.g. 35_01)");
+  }
+}
+
 TEST(Fetch, SettingsAreChecked) {
   FetchSettings s;
   EXPECT_THROW(s.validate(), Error);
@@ -132,14 +171,18 @@ TEST(Fetch, SettingsAreChecked) {
   EXPECT_THROW(s.validate(), Error);
 }
 
-TEST(Fetch, AnUnreachableServerIsReportedPerFile) {
+TEST(Fetch, AnUnreachableServerIsOneErrorAndWritesNoManifest) {
   FetchSettings s;
   s.base_url = "http://127.0.0.1:9";  // discard port: nothing listens
   s.to = ::testing::TempDir() + "/fetch-unreachable";
-  s.trials = {"35_01"};
-  const FetchReport r = fetch_cmu(s);
-  ASSERT_FALSE(r.missing.empty());
-  EXPECT_NE(r.missing[0].find("no answer"), std::string::npos) << r.missing[0];
+  s.trials = {"35_01", "09_01"};
+  try {
+    fetch_cmu(s);
+    FAIL() << "no error for an unreachable site";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot reach http://127.0.0.1:9"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(s.to + "/MANIFEST.tsv"));
 }
 
 }  // namespace

@@ -1,14 +1,14 @@
 // The CMU-Mocap benchmark protocol against numpy (test vectors made by
 // tests/golden/make_cmu_mocap_golden.py) and against the zero-velocity row of
 // a re-run of the reference protocol on this data (the numbers).
-#include "eval/cmu_mocap.h"
+#include "motiongen/eval/cmu_mocap.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 #include "support/test_data.h"
 
 namespace motiongen::eval {
@@ -37,6 +37,7 @@ TEST(CmuMocap, ExpmapToEulerMatchesTheReferenceCode) {
 }
 
 TEST(CmuMocap, ReaderKeepsEveryOtherRowAndStartsMatchNumpy) {
+  MOTIONGEN_REQUIRE_DATA();
   for (const auto& [action, a] : golden()["actions"].items()) {
     SCOPED_TRACE(action);
     const ExpmapSequence s = load_expmap_txt(test::data_path("prediction/cmu_mocap/test/" + action + "/" + action + "_1.txt"));
@@ -47,6 +48,7 @@ TEST(CmuMocap, ReaderKeepsEveryOtherRowAndStartsMatchNumpy) {
 }
 
 TEST(CmuMocap, ZeroVelocityAgreesWithTheReferenceRunToTwoDecimals) {
+  MOTIONGEN_REQUIRE_DATA();
   const std::map<std::string, std::vector<double>> want = {
       {"walking", {0.407, 0.602, 0.832, 0.951, 1.085, 1.338}},   {"running", {0.563, 0.995, 1.381, 1.459, 1.573, 1.543}},
       {"soccer", {0.274, 0.477, 0.922, 1.096, 1.362, 1.839}},    {"basketball", {0.488, 0.821, 1.404, 1.640, 2.048, 2.831}},

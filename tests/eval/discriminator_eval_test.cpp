@@ -1,11 +1,11 @@
-#include "eval/discriminator_eval.h"
+#include "motiongen/eval/discriminator_eval.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "mocap/dataset.h"
+#include "motiongen/mocap/dataset.h"
 #include "support/test_data.h"
 
 namespace motiongen::eval {
@@ -15,6 +15,7 @@ namespace {
 // known clips held out: the per-run figures agree with the decisions behind
 // them, and every left-out clip is "taken for" one of the trained styles.
 TEST(OpenSet, RunsAgreeWithTheirDecisionsAndSayWhatUnseenClipsAreTakenFor) {
+  MOTIONGEN_REQUIRE_DATA();
   const Manifest& m = test::manifest();
   DatasetFilter f;
   f.dataset = "HDM05";

@@ -1,13 +1,13 @@
-#include "eval/generator_experiments.h"
+#include "motiongen/eval/generator_experiments.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/error.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/error.h"
 #include "support/test_data.h"
 
 namespace motiongen::eval {
@@ -17,6 +17,7 @@ namespace {
 class Experiments : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    if (!test::have_data()) return;  // every test skips (MOTIONGEN_REQUIRE_DATA)
     const auto sk = load_asf(test::data_path("cmu/35/35.asf"));
     std::vector<generator::TrainingClip> train;
     for (const char* t : {"35_04", "35_05"}) train.push_back({t, load_amc(test::data_path(std::string("cmu/35/") + t + ".amc"), sk)});
@@ -46,6 +47,7 @@ const generator::Model* Experiments::model_ = nullptr;
 std::vector<DatasetClip>* Experiments::test_ = nullptr;
 
 TEST_F(Experiments, ReconstructionCountsFramesAndPoolsR2) {
+  MOTIONGEN_REQUIRE_DATA();
   ReconstructionSettings s;
   s.context = 60;
   s.stride = 3;
@@ -77,6 +79,7 @@ TEST_F(Experiments, ReconstructionCountsFramesAndPoolsR2) {
 }
 
 TEST_F(Experiments, RepairCellsAndAnExactLinearBaseline) {
+  MOTIONGEN_REQUIRE_DATA();
   // A clip whose channels move linearly in time: linear interpolation is exact.
   Clip lin = (*test_)[0].clip;
   for (int f = 0; f < lin.frames(); ++f)
@@ -104,6 +107,7 @@ TEST_F(Experiments, RepairCellsAndAnExactLinearBaseline) {
 }
 
 TEST_F(Experiments, SeamsEaseFromThePreviousVelocity) {
+  MOTIONGEN_REQUIRE_DATA();
   const Clip seed = frame_range((*test_)[0].clip, 0, 120);
   const Clip raw = generator::generate_sequence(seed, {{model_, 60}}, 0);
   const Clip eased = generator::generate_sequence(seed, {{model_, 60}}, 24);
@@ -120,6 +124,7 @@ TEST_F(Experiments, SeamsEaseFromThePreviousVelocity) {
 }
 
 TEST(PoseSpeed, WrapsWholeTurns) {
+  MOTIONGEN_REQUIRE_DATA();
   const auto sk = load_asf(test::data_path("cmu/35/35.asf"));
   Clip c = Clip::zeros(sk, 120, 3);
   const int ch = c.find_channel("rradius.rx");
@@ -133,6 +138,7 @@ TEST(PoseSpeed, WrapsWholeTurns) {
 }
 
 TEST_F(Experiments, TransitionsReportEverySeam) {
+  MOTIONGEN_REQUIRE_DATA();
   const generator::Bank& bank = *bank_;
   TransitionSettings s;
   s.styles = {"walk", "run"};

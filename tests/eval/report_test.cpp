@@ -1,4 +1,4 @@
-#include "eval/report.h"
+#include "motiongen/eval/report.h"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
-#include "features/features.h"
+#include "motiongen/features/features.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "mocap/asf.h"
-#include "mocap/error.h"
-#include "mocap/motion_file.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/motion_file.h"
 #include "support/test_data.h"
 
 namespace motiongen::features {
@@ -34,6 +34,7 @@ double max_abs_difference(const Mat3& a, const Mat3& b) {
 class RootHeadingData : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    if (!test::have_data()) return;  // every test skips (MOTIONGEN_REQUIRE_DATA)
     LoadOptions o;
     o.asf = test::data_path("cmu/35/35.asf");
     clip_ = new Clip(load_motion(test::data_path("cmu/91/91_10.amc"), o));
@@ -47,6 +48,7 @@ class RootHeadingData : public ::testing::Test {
 Clip* RootHeadingData::clip_ = nullptr;
 
 TEST_F(RootHeadingData, SplitIsTheRootRotationWithSmallTiltWhereEulerAnglesFlip) {
+  MOTIONGEN_REQUIRE_DATA();
   const Clip& clip = *clip_;
   const RootHeading split(*clip.skeleton());
   const int rx = clip.find_channel("root.rx");
@@ -67,6 +69,7 @@ TEST_F(RootHeadingData, SplitIsTheRootRotationWithSmallTiltWhereEulerAnglesFlip)
 }
 
 TEST_F(RootHeadingData, ComposeRestoresTheAmcAnglesNearTheGivenOnes) {
+  MOTIONGEN_REQUIRE_DATA();
   const Clip& clip = *clip_;
   const RootHeading split(*clip.skeleton());
   const int ch[3] = {clip.find_channel("root.rx"), clip.find_channel("root.ry"), clip.find_channel("root.rz")};
@@ -165,6 +168,7 @@ TEST(RootMotion, SpeedAndVerticalVelocityAreInLegLengthsPerSecond) {
 }
 
 TEST(RootMotion, CmuWalkAndRunGoAtTheirKnownSpeeds) {
+  MOTIONGEN_REQUIRE_DATA();
   // 35_01 walks at about 1.3 leg lengths a second, 09_01 runs at about 3.7
   // (the manifest reads both with 35.asf, whose root is 17.26 units above
   // the right foot's end in the rest pose: the y parts of rhipjoint, rfemur,

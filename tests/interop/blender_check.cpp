@@ -8,9 +8,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "mocap/bvh.h"
-#include "mocap/error.h"
-#include "mocap/fk.h"
+#include "motiongen/mocap/bvh.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/fk.h"
 
 using namespace motiongen;
 

@@ -1,9 +1,9 @@
-#include "mocap/amc.h"
+#include "motiongen/mocap/amc.h"
 
 #include <gtest/gtest.h>
 
-#include "mocap/asf.h"
-#include "mocap/error.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/error.h"
 #include "mocap/test_text.h"
 
 namespace motiongen {

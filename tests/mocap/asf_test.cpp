@@ -1,10 +1,10 @@
-#include "mocap/asf.h"
+#include "motiongen/mocap/asf.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "mocap/error.h"
+#include "motiongen/mocap/error.h"
 #include "mocap/test_text.h"
 
 namespace motiongen {

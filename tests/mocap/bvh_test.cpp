@@ -1,9 +1,9 @@
-#include "mocap/bvh.h"
+#include "motiongen/mocap/bvh.h"
 
 #include <gtest/gtest.h>
 
-#include "mocap/error.h"
-#include "mocap/fk.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/fk.h"
 #include "mocap/test_text.h"
 
 namespace motiongen {

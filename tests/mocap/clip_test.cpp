@@ -1,11 +1,11 @@
-#include "mocap/clip.h"
+#include "motiongen/mocap/clip.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "mocap/asf.h"
-#include "mocap/error.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/error.h"
 #include "support/test_data.h"
 
 namespace motiongen {
@@ -28,6 +28,7 @@ TEST(Clip, SelectChannelsByName) {
 }
 
 TEST(Clip, PaperFeatureSetIs59RotationalDof) {
+  MOTIONGEN_REQUIRE_DATA();
   const auto sk = load_asf(test::data_path("cmu/35/35.asf"));
   const auto names = rotational_channel_names(*sk);
   EXPECT_EQ(sk->channel_count(), 62);

@@ -1,15 +1,15 @@
 // Forward kinematics and Acclaim <-> BVH conversion on small skeletons whose
 // answers can be worked out by hand; the same checks on real clips are in
 // shared_data_test.cpp.
-#include "mocap/convert.h"
+#include "motiongen/mocap/convert.h"
 
 #include <gtest/gtest.h>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/bvh.h"
-#include "mocap/error.h"
-#include "mocap/fk.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/bvh.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/fk.h"
 
 namespace motiongen {
 namespace {

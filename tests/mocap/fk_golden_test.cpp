@@ -5,15 +5,16 @@
 #include <fstream>
 #include <sstream>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/fk.h"
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/fk.h"
 #include "support/test_data.h"
 
 namespace motiongen {
 namespace {
 
 TEST(FkGolden, MatchesIndependentNumpyReferenceOnCmu35_01) {
+  MOTIONGEN_REQUIRE_DATA();
   const auto sk = load_asf(test::data_path("cmu/35/35.asf"));
   const JointPositions p = forward_kinematics(load_amc(test::data_path("cmu/35/35_01.amc"), sk));
   std::ifstream in(std::string(MOTIONGEN_SOURCE_DIR) + "/tests/golden/fk_35_01.tsv");

@@ -1,10 +1,10 @@
-#include "mocap/math.h"
+#include "motiongen/mocap/math.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "mocap/skeleton.h"
+#include "motiongen/mocap/skeleton.h"
 
 namespace motiongen {
 namespace {

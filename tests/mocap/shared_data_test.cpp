@@ -1,5 +1,7 @@
-// Every shared real file: parse counts against MANIFEST.tsv, write/read round
-// trips, and conversion checked by forward kinematics on real clips.
+// Every shared real ASF and AMC: parse counts against MANIFEST.tsv, write/read
+// round trips, and conversion checked by forward kinematics on real clips
+// (the manifest's own checks are in manifest_test.cpp, finding an AMC's ASF
+// in motion_file_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,14 +9,12 @@
 #include <map>
 #include <set>
 
-#include "mocap/amc.h"
-#include "mocap/asf.h"
-#include "mocap/bvh.h"
-#include "mocap/convert.h"
-#include "mocap/fk.h"
-#include "mocap/io.h"
-#include "mocap/motion_file.h"
-#include <filesystem>
+#include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/bvh.h"
+#include "motiongen/mocap/convert.h"
+#include "motiongen/mocap/fk.h"
+#include "motiongen/mocap/io.h"
 #include "support/test_data.h"
 
 namespace motiongen {
@@ -29,11 +29,8 @@ std::shared_ptr<const Skeleton> skeleton_for(const ManifestRow& row) {
   return sk;
 }
 
-TEST(SharedData, ManifestListsThe288AsfAndAmcFiles) {
-  EXPECT_EQ(test::rows_with_extension("asf").size() + test::rows_with_extension("amc").size(), 288u);
-}
-
 TEST(SharedData, EveryAsfHas30BonesAnd62Dof) {
+  MOTIONGEN_REQUIRE_DATA();
   const auto rows = test::rows_with_extension("asf");
   ASSERT_FALSE(rows.empty());
   for (const ManifestRow* row : rows) {
@@ -58,6 +55,7 @@ TEST(SharedData, EveryAsfHas30BonesAnd62Dof) {
 }
 
 TEST(SharedData, EveryAmcParsesWithManifestFramesAndRoundTrips) {
+  MOTIONGEN_REQUIRE_DATA();
   const auto rows = test::rows_with_extension("amc");
   ASSERT_GE(rows.size(), 270u);
   for (const ManifestRow* row : rows) {
@@ -92,6 +90,7 @@ std::vector<const ManifestRow*> fk_clips() {
 }
 
 TEST(SharedData, AmcToBvhToFkMatchesAmcFk) {
+  MOTIONGEN_REQUIRE_DATA();
   const auto clips = fk_clips();
   ASSERT_GE(clips.size(), 10u);
   std::set<std::string> subjects;
@@ -145,6 +144,7 @@ TEST(SharedData, AmcToBvhToFkMatchesAmcFk) {
 }
 
 TEST(SharedData, BvhOntoTheAsfGivesTheAmcPositionsBack) {
+  MOTIONGEN_REQUIRE_DATA();
   for (const char* path : {"cmu/35/35_01.amc", "cmu/09/09_01.amc"}) {
     SCOPED_TRACE(path);
     const ManifestRow* row = test::manifest().find(path);
@@ -169,6 +169,7 @@ TEST(SharedData, BvhOntoTheAsfGivesTheAmcPositionsBack) {
 // the ASF as the BVH in the ASF's own units does: its translation is scaled
 // by the ratio of the rest leg lengths, its rotations are untouched.
 TEST(SharedData, BvhInOtherUnitsMapsOntoTheAsfsBodySize) {
+  MOTIONGEN_REQUIRE_DATA();
   const ManifestRow* row = test::manifest().find("cmu/35/35_01.amc");
   ASSERT_NE(row, nullptr);
   const auto sk = skeleton_for(*row);
@@ -226,15 +227,6 @@ TEST(SharedData, BvhInOtherUnitsMapsOntoTheAsfsBodySize) {
   };
   EXPECT_GT(walked(same), 30.0);
   EXPECT_NEAR(walked(cm), walked(same), 1e-3);
-}
-
-TEST(SharedData, AmcWithoutItsOwnAsfFindsTheManifestSkeleton) {
-  // Subject 09 has no 09.asf; the manifest names the ASF to use.
-  const ManifestRow* row = test::manifest().find("cmu/09/09_01.amc");
-  ASSERT_NE(row, nullptr);
-  ASSERT_FALSE(row->skeleton.empty());
-  EXPECT_EQ(std::filesystem::path(find_asf_for(data_path(row->path))).lexically_normal(),
-            std::filesystem::path(data_path(row->skeleton)).lexically_normal());
 }
 
 }  // namespace

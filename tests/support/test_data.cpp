@@ -1,8 +1,9 @@
 #include "support/test_data.h"
 
 #include <cstdlib>
+#include <filesystem>
 
-#include "mocap/io.h"
+#include "motiongen/mocap/io.h"
 
 namespace motiongen::test {
 
@@ -12,6 +13,8 @@ std::string data_dir() {
 }
 
 std::string data_path(const std::string& relative) { return data_dir() + "/" + relative; }
+
+bool have_data() { return std::filesystem::exists(data_path("MANIFEST.tsv")); }
 
 const Manifest& manifest() {
   static const Manifest m = load_manifest(data_path("MANIFEST.tsv"));

@@ -1,0 +1,262 @@
+// The BOGRU generator (Section 3): GRU layers, dropout on their outputs, a
+// dense layer; trained per style; generates any number of frames by feeding
+// each output back in. This header is free of torch: everything that touches
+// libtorch lives in src/generator/*.cpp.
+//
+// Architectures:
+//  - paper:    GRU(F -> H) x L, dropout 0.5 on the GRU outputs, Dense(H -> F) +
+//              ReLU on min-max [0, 1] features, one-step MSE loss + weight
+//              decay, Adam, input window T = 240 frames at the clip's rate.
+//  - residual: the style generators' recipe: output = last frame + Dense
+//              (no ReLU), inputs and targets relative to the mean pose of the
+//              input window, a multi-step rollout loss (predictions fed back,
+//              backpropagated through), training at a quarter of the clip's rate
+//              (every 4th frame, all 4 phase offsets as data) and linear
+//              upsampling on output, gradient-norm clipping.
+//
+// Features: the 59 rotational DOF (median-shifted Euler angles) plus the
+// root's horizontal velocity (x, z per model frame) and height, so that a
+// generated walk moves forward in the written file. With RootFrame::heading
+// (the default) the root's three angles become pitch, the heading's offset
+// from its running mean, and roll, and its velocity is taken in the running
+// mean heading's axes (see RootFrame).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "motiongen/mocap/clip.h"
+
+namespace motiongen::generator {
+
+// The version of the default training recipe (Settings and the CLI's
+// defaults): bumped whenever one changes, so that `reproduce` retrains the
+// models an older recipe made. 2: heading root frame, 50-step rollout.
+constexpr int kRecipeVersion = 2;
+
+enum class Arch { paper, residual };
+std::string arch_name(Arch a);
+Arch arch_from_name(const std::string& s);  // throws Error
+
+// How the root enters the features. world: the AMC root angles and the
+// horizontal velocity in world axes (the paper's features). heading: the
+// root's rotation split as R_y(heading) R_x(pitch) R_z(roll)
+// (features::RootHeading): pitch, roll and the heading's offset from its
+// exponential running mean (time constant Settings::heading_seconds), with
+// the horizontal velocity in the running mean heading's axes, so the model
+// never sees which way the performer faces, and a turn does not flip the
+// root's tilt angles by 180 degrees as AMC Euler angles do.
+enum class RootFrame { world, heading };
+std::string root_frame_name(RootFrame r);
+RootFrame root_frame_from_name(const std::string& s);  // throws Error
+
+// Named training recipes: paper, the paper's architecture and settings;
+// residual, the style generators' recipe (Settings' defaults).
+enum class Preset { paper, residual };
+std::string preset_name(Preset p);
+Preset preset_from_name(const std::string& s);  // throws Error
+
+struct Settings {
+  // Settings::rollout == kAutoRollout: train() resolves it from the training
+  // clips (resolve_rollout).
+  static constexpr int kAutoRollout = 0;
+  Arch arch = Arch::residual;
+  int layers = 2;
+  int hidden = 240;
+  double dropout = 0.5;
+  int window = 60;            // input frames at the clip's rate (paper: 240)
+  int rate_step = 4;          // model runs at clip fps / rate_step (paper: 1)
+  int rollout = kAutoRollout; // model frames of rollout loss (paper: 1)
+  bool relative_to_seed_mean = true;
+  bool relu_output = false;   // paper: true
+  double clip_grad = 1.0;     // <= 0: off
+  int epochs = 30;
+  int batch = 32;
+  double lr = 1e-3;
+  double weight_decay = 1e-5;
+  unsigned seed = 1;
+  int threads = 2;
+  double max_minutes = 0;     // <= 0: no time budget
+  int window_stride = 2;      // model frames between training windows
+  // Normalisation: false, min-max per channel to [0, 1]; true, each channel
+  // shifted by its minimum and all divided by one span (the largest range), so
+  // the loss weighs every channel in its own units (the benchmark's metric).
+  bool uniform_scale = false;
+  // Residual only (ignored by paper): start training from a zero output layer
+  // (the untrained model is zero-velocity; only its deviations are learnt).
+  bool zero_init_output = false;
+  RootFrame root = RootFrame::heading;  // paper: world
+  // RootFrame::heading: time constant (seconds) of the running mean heading
+  // the heading offset is taken from.
+  double heading_seconds = 1.0;
+  // Training copies of every clip played at these speeds (resampled in time;
+  // 1 = as recorded), so that a new performer's tempo is within what the model
+  // saw. Copies keep their clip's id (the validation split stays by trial).
+  std::vector<double> tempo = {1.0};
+  // Also train on every clip mirrored left for right (mocap's
+  // mirror_left_right), so that a performer's asymmetries and a take's turns
+  // to one side do not become the style's.
+  bool mirror = false;
+  // Decay per optimiser step of an exponential moving average of the weights
+  // (Polyak averaging), which validation, the best epoch and the saved model
+  // use instead of the last step's weights; 0: off (the raw weights). The
+  // decay warms up as (1 + t) / (10 + t) over the first steps t.
+  double ema = 0;
+  std::string checkpoint;     // written (atomically) after every epoch; "" for none
+  void validate() const;      // throws Error
+  static Settings paper();    // the paper's architecture and settings
+  static Settings preset(Preset p);  // paper: paper(); residual: Settings{}
+  int model_window() const { return std::max(1, window / rate_step); }
+};
+
+struct TrainingClip {
+  std::string id;       // trial id; the validation split never splits one
+  Clip clip;            // AMC clip, full skeleton layout
+};
+
+// The longest rollout that kAutoRollout resolves to (model steps).
+constexpr int kMaxAutoRollout = 50;
+
+// The rollout train() uses for `settings` on `clips`: settings.rollout unless
+// it is kAutoRollout; then for Arch::paper, Settings::paper()'s rollout; for
+// Arch::residual, kMaxAutoRollout model steps, fewer where the clips are too
+// short for it, so that at least three quarters of the clips (at the model's
+// rate, less the model window) give a training window; at least 1.
+int resolve_rollout(const Settings& settings, const std::vector<TrainingClip>& clips);  // throws Error
+
+// Process-wide (glibc mallopt): keeps training's large activation buffers in the heap. Call once, before training, in a process that does little else.
+void keep_training_buffers_resident();
+
+// A generic feature series (frames x F at the model's rate, any channel
+// names; no skeleton needed), e.g. the benchmark's expmap rows.
+struct TrainingSeries {
+  std::string id;       // file or trial: the validation split never splits one id
+  Clip features;        // all series share one channel layout and rate
+};
+
+// How a model runs at batch 1 when it generates (generate, predict_series,
+// next_frame): `fast`, the hand-written GRU step on float arrays copied from
+// the trained weights (src/generator/fast_gru.h; the default); `libtorch`,
+// the torch module itself, the reference it is tested against.
+enum class Inference { fast, libtorch };
+
+struct EpochReport {
+  int epoch = 0;
+  double train_loss = 0, val_loss = 0;
+  double seconds = 0;
+};
+
+struct TrainReport {
+  std::vector<EpochReport> epochs;
+  int best_epoch = 0;
+  int train_windows = 0, val_windows = 0;
+  std::vector<std::string> val_clips;
+  bool stopped_by_budget = false;
+  int rollout = 0;  // the rollout trained with (kAutoRollout resolved)
+};
+
+class Model {
+ public:
+  Model();
+  ~Model();
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
+
+  const Settings& settings() const;
+  const std::string& style() const;
+  double fps() const;  // the clip rate it was trained on
+  const std::vector<std::string>& feature_names() const;
+  // Training ranges of the features (min-max normalisation).
+  const std::vector<float>& feature_min() const;
+  const std::vector<float>& feature_max() const;
+  // The training range of a clip-side feature by name: a feature of the model
+  // ("lfemur.rx", "root.height"), or, for a model whose root features are not
+  // the clip's (RootFrame::heading), the range of the world-frame feature
+  // ("root.rx") over the same training clips, so that errors normalised by it
+  // compare with a world-frame model's. False when unknown.
+  bool training_range(const std::string& name, float* min, float* max) const;
+
+  // Which path generation uses (not saved with the model; fast by default).
+  void set_inference(Inference inference);
+  Inference inference() const;
+
+  // Continues `seed` (AMC, full layout; its last frames are the context) for
+  // `frames` new frames at the seed's rate. Returns the new frames only, in the
+  // seed's channel layout (root translation continues from the seed's end;
+  // each rotation channel is shifted by whole turns to continue the seed's
+  // last value without a jump).
+  Clip generate(const Clip& seed, int frames) const;
+
+  void save(const std::string& path) const;
+  static Model load(const std::string& path);
+
+  // Continues a window of feature rows (`frames` x F, feature units, at the
+  // model's rate; the last min(frames, model window) rows are the context) by
+  // `steps` rows: the same normalisation, seed-mean shift, feedback and
+  // clamping to the training range as generate() (widened by `clamp_margin`
+  // on both sides, in normalised units; infinity: no clamping). Returns
+  // steps x F.
+  std::vector<float> predict_series(const float* window, int frames, int steps, float clamp_margin = 0.0f) const;
+
+  // The network's raw next-frame output for `frames` x F normalised input
+  // values (eval mode; no mean shift, no clamping): for golden tests.
+  std::vector<float> next_frame(const std::vector<float>& window, int frames) const;
+  // A model from given tensors (PyTorch names: gru.weight_ih_l0, ...,
+  // dense.weight, dense.bias); feature names and ranges as given.
+  static Model from_parameters(const Settings& settings, const std::vector<std::string>& feature_names,
+                               const std::vector<std::pair<std::string, std::vector<float>>>& tensors);
+
+  struct Impl;
+  Impl* impl() const { return impl_.get(); }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// A folder of model files: each file's style is read from the file (no
+// naming rule). Files that are not generator models are skipped; two models
+// of one style, or a corrupt model file, are errors naming the files.
+struct Bank {
+  std::vector<Model> models;
+  std::vector<std::string> files;
+  const Model* find(const std::string& style) const;  // nullptr when absent
+};
+Bank load_bank(const std::string& dir);
+
+// Continues `seed` with each (model, frames) in turn: every model starts from
+// what came before (its context includes the previous style's last frames).
+// At each seam the first `blend_frames` new frames ease from the previous
+// motion, carried on at its last velocity, into the model's frames (the seed
+// itself is never changed). Returns the seed followed by all new frames.
+Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model*, int>>& parts, int blend_frames = 24);
+
+// Fills the channels of `bones` in frames [first, last] (0-based, inclusive)
+// from the model's continuation of the frames before `first`, with a linear
+// correction that meets the true value after the gap. Other channels keep
+// their values. Needs at least one frame before the gap.
+Clip repair(const Model& model, const Clip& clip, const std::vector<std::string>& bones, int first, int last);
+
+using Progress = std::function<void(const EpochReport&, int total_epochs)>;
+
+// `resume`: a checkpoint written by an earlier run with the same clips and
+// settings; training continues after its epoch and ends with the same weights
+// as an uninterrupted run. settings.rollout == kAutoRollout is resolved by
+// resolve_rollout (the model's settings() and report->rollout hold the value).
+Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings,
+            TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
+
+// The training core: `series` already holds the features (validation split
+// by id, about 20 % of the ids when there are 3+; min-max normalisation fit
+// on the training part). train() is this on the AMC clips' generator features
+// (every rate_step-th frame, all phases). The model's fps() is the series
+// rate times rate_step. kAutoRollout resolves as in resolve_rollout, on the
+// series' frames.
+Model train_series(const std::vector<TrainingSeries>& series, const std::string& style, const Settings& settings,
+                   TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
+
+// Generator features of an AMC clip (frames x (rotational DOF + 3)).
+Clip generator_features(const Clip& clip, RootFrame root = RootFrame::world, double heading_seconds = 1.0);
+
+}  // namespace motiongen::generator

@@ -1,0 +1,35 @@
+// Clips of a manifest, filtered by style and subject, loaded with the ASF
+// named in each row's `skeleton` column (paths relative to `root`).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "motiongen/mocap/clip.h"
+#include "motiongen/mocap/manifest.h"
+
+namespace motiongen {
+
+struct DatasetFilter {
+  std::vector<std::string> styles;            // empty: every style
+  std::vector<std::string> subjects;          // empty: every subject
+  std::vector<std::string> exclude_subjects;
+  std::vector<std::string> trials;            // empty: every trial; else trial ids as trial_id() gives them
+  std::string dataset;                        // "" or e.g. "CMU", "HDM05" (case-insensitive)
+};
+
+struct DatasetClip {
+  const ManifestRow* row = nullptr;
+  Clip clip;
+};
+
+// "<subject>_<trial>", e.g. "35_01": how trials are named on the command line.
+std::string trial_id(const ManifestRow& row);
+
+// Every AMC row matching the filter. Throws Error naming a file that fails.
+std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::string& root, const DatasetFilter& filter);
+
+// Splits "a,b,c" (empty parts dropped).
+std::vector<std::string> split_list(const std::string& s);
+
+}  // namespace motiongen

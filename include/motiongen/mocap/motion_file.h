@@ -1,0 +1,26 @@
+// Loading any motion file we read, by extension: .amc (with its ASF), .bvh,
+// and .asf (a skeleton without motion: a clip of zero frames).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "motiongen/mocap/clip.h"
+
+namespace motiongen {
+
+struct LoadOptions {
+  std::optional<std::string> asf;  // skeleton for an AMC; otherwise found as below
+  std::optional<double> fps;       // frame rate of an AMC (default: its "# fps" comment, else 120); BVH has its own
+};
+
+// The ASF for an AMC: `<name>.asf` or `<subject>.asf` beside the AMC
+// (subject = the file name up to its first '_', then up to its second '_');
+// else the `skeleton` column of a MANIFEST.tsv in one of the AMC's parent
+// folders that lists it. Throws Error naming what was tried.
+std::string find_asf_for(const std::string& amc_path);
+
+// `asf_used`, when given, receives the ASF an AMC was read with.
+Clip load_motion(const std::string& path, const LoadOptions& options = {}, std::string* asf_used = nullptr);
+
+}  // namespace motiongen

@@ -1,0 +1,44 @@
+// `motiongen run` (torch module): the Fig. 1 pipeline, its result printed and
+// the motion written with its record beside it.
+#include <cstdio>
+
+#include "cli/discriminator_options.h"
+#include "cli/torch_commands.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/motion_file.h"
+#include "motiongen/pipeline/pipeline.h"
+
+namespace motiongen::cli {
+
+int run_pipeline_command(const RunArgs& a) {
+  check_motion_output(a.out);
+  pipeline::PipelineSettings s;
+  s.clip = a.clip;
+  s.asf = a.asf;
+  s.discriminator = a.discriminator;
+  s.bank = a.bank;
+  s.frames = a.frames;
+  s.style = a.style;
+  s.rule = enum_from_name(decision_rules(), a.rule);
+  const pipeline::PipelineResult r = pipeline::run_pipeline(s);
+  if (r.style_generated.empty()) {
+    if (a.json) std::printf("%s\n", pipeline::result_json(r, a.out).c_str());
+    else std::printf("%s: not in the database (nearest %s); nothing generated (use --style S to force one)\n",
+                     a.clip.c_str(), r.nearest_style.c_str());
+    return 0;
+  }
+  // The motion, and the record beside it (which `motiongen view` reads for its label).
+  write_motion(r.output, a.out, !a.asf.empty());
+  write_file_atomic(replace_extension(a.out, "json"), pipeline::result_json(r, a.out, true));
+  if (a.json) {
+    std::printf("%s\n", pipeline::result_json(r, a.out).c_str());
+  } else {
+    const std::string verdict = r.accepted ? r.nearest_style : "not in the database (nearest " + r.nearest_style + ")";
+    std::printf("%s: %s (%s rule); generated %s%s; wrote %s (%d input frames + %d generated)\n", a.clip.c_str(),
+                verdict.c_str(), discriminator::rule_name(r.rule).c_str(), r.style_generated.c_str(),
+                a.style.empty() ? "" : " (--style)", a.out.c_str(), r.input.frames(), r.frames_generated());
+  }
+  return 0;
+}
+
+}  // namespace motiongen::cli

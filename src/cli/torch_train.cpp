@@ -1,0 +1,92 @@
+// `motiongen generator train` (torch module): a style's clips from the
+// manifest, the arch's preset with the options given, one model file.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "cli/output.h"
+#include "cli/torch_commands.h"
+#include "motiongen/generator/generator.h"
+#include "motiongen/mocap/dataset.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/manifest.h"
+
+namespace motiongen::cli {
+namespace {
+
+// The preset of --arch with the options given on top (sentinels: the preset's value).
+generator::Settings train_settings(const TrainArgs& a) {
+  generator::Settings s = generator::Settings::preset(generator::preset_from_name(a.arch));
+  s.layers = a.layers;
+  s.hidden = a.hidden;
+  s.dropout = a.dropout;
+  if (a.window > 0) s.window = a.window;
+  s.epochs = a.epochs;
+  s.batch = a.batch;
+  s.lr = a.lr;
+  s.weight_decay = a.weight_decay;
+  s.seed = a.seed;
+  s.threads = a.threads;
+  s.max_minutes = a.max_minutes;
+  if (a.rollout != generator::Settings::kAutoRollout) s.rollout = a.rollout;
+  if (a.rate_step > 0) s.rate_step = a.rate_step;
+  if (a.relative_mean >= 0) s.relative_to_seed_mean = a.relative_mean != 0;
+  if (a.clip_grad >= 0) s.clip_grad = a.clip_grad;
+  if (!a.root_frame.empty()) s.root = generator::root_frame_from_name(a.root_frame);
+  if (a.mirror >= 0) s.mirror = a.mirror != 0;
+  if (a.heading_seconds > 0) s.heading_seconds = a.heading_seconds;
+  if (a.ema >= 0) s.ema = a.ema;
+  if (a.heading_seconds > 0 && s.root != generator::RootFrame::heading) throw Error("--heading-seconds needs --root-frame heading");
+  if (!a.tempo.empty()) {
+    s.tempo.clear();
+    for (const std::string& t : split_list(a.tempo)) s.tempo.push_back(parse_number(t, "--tempo"));
+  }
+  s.checkpoint = a.out + ".ckpt";
+  return s;
+}
+
+// A progress bar on a terminal.
+void show_progress(const generator::EpochReport& e, int total) {
+  const double eta = e.seconds / e.epoch * (total - e.epoch);
+  const int width = 30, done = width * e.epoch / total;
+  std::fprintf(stderr, "\r[%.*s%*s] epoch %d/%d  loss %.5f  val %.5f  ETA %.0f s   ", done, "##############################",
+               width - done, "", e.epoch, total, e.train_loss, e.val_loss, eta);
+  if (e.epoch == total) std::fprintf(stderr, "\n");
+}
+
+}  // namespace
+
+int run_generator_train(const TrainArgs& a) {
+  const Manifest m = load_manifest(a.manifest);
+  DatasetFilter f;
+  f.styles = {a.style};
+  f.subjects = split_list(a.subjects);
+  f.exclude_subjects = split_list(a.exclude);
+  f.trials = split_list(a.trials);
+  const std::string root = a.root.empty() ? m.root : a.root;
+  std::vector<generator::TrainingClip> clips;
+  for (auto& c : load_dataset(m, root, f)) clips.push_back({trial_id(*c.row), std::move(c.clip)});
+  if (clips.empty()) throw Error("no AMC clip of style '" + a.style + "' matches", a.manifest);
+  const generator::Settings s = train_settings(a);
+  generator::keep_training_buffers_resident();
+  generator::TrainReport rep;
+  const bool tty = stderr_is_terminal();
+  const generator::Model model = generator::train(clips, a.style, s, &rep, [tty](const generator::EpochReport& e, int total) {
+    if (tty) show_progress(e, total);
+  }, a.resume);
+  model.save(a.out);
+  std::string val;
+  for (const std::string& v : rep.val_clips) val += (val.empty() ? ": " : ", ") + v;
+  std::printf("style %s: %zu clips (%zu for validation%s), %d training windows, %s arch %dx%d, window %d frames, "
+              "rollout %d, rate step %d, %s, clip %g, root frame %s, tempo %s%s\n",
+              a.style.c_str(), clips.size(), rep.val_clips.size(), val.c_str(), rep.train_windows,
+              generator::arch_name(s.arch).c_str(), s.layers, s.hidden, s.window, rep.rollout, s.rate_step,
+              s.relative_to_seed_mean ? "relative to the window mean" : "absolute", s.clip_grad,
+              generator::root_frame_name(s.root).c_str(), nlohmann::json(s.tempo).dump().c_str(), s.mirror ? ", mirrored copies" : "");
+  const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
+  std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
+              best.train_loss, best.val_loss, rep.stopped_by_budget ? " (stopped by --max-minutes)" : "");
+  std::printf("wrote %s (checkpoint of the last epoch: %s)\n", a.out.c_str(), s.checkpoint.c_str());
+  return 0;
+}
+
+}  // namespace motiongen::cli

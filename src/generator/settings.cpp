@@ -1,0 +1,56 @@
+// Settings: validation and the named recipes (presets).
+#include "motiongen/generator/generator.h"
+#include "motiongen/mocap/error.h"
+
+namespace motiongen::generator {
+
+std::string arch_name(Arch a) { return a == Arch::paper ? "paper" : "residual"; }
+Arch arch_from_name(const std::string& s) {
+  if (s == "paper") return Arch::paper;
+  if (s == "residual") return Arch::residual;
+  throw Error("unknown architecture '" + s + "' (paper or residual)");
+}
+
+std::string preset_name(Preset p) { return p == Preset::paper ? "paper" : "residual"; }
+Preset preset_from_name(const std::string& s) {
+  if (s == "paper") return Preset::paper;
+  if (s == "residual") return Preset::residual;
+  throw Error("unknown preset '" + s + "' (paper or residual)");
+}
+
+void Settings::validate() const {
+  if (layers < 1 || hidden < 1) throw Error("layers and hidden units must be positive");
+  if (!(dropout >= 0 && dropout < 1)) throw Error("dropout must be in [0, 1)");
+  if (window < 1 || rate_step < 1 || (rollout < 1 && rollout != kAutoRollout))
+    throw Error("window, rate step and rollout must be positive");
+  if (epochs < 1 || batch < 1) throw Error("epochs and batch must be positive");
+  if (!(lr > 0) || weight_decay < 0) throw Error("learning rate must be positive and weight decay >= 0");
+  if (threads < 1) throw Error("threads must be >= 1");
+  if (window_stride < 1) throw Error("window stride must be >= 1");
+  if (!(heading_seconds > 0 && heading_seconds <= 60)) throw Error("heading time constant must be in (0, 60] seconds");
+  if (!(ema >= 0 && ema < 1)) throw Error("weight-average decay must be in [0, 1)");
+  if (tempo.empty()) throw Error("at least one training tempo is needed (1 = as recorded)");
+  for (double t : tempo)
+    if (!(t >= 0.25 && t <= 4)) throw Error("training tempo must be in [0.25, 4]");
+  for (std::size_t i = 0; i < tempo.size(); ++i)
+    for (std::size_t k = i + 1; k < tempo.size(); ++k)
+      if (tempo[i] == tempo[k]) throw Error("training tempo " + std::to_string(tempo[i]) + " given twice");
+}
+
+Settings Settings::paper() {
+  Settings s;
+  s.arch = Arch::paper;
+  s.window = 240;
+  s.rate_step = 1;
+  s.rollout = 1;
+  s.relative_to_seed_mean = false;
+  s.relu_output = true;
+  s.clip_grad = 0;
+  s.window_stride = 4;
+  s.root = RootFrame::world;
+  return s;
+}
+
+Settings Settings::preset(Preset p) { return p == Preset::paper ? paper() : Settings{}; }
+
+}  // namespace motiongen::generator

@@ -1,0 +1,35 @@
+// report.md and index.html from the jobs' outputs.
+#include "reproduce/report.h"
+
+#include "report_fixture.h"
+
+namespace motiongen::reproduce {
+namespace {
+
+using Report = ReportFixture;
+
+TEST_F(Report, TablesCarryTheJobsNumbers) {
+  write_reproduction_report(ctx_, plan_);
+  const std::string md = read("report.md");
+  EXPECT_NE(md.find("| model | 4.60 / 0.0530 | 4.75 / 0.0670 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ours, residual | - | 0.0123 ± 0.0020 | - | 3.21 ± 0.50 |"), std::string::npos);
+  EXPECT_NE(md.find("| CMU, the paper's: Euler + Alg. 1, one template (random splits by trial) | 60.0 ± 10.0 | 91.3 ± 7.7 |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| ours, CMU | root, lfemur |"), std::string::npos);
+  EXPECT_NE(md.find("Mode: tiny; seed 1;"), std::string::npos);
+  EXPECT_NE(md.find("- job table5-walk-residual failed (see logs/table5-walk-residual.log)"), std::string::npos);
+  EXPECT_NE(md.find("| goal-walk-residual | done | 0 s | motiongen eval generator "), std::string::npos);
+  EXPECT_EQ(md.find("Measured at commit"), std::string::npos) << "commands and commits belong to results.md";
+  EXPECT_NE(read("index.html").find("4.60 / 0.0530"), std::string::npos);
+}
+
+TEST_F(Report, GoalsAndMissingResults) {
+  write_reproduction_report(ctx_, plan_);
+  const std::string md = read("report.md");
+  EXPECT_NE(md.find("| walk, residual, seed 1 | yes |"), std::string::npos);
+  EXPECT_NE(md.find("| walk, residual, seed 2 | - |"), std::string::npos);
+  EXPECT_NE(md.find("| ours, paper | - | - | - | - |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace motiongen::reproduce
