@@ -27,11 +27,10 @@
 #include "motiongen/mocap/manifest.h"
 
 using namespace motiongen;
-namespace d = discriminator;
 
 // Per-channel mean per-cell distance of a clip to one template set, averaged over windows.
-static std::vector<double> per_dof(const d::Model& m, const Clip& raw, int set) {
-  const Clip f = d::model_features(m, raw);
+static std::vector<double> per_dof(const discriminator::Model& m, const Clip& raw, int set) {
+  const Clip f = discriminator::model_features(m, raw);
   const int C = f.channels(), W = m.settings.window, S = m.settings.stride;
   std::vector<int> starts;
   if (f.frames() <= W) starts.push_back(-1);
@@ -61,9 +60,9 @@ int main(int argc, char** argv) {
   f.dataset = "HDM05";
   f.styles = styles;
   const auto clips = load_dataset(man, man.root, f);
-  d::Settings s;
+  discriminator::Settings s;
   s.features = features::Kind::expmap;
-  s.method = d::TemplateMethod::dba;
+  s.method = discriminator::TemplateMethod::dba;
   s.templates_per_style = 1;
   s.window = 300;
   s.stride = 150;
@@ -78,26 +77,26 @@ int main(int argc, char** argv) {
     const std::string left = styles[k], held = subjects[k % subjects.size()];
     std::vector<std::string> trained;
     for (const auto& st : styles) if (st != left) trained.push_back(st);
-    std::vector<d::TrainingClip> train;
+    std::vector<discriminator::TrainingClip> train;
     std::vector<const DatasetClip*> test;
     for (const auto& c : clips) {
       if (c.row->style == left) test.push_back(&c);
       else if (c.row->subject == held) test.push_back(&c);
       else train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
     }
-    const d::Model model = d::train(train, trained, s);
+    const discriminator::Model model = discriminator::train(train, trained, s);
     const int C = static_cast<int>(model.channels.size()), S = static_cast<int>(trained.size());
     // Out-of-fold per-DOF distances of each training actor's clips to their own style.
     std::vector<std::vector<std::vector<double>>> oof(static_cast<std::size_t>(S));
     for (const auto& actor : subjects) {
       if (actor == held) continue;
-      std::vector<d::TrainingClip> sub;
-      std::vector<const d::TrainingClip*> out;
+      std::vector<discriminator::TrainingClip> sub;
+      std::vector<const discriminator::TrainingClip*> out;
       for (const auto& t : train) {
         if (t.subject == actor) out.push_back(&t);
         else sub.push_back(t);
       }
-      const d::Model fm = d::train(sub, trained, s);
+      const discriminator::Model fm = discriminator::train(sub, trained, s);
       for (const auto* t : out) {
         const int st = static_cast<int>(std::find(trained.begin(), trained.end(), t->style) - trained.begin());
         // own style's set (1 template per style: set index == first_set)
@@ -119,7 +118,7 @@ int main(int argc, char** argv) {
         sd[static_cast<std::size_t>(st)][static_cast<std::size_t>(c)] = std::max(b, 1e-4);
       }
     for (const DatasetClip* c : test) {
-      const d::Recognition r = d::recognize(model, c->clip, 2);
+      const discriminator::Recognition r = discriminator::recognize(model, c->clip, 2);
       const int n = r.nearest;
       const auto v = per_dof(model, c->clip, model.first_set(n));
       std::vector<double> z, q, zc, qc;

@@ -1,4 +1,4 @@
-// The generator's experiments beyond rollout error (issue 4): one-step
+// The generator's experiments beyond rollout error: one-step
 // reconstruction (Table 5, and Table 1's R^2), joint repair against linear and
 // cubic interpolation, and the smoothness of style transitions against the
 // velocities inside real clips. Only the generator's Model API is used.
