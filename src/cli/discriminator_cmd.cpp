@@ -83,7 +83,7 @@ struct RecognizeArgs {
 
 int run_recognize(const RecognizeArgs& a) {
   const discriminator::Model model = discriminator::load(a.model);
-  // Default: the calibrated rule, the better-measured one (README).
+  // Default: the calibrated rule (docs/discriminator.md says why).
   const discriminator::Rule rule = enum_from_name(decision_rules(), a.rule);
   std::unique_ptr<Manifest> manifest;
   if (!a.manifest.empty()) manifest = std::make_unique<Manifest>(load_manifest(a.manifest));

@@ -101,12 +101,10 @@ __attribute__((always_inline)) inline void run_blocks_impl(const float* const* A
   for (int x = 0; x < W; ++x) out[x] = prev[static_cast<std::ptrdiff_t>(m) * W + x];
 }
 
-// Measured on recognition (K = 4) and the pair batch (K = 1): a block's 16
-// lanes in one zmm register with AVX-512 when K > 1 (32 registers hold four
-// blocks' row state; 0.64 vs 1.05 ms per clip); otherwise two ymm per block
-// (one block: two chains beat one zmm chain, 8.8x vs 7.4x the reference;
-// AVX2 with K = 4 would spill its 16 registers of state, so it runs as two
-// passes of K = 2).
+// A block's 16 lanes in one zmm register with AVX-512 when K > 1 (32
+// registers hold four blocks' row state); otherwise two ymm per block (two
+// dependency chains). AVX2 with K = 4 would spill its 16 registers of state,
+// so it runs as two passes of K = 2. Timings: docs/experiments.md.
 template <int K>
 __attribute__((target("avx512f"))) void run_blocks_avx512(const float* const* A, std::ptrdiff_t as,
                                                           const float* const* B, int n, int m, const int* wlo,

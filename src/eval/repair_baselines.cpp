@@ -6,19 +6,8 @@
 
 namespace motiongen::eval {
 
-namespace {
-
-// The same check as generator::repair's.
-void check_gap(const Clip& clip, int first, int last) {
-  if (first < 0 || last < first || last >= clip.frames())
-    throw Error("gap frames " + std::to_string(first + 1) + "-" + std::to_string(last + 1) + " are outside the clip's " +
-                std::to_string(clip.frames()) + " frames");
-}
-
-}  // namespace
-
 Clip repair_linear(const Clip& clip, const std::vector<std::string>& bones, int first, int last) {
-  check_gap(clip, first, last);
+  check_frame_span(clip, first, last);
   const std::vector<int> ch = bone_channels(clip, bones);
   Clip out = clip;
   const int a = std::max(0, first - 1), b = std::min(clip.frames() - 1, last + 1);
@@ -33,7 +22,7 @@ Clip repair_linear(const Clip& clip, const std::vector<std::string>& bones, int 
 }
 
 Clip repair_cubic(const Clip& clip, const std::vector<std::string>& bones, int first, int last) {
-  check_gap(clip, first, last);
+  check_frame_span(clip, first, last);
   if (first < 1 || last + 1 >= clip.frames()) return repair_linear(clip, bones, first, last);
   const std::vector<int> ch = bone_channels(clip, bones);
   Clip out = clip;

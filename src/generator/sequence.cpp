@@ -43,16 +43,6 @@ Bank load_bank(const std::string& dir) {
   return bank;
 }
 
-namespace {
-
-void check_gap(const Clip& clip, int first, int last) {
-  if (first < 0 || last < first || last >= clip.frames())
-    throw Error("gap frames " + std::to_string(first + 1) + "-" + std::to_string(last + 1) + " are outside the clip's " +
-                std::to_string(clip.frames()) + " frames");
-}
-
-}  // namespace
-
 Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model*, int>>& parts, int blend_frames) {
   if (blend_frames < 0) throw Error("blend frames must be >= 0");
   Clip out = seed;
@@ -79,7 +69,7 @@ Clip generate_sequence(const Clip& seed, const std::vector<std::pair<const Model
 }
 
 Clip repair(const Model& model, const Clip& clip, const std::vector<std::string>& bones, int first, int last) {
-  check_gap(clip, first, last);
+  check_frame_span(clip, first, last);
   if (first < 1) throw Error("repair needs at least one frame before the gap");
   const std::vector<int> ch = bone_channels(clip, bones);
   const Clip before = frame_range(clip, 0, first);

@@ -149,6 +149,12 @@ Clip concat_channels(const Clip& features, const Clip& extra) {
   return Clip(features.skeleton(), std::move(names), features.fps(), std::move(data), features.angle_unit());
 }
 
+void check_frame_span(const Clip& clip, int first, int last) {
+  if (first < 0 || last < first || last >= clip.frames())
+    throw Error("gap frames " + std::to_string(first + 1) + "-" + std::to_string(last + 1) + " are outside the clip's " +
+                std::to_string(clip.frames()) + " frames");
+}
+
 std::vector<int> bone_channels(const Clip& clip, const std::vector<std::string>& bones) {
   std::vector<int> out;
   for (const std::string& b : bones) {

@@ -27,6 +27,20 @@ TEST(Clip, SelectChannelsByName) {
   EXPECT_THROW(select_channels(c, {"nope"}), Error);
 }
 
+TEST(Clip, FrameSpansMustLieInTheClip) {
+  const Clip c = ramp({"a.rx"}, 10, 120, 1);
+  EXPECT_NO_THROW(check_frame_span(c, 0, 9));
+  EXPECT_NO_THROW(check_frame_span(c, 4, 4));
+  EXPECT_THROW(check_frame_span(c, -1, 3), Error);
+  EXPECT_THROW(check_frame_span(c, 5, 4), Error);
+  try {
+    check_frame_span(c, 8, 10);
+    FAIL() << "no error for a span past the end";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "gap frames 9-11 are outside the clip's 10 frames");
+  }
+}
+
 TEST(Clip, PaperFeatureSetIs59RotationalDof) {
   MOTIONGEN_REQUIRE_DATA();
   const auto sk = load_asf(test::data_path("cmu/35/35.asf"));

@@ -106,6 +106,9 @@ Clip concat_channels(const Clip& features, const Clip& extra);
 // The channels of the named bones (in the skeleton's layout), bone by bone;
 // throws Error for an unknown bone or a bone without DOF.
 std::vector<int> bone_channels(const Clip& clip, const std::vector<std::string>& bones);
+// Throws Error unless frames first..last (0-based, inclusive) lie in the clip
+// (the message counts frames from 1).
+void check_frame_span(const Clip& clip, int first, int last);
 
 // Linear resampling to `fps` over the same time span (frame 0 stays at t=0;
 // the last frame is the last sample time not past the input's last frame).
