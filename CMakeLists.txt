@@ -71,12 +71,8 @@ endif()
 
 set(motiongen_everything MOTIONGEN_WITH_GENERATOR AND MOTIONGEN_WITH_EVAL AND MOTIONGEN_WITH_DATA)
 if(${motiongen_everything})
-  # The multi-task pipeline (recognise -> generate) and the reproduction runner, when present.
-  foreach(floor pipeline reproduce)
-    if(EXISTS ${PROJECT_SOURCE_DIR}/src/${floor}/CMakeLists.txt)
-      add_subdirectory(src/${floor})
-    endif()
-  endforeach()
+  add_subdirectory(src/pipeline)   # the multi-task pipeline (recognise -> generate)
+  add_subdirectory(src/reproduce)  # the reproduction: plan, job runner, report
   if(MOTIONGEN_BUILD_CLI)
     add_subdirectory(src/cli)
   endif()

@@ -32,6 +32,7 @@ mode=--quick
 "$mg" reproduce --manifest "$manifest" --out "$out" $mode
 data=$(dirname "$manifest")
 clip=$data/cmu/35/35_01.amc
+[ -f "$clip" ] || clip=$data/35/35_01.amc  # the fetched default set
 [ -f "$clip" ] || clip=$(awk -F'\t' 'NR > 1 && $5 == "walk" && $1 ~ /\.amc$/ { print $1; exit }' "$manifest" | sed "s|^|$data/|")
 rm -f "$root/out/run/continued.bvh" "$root/out/run/continued.json"
 mkdir -p "$root/out/run"

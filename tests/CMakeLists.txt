@@ -47,11 +47,8 @@ motiongen_tests(data LIBS motiongen_data PkgConfig::HTTPLIB)
 # eval/: the torch-free protocols in one binary, the generator's in another.
 motiongen_tests(eval LIBS motiongen_eval EXCLUDE "/generator_")
 motiongen_tests(eval_generator LIBS motiongen_eval_generator PATTERN eval/generator_*_test.cpp TIMEOUT 120)
-foreach(floor pipeline reproduce)
-  if(TARGET motiongen_${floor})
-    motiongen_tests(${floor} LIBS motiongen_${floor} TIMEOUT 120)
-  endif()
-endforeach()
+motiongen_tests(pipeline LIBS motiongen_pipeline TIMEOUT 120)
+motiongen_tests(reproduce LIBS motiongen_reproduce TIMEOUT 120)
 
 # Without the shared data, the command-line tests that read it are reported
 # as skipped (exit 77) with the reason, instead of failing: those whose

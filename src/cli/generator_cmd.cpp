@@ -20,7 +20,7 @@ void add_generator(CLI::App& app, Registry& registry) {
   train->add_option("--subjects", t->subjects, "only these subjects");
   train->add_option("--exclude-subjects", t->exclude, "leave these subjects out");
   train->add_option("--trials", t->trials, "only these trials (e.g. 91_10,91_27)");
-  train->add_option("--arch", t->arch, "residual (default, measured best) or paper")->check(CLI::IsMember(preset_names()));
+  train->add_option("--arch", t->arch, "residual (default) or paper")->check(CLI::IsMember(preset_names()));
   train->add_option("--layers", t->layers, "GRU layers (default " + number_text(residual.layers) + ")")->check(CLI::PositiveNumber);
   train->add_option("--hidden", t->hidden, "GRU units (default " + number_text(residual.hidden) + ")")->check(CLI::PositiveNumber);
   train->add_option("--dropout", t->dropout, "dropout on the GRU outputs (default " + number_text(residual.dropout) + ")");

@@ -47,7 +47,7 @@ const std::map<std::string, RepairMethod>& repair_methods() {
 int run_generate(const GenerateArgs& a) {
   check_motion_output(a.out);
   if (a.model.empty() == a.bank.empty()) throw Error("give either MODEL or --bank DIR with --styles");
-  const Clip seed = pipeline::load_amc_clip(a.seed, a.asf, a.seed_frames);
+  const Clip seed = pipeline::load_amc_clip(a.seed, a.asf, a.seed_frames, "--seed-frames");
   Clip out;
   std::string what;
   if (!a.model.empty()) {

@@ -60,7 +60,10 @@ std::string two_digits(int k) {
 struct Remote {
   std::unique_ptr<httplib::Client> client;
   std::string prefix;  // path part of the base URL
-  std::string host_;   // scheme, host and port
+  std::string site;   // scheme, host and port
+  // Set at the first request that could not connect; later requests are not
+  // tried (a site that is down would cost a timeout per file).
+  std::string unreachable;
   explicit Remote(const std::string& base) {
     const std::size_t scheme_end = base.find("://") + 3;
     const std::size_t slash = base.find('/', scheme_end);
@@ -68,16 +71,23 @@ struct Remote {
     prefix = slash == std::string::npos ? "" : base.substr(slash);
     while (!prefix.empty() && prefix.back() == '/') prefix.pop_back();
     client = std::make_unique<httplib::Client>(host);
-    host_ = host;
+    site = host;
     client->set_connection_timeout(10);
     client->set_read_timeout(60);
     client->set_follow_location(true);
   }
   // Body on HTTP 200; otherwise sets `why` and returns false.
   bool get(const std::string& path, std::string& body, std::string& why) {
+    if (!unreachable.empty()) {
+      why = "not asked: " + unreachable;
+      return false;
+    }
     auto res = client->Get((prefix + "/" + path).c_str());
-    if (!res && (res.error() == httplib::Error::Connection || res.error() == httplib::Error::ConnectionTimeout))
-      throw Error("cannot reach " + host_ + " (" + httplib::to_string(res.error()) + "; no network?)");
+    if (!res && (res.error() == httplib::Error::Connection || res.error() == httplib::Error::ConnectionTimeout)) {
+      unreachable = "cannot reach " + site + " (" + httplib::to_string(res.error()) + "; no network?)";
+      why = unreachable;
+      return false;
+    }
     if (!res) {
       why = "no answer (" + httplib::to_string(res.error()) + ")";
       return false;
@@ -260,6 +270,9 @@ FetchReport fetch_cmu(const FetchSettings& s, const std::function<void(const std
       if (!again && fs::exists(s.to + "/" + path)) kept.emplace_back(line);
     }
   }
+  // An unreachable site: the files fetched before it went away keep their rows
+  // (when there are any), and the run fails with one line.
+  if (!remote.unreachable.empty() && entries.empty() && kept.empty()) throw Error(remote.unreachable);
   std::string manifest =
       "path\tdataset\tsubject\ttrial\tstyle\tskeleton\tframes\tfps\tvalues_per_frame\tline_endings\tsha256\tbytes\t"
       "source_repo\tsource_path\tsource_commit\tsource_description\tnotes\n";
@@ -276,6 +289,7 @@ FetchReport fetch_cmu(const FetchSettings& s, const std::function<void(const std
   rep.manifest = manifest_path;
   rep.manifest_rows = static_cast<int>(entries.size() + kept.size());
   write_file_atomic(rep.manifest, manifest);
+  if (!remote.unreachable.empty()) throw Error(remote.unreachable + "; the files fetched so far are in " + rep.manifest);
   return rep;
 }
 

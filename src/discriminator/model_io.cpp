@@ -53,9 +53,9 @@ Settings settings_from(const json& j) {
   s.templates_per_style = j.value("templates_per_style", 1);
   s.center = j.value("center", false);
   s.root_motion = j.value("root_motion", false);
-  s.max_clustered_windows = j.value("max_clustered_windows", s.max_clustered_windows);
+  s.max_clustered_windows = j.value("max_clustered_windows", 600);  // what files before the setting used
   s.short_crop = j.value("short_crop", 0);  // files before the setting: whole short clips
-  s.short_crop_stride = j.value("short_crop_stride", s.short_crop_stride);
+  s.short_crop_stride = j.value("short_crop_stride", 8);  // what files before the setting used
   const std::string by = j.value("crucial_by", std::string("training"));
   if (by != "training" && by != "out-of-fold") throw Error("unknown crucial_by '" + by + "'");
   s.crucial_by = by == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;

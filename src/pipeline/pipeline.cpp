@@ -9,18 +9,18 @@
 namespace motiongen::pipeline {
 
 void PipelineSettings::validate() const {
-  if (frames <= 0) throw Error("--frames N must be positive");
+  if (frames <= 0) throw Error("the frames to generate must be positive");
   if (threads < 1) throw Error("recognition needs at least one thread");
 }
 
-Clip load_amc_clip(const std::string& path, const std::string& asf, int frames) {
+Clip load_amc_clip(const std::string& path, const std::string& asf, int frames, const std::string& frames_name) {
   LoadOptions options;
   if (!asf.empty()) options.asf = asf;
   Clip clip = load_motion(path, options);
   if (clip.skeleton()->convention() != Convention::acclaim) throw Error("the seed clip must be an AMC", path);
   if (frames > 0) {
     if (frames > clip.frames())
-      throw Error("--seed-frames " + std::to_string(frames) + " exceeds the clip's " + std::to_string(clip.frames()) + " frames", path);
+      throw Error(frames_name + " " + std::to_string(frames) + " exceeds the clip's " + std::to_string(clip.frames()) + " frames", path);
     clip = frame_range(clip, 0, frames);
   }
   return clip;

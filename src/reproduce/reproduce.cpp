@@ -33,7 +33,7 @@ ReproduceMode mode_from_name(const std::string& name) {
 }
 
 ReproduceConfig ReproduceConfig::preset(ReproduceMode mode) {
-  ReproduceConfig c;  // the member defaults are the quick preset
+  ReproduceConfig c;  // the member defaults are the quick budgets
   c.mode = mode;
   switch (mode) {
     case ReproduceMode::quick:  // under 10 minutes on 2 cores

@@ -185,5 +185,28 @@ TEST(Fetch, AnUnreachableServerIsOneErrorAndWritesNoManifest) {
   EXPECT_FALSE(std::filesystem::exists(s.to + "/MANIFEST.tsv"));
 }
 
+TEST(Fetch, ASiteThatGoesAwayKeepsTheRowsOfWhatIsThere) {
+  MOTIONGEN_REQUIRE_DATA();
+  FetchSettings s;
+  s.base_url = "http://127.0.0.1:9";  // discard port: nothing listens
+  s.to = ::testing::TempDir() + "/fetch-gone";
+  std::filesystem::remove_all(s.to);
+  std::filesystem::create_directories(s.to + "/35");
+  for (const char* f : {"35/35.asf", "35/35_01.amc"})
+    std::filesystem::copy_file(test::data_path(std::string("cmu/") + f), s.to + "/" + f);
+  s.trials = {"35_01", "35_02"};
+  try {
+    fetch_cmu(s);
+    FAIL() << "no error for an unreachable site";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot reach http://127.0.0.1:9"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the files fetched so far are in"), std::string::npos) << e.what();
+  }
+  const Manifest m = load_manifest(s.to + "/MANIFEST.tsv");
+  ASSERT_EQ(m.rows.size(), 2u);
+  EXPECT_EQ(m.rows[0].path, "35/35.asf");
+  EXPECT_EQ(m.rows[1].path, "35/35_01.amc");
+}
+
 }  // namespace
 }  // namespace motiongen::data

@@ -56,6 +56,7 @@ std::string result_json(const PipelineResult& result, const std::string& output_
 
 // Reads an AMC clip (the pipeline's input, a generator's seed): its first
 // `frames` frames (0: all). Throws Error for another format or too few frames.
-Clip load_amc_clip(const std::string& path, const std::string& asf, int frames = 0);
+Clip load_amc_clip(const std::string& path, const std::string& asf, int frames = 0,
+                   const std::string& frames_name = "seed frames");  // names `frames` in the error
 
 }  // namespace motiongen::pipeline

@@ -39,7 +39,7 @@ struct ReproduceSettings {
   std::string manifest;                   // MANIFEST.tsv of the data
   std::string out;                        // folder for models, results and the report
   std::string benchmark_data;             // "": prediction/cmu_mocap beside the manifest
-  ReproduceMode mode = ReproduceMode::full;
+  ReproduceMode mode = ReproduceMode::full;  // `reproduce` without --quick
   int threads = 2;                        // jobs side by side
   unsigned seed = 1;                      // of every training and split
   bool force = false;                     // retrain and rerun everything
