@@ -28,7 +28,8 @@ TEST(Text, LineReaderRejectsNulAndOverlongLinesWithTheLine) {
   } catch (const Error& e) {
     EXPECT_EQ(e.line(), 2);
   }
-  LineReader o(std::string(100, 'x'), 50);
+  const std::string overlong(100, 'x');  // outlives the reader, which only views it
+  LineReader o(overlong, 50);
   EXPECT_THROW(o.next(l), Error);
 }
 
