@@ -6,13 +6,8 @@
 # usage: fetch_default_cli.sh MOTIONGEN DATA_DIR DEFAULT_SET WORK_DIR
 set -euo pipefail
 mg=$1 data=$2 list=$3 work=$4
-rm -rf "$work" && mkdir -p "$work/site"
-ln -s "$data/cmu" "$work/site/subjects"
-port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-(cd "$work/site" && exec python3 -m http.server "$port" --bind 127.0.0.1) >"$work/server.log" 2>&1 &
-server=$!
-trap 'kill $server 2>/dev/null || true' EXIT
-for _ in $(seq 50); do (echo > "/dev/tcp/127.0.0.1/$port") 2>/dev/null && break; sleep 0.1; done
+. "$(dirname "$0")/local_cmu_site.sh"
+start_local_cmu_site "$data" "$work"
 
 set +e
 "$mg" data fetch cmu --to "$work/got" --base-url "http://127.0.0.1:$port" >"$work/out" 2>"$work/err"
