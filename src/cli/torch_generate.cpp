@@ -25,9 +25,7 @@ std::vector<std::pair<const generator::Model*, int>> bank_parts(const generator:
     const std::string style = item.substr(0, colon);
     const generator::Model* model = bank.find(style);
     if (!model) {
-      std::string have;
-      for (const auto& b : bank.models) have += (have.empty() ? "" : ", ") + b.style();
-      throw Error("no model of style '" + style + "' in the bank (it has: " + have + ")", a.bank);
+      throw Error("no model of style '" + style + "' in the bank (it has: " + bank.style_list() + ")", a.bank);
     }
     parts.emplace_back(model, n);
     what += (what.empty() ? "" : " -> ") + style + " " + std::to_string(n);

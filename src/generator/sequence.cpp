@@ -15,6 +15,12 @@ const Model* Bank::find(const std::string& style) const {
   return nullptr;
 }
 
+std::string Bank::style_list() const {
+  std::string list;
+  for (const Model& m : models) list += (list.empty() ? "" : ", ") + m.style();
+  return list;
+}
+
 Bank load_bank(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;

@@ -43,9 +43,7 @@ PipelineResult run_pipeline(const PipelineSettings& settings) {
   if (use.empty()) return result;
   const generator::Model* model = bank.find(use);
   if (!model) {
-    std::string have;
-    for (const auto& m : bank.models) have += (have.empty() ? "" : ", ") + m.style();
-    throw Error("no generator of style '" + use + "' in the bank (it has: " + have + ")", settings.bank);
+    throw Error("no generator of style '" + use + "' in the bank (it has: " + bank.style_list() + ")", settings.bank);
   }
   result.output = generator::generate_sequence(result.input, {{model, settings.frames}});
   result.style_generated = use;

@@ -25,6 +25,7 @@ TEST_F(TinyWalk, BankSequenceAndRepair) {
   ASSERT_EQ(bank.models.size(), 1u);
   ASSERT_NE(bank.find("walk"), nullptr);
   EXPECT_EQ(bank.find("run"), nullptr);
+  EXPECT_EQ(bank.style_list(), "walk");
   m.save(dir + "/b.gen");
   try {
     load_bank(dir);

@@ -222,6 +222,7 @@ struct Bank {
   std::vector<Model> models;
   std::vector<std::string> files;
   const Model* find(const std::string& style) const;  // nullptr when absent
+  std::string style_list() const;                     // its styles, comma-separated (for messages)
 };
 Bank load_bank(const std::string& dir);
 
