@@ -67,9 +67,12 @@ int main(int argc, char** argv) {
   std::string tsv;
   int reps = 5;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--tsv") && i + 1 < argc) tsv = argv[++i];
-    else data = argv[i];
+    if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
+      reps = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--tsv") && i + 1 < argc)
+      tsv = argv[++i];
+    else
+      data = argv[i];
   }
   const Manifest m = load_manifest(data + "/MANIFEST.tsv");
   std::map<std::string, std::shared_ptr<const Skeleton>> skeletons;
@@ -111,7 +114,8 @@ int main(int argc, char** argv) {
   if (!tsv.empty()) {
     const std::string body = "name\tbytes\tseconds\tmb_per_s\nparse_amc\t" + std::to_string(total) + "\t" +
                              std::to_string(best_ours) + "\t" + std::to_string(mb / best_ours) + "\nistringstream\t" +
-                             std::to_string(total) + "\t" + std::to_string(best_ref) + "\t" + std::to_string(mb / best_ref) + "\n";
+                             std::to_string(total) + "\t" + std::to_string(best_ref) + "\t" +
+                             std::to_string(mb / best_ref) + "\n";
     write_file_atomic(tsv, body);
   }
   return frames > 0 ? 0 : 1;

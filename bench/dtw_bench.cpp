@@ -10,8 +10,8 @@
 #include <random>
 #include <string>
 
-#include "motiongen/dtw/dtw.h"
 #include "dtw/reference_dtw.h"
+#include "motiongen/dtw/dtw.h"
 #include "motiongen/mocap/io.h"
 
 using namespace motiongen;
@@ -24,10 +24,14 @@ int main(int argc, char** argv) {
   int npairs = 59 * 6, length = 120, radius = 3;
   std::string tsv;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--pairs")) npairs = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--length")) length = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--radius")) radius = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--tsv")) tsv = argv[i + 1];
+    if (!std::strcmp(argv[i], "--pairs"))
+      npairs = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--length"))
+      length = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--radius"))
+      radius = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--tsv"))
+      tsv = argv[i + 1];
   }
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> u(0, 1);
@@ -60,14 +64,17 @@ int main(int argc, char** argv) {
   std::vector<float> out(static_cast<std::size_t>(npairs));
   double check = 0;
   const double t_ref = best_of(3, [&] {
-    for (int p = 0; p < npairs; ++p) check += test::classic_dtw(a[static_cast<std::size_t>(p)], b[static_cast<std::size_t>(p)]);
+    for (int p = 0; p < npairs; ++p)
+      check += test::classic_dtw(a[static_cast<std::size_t>(p)], b[static_cast<std::size_t>(p)]);
   });
   const double t_ref_band = best_of(3, [&] {
-    for (int p = 0; p < npairs; ++p) check += test::reference_dtw(a[static_cast<std::size_t>(p)], b[static_cast<std::size_t>(p)], radius, false);
+    for (int p = 0; p < npairs; ++p)
+      check += test::reference_dtw(a[static_cast<std::size_t>(p)], b[static_cast<std::size_t>(p)], radius, false);
   });
   dtw::Workspace ws;
   const double t_single = best_of(20, [&] {
-    for (int p = 0; p < npairs; ++p) check += dtw::distance(a[static_cast<std::size_t>(p)], b[static_cast<std::size_t>(p)], band, ws);
+    for (int p = 0; p < npairs; ++p)
+      check += dtw::distance(a[static_cast<std::size_t>(p)], b[static_cast<std::size_t>(p)], band, ws);
   });
   const double t_batch1 = best_of(20, [&] { dtw::batch_distances(pairs, band, out.data(), 1); });
   const double t_batch2 = best_of(20, [&] { dtw::batch_distances(pairs, band, out.data(), 2); });
@@ -88,7 +95,8 @@ int main(int argc, char** argv) {
   if (!tsv.empty()) {
     std::string body = "kernel\tcells\tseconds\tcells_per_s\n";
     auto row = [&](const char* k, double cells, double t) {
-      body += std::string(k) + "\t" + std::to_string(cells) + "\t" + std::to_string(t) + "\t" + std::to_string(cells / t) + "\n";
+      body += std::string(k) + "\t" + std::to_string(cells) + "\t" + std::to_string(t) + "\t" +
+              std::to_string(cells / t) + "\n";
     };
     row("reference_full", full_cells, t_ref);
     row("single", band_cells, t_single);

@@ -72,8 +72,10 @@ double generation_frames_per_second(const generator::Settings& settings, int fea
 int main(int argc, char** argv) {
   int threads = 2, reps = 5;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--threads"))
+      threads = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--reps"))
+      reps = std::atoi(argv[i + 1]);
   }
   const int features = 62, hidden = 240, layers = 2, batch = 32, frames = 240, generated = 2000;
   generator::Settings s = generator::Settings::paper();
@@ -85,8 +87,9 @@ int main(int argc, char** argv) {
   const double torch_fps = generation_frames_per_second(s, features, generated, generator::Inference::libtorch);
   // Python reference in the same run.
   const std::string cmd = std::string("/usr/bin/python3 ") + MOTIONGEN_BENCH_DIR + "/generator_bench.py " +
-                          std::to_string(features) + " " + std::to_string(hidden) + " " + std::to_string(layers) + " " + std::to_string(batch) +
-                          " " + std::to_string(frames) + " " + std::to_string(threads) + " " + std::to_string(generated);
+                          std::to_string(features) + " " + std::to_string(hidden) + " " + std::to_string(layers) + " " +
+                          std::to_string(batch) + " " + std::to_string(frames) + " " + std::to_string(threads) + " " +
+                          std::to_string(generated);
   double py_step = 0, py_fps = 0;
   if (FILE* p = popen(cmd.c_str(), "r")) {
     char line[256];
@@ -98,14 +101,18 @@ int main(int argc, char** argv) {
   }
   // GRU cost per generated frame: per layer 3 gates x (in + hidden) x hidden
   // multiply-adds, plus the dense layer; 2 flops per multiply-add.
-  const double flops = 2.0 * (3.0 * (features + hidden) * hidden + 3.0 * (hidden + hidden) * hidden + hidden * features);
+  const double flops =
+      2.0 * (3.0 * (features + hidden) * hidden + 3.0 * (hidden + hidden) * hidden + hidden * features);
   std::printf("2 x %d GRU, %d features, %d threads\n", hidden, features, threads);
-  std::printf("training step, batch %d x %d frames: motiongen %.1f ms, Python %.1f ms: ratio %.2fx (goal <= 1.0x: %s)\n", batch, frames,
-              step * 1e3, py_step * 1e3, py_step > 0 ? step / py_step : 0.0,
-              py_step > 0 && step <= py_step ? "met" : "NOT met");
-  std::printf("generation, batch 1: motiongen %.0f frames/s, Python %.0f frames/s: %.2fx (goal >= 1.2x: %s); %.2f MFLOP/frame -> %.2f GFLOP/s\n",
-              fps, py_fps, py_fps > 0 ? fps / py_fps : 0.0, py_fps > 0 && fps >= 1.2 * py_fps ? "met" : "NOT met", flops / 1e6,
-              fps * flops / 1e9);
+  std::printf(
+      "training step, batch %d x %d frames: motiongen %.1f ms, Python %.1f ms: ratio %.2fx (goal <= 1.0x: %s)\n", batch,
+      frames, step * 1e3, py_step * 1e3, py_step > 0 ? step / py_step : 0.0,
+      py_step > 0 && step <= py_step ? "met" : "NOT met");
+  std::printf(
+      "generation, batch 1: motiongen %.0f frames/s, Python %.0f frames/s: %.2fx (goal >= 1.2x: %s); %.2f MFLOP/frame "
+      "-> %.2f GFLOP/s\n",
+      fps, py_fps, py_fps > 0 ? fps / py_fps : 0.0, py_fps > 0 && fps >= 1.2 * py_fps ? "met" : "NOT met", flops / 1e6,
+      fps * flops / 1e9);
   std::printf("generation, batch 1, libtorch path (reference): motiongen %.0f frames/s: %.2fx of Python\n", torch_fps,
               py_fps > 0 ? torch_fps / py_fps : 0.0);
   return 0;

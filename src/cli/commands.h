@@ -26,5 +26,4 @@ void add_data(CLI::App& app, Registry& registry);
 void add_view(CLI::App& app, Registry& registry);
 void add_reproduce(CLI::App& app, Registry& registry);
 
-
 }  // namespace motiongen::cli

@@ -41,8 +41,10 @@ int run_convert(const ConvertArgs& a) {
   }
   write_files_atomic(files);
   for (const auto& f : files) {
-    if (extension_of(f.first) == "asf") std::printf("wrote %s (skeleton)\n", f.first.c_str());
-    else std::printf("wrote %s (%d frames at %g fps)\n", f.first.c_str(), clip.frames(), clip.fps());
+    if (extension_of(f.first) == "asf")
+      std::printf("wrote %s (skeleton)\n", f.first.c_str());
+    else
+      std::printf("wrote %s (%d frames at %g fps)\n", f.first.c_str(), clip.frames(), clip.fps());
   }
   return 0;
 }
@@ -56,7 +58,8 @@ void add_convert(CLI::App& app, Registry& registry) {
   sub->add_option("OUT", args->out, "output .amc or .bvh (BVH -> AMC also writes OUT.asf)")->required();
   sub->add_option("--asf", args->asf, "skeleton for an AMC input (default: found beside it or via MANIFEST.tsv)");
   sub->add_option("--fps", args->fps, "resample to this frame rate")->check(CLI::PositiveNumber);
-  sub->add_option("--input-fps", args->input_fps, "frame rate of an AMC input (default: its '# fps' comment, else " + number_text(kDefaultAmcFps) + ")")
+  sub->add_option("--input-fps", args->input_fps,
+                  "frame rate of an AMC input (default: its '# fps' comment, else " + number_text(kDefaultAmcFps) + ")")
       ->check(CLI::PositiveNumber);
   registry.commands.emplace_back(sub, [args] { return run_convert(*args); });
 }

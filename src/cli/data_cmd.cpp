@@ -28,8 +28,8 @@ int run_fetch(const FetchArgs& a) {
     if (tty) std::fprintf(stderr, "%s\n", m.c_str());
   });
   for (const std::string& m : r.missing) std::fprintf(stderr, "motiongen: warning: missing %s\n", m.c_str());
-  std::printf("fetched %d files, %d already present, %zu missing; wrote %s (%d rows)\n", r.downloaded, r.already_present,
-              r.missing.size(), r.manifest.c_str(), r.manifest_rows);
+  std::printf("fetched %d files, %d already present, %zu missing; wrote %s (%d rows)\n", r.downloaded,
+              r.already_present, r.missing.size(), r.manifest.c_str(), r.manifest_rows);
   return r.missing.empty() ? 0 : 1;
 }
 
@@ -41,16 +41,20 @@ void add_data(CLI::App& app, Registry& registry) {
   CLI::App* fetch = group->add_subcommand("fetch", "Download motion data");
   fetch->require_subcommand(1);
   auto a = std::make_shared<FetchArgs>();
-  CLI::App* cmu = fetch->add_subcommand("cmu", "CMU trials (each subject's ASF and AMC files), checked, with a MANIFEST.tsv");
-  cmu->add_option("--subjects", a->subjects, "subjects, comma-separated (their trials are probed 01, 02, ... up to the first missing)");
+  CLI::App* cmu =
+      fetch->add_subcommand("cmu", "CMU trials (each subject's ASF and AMC files), checked, with a MANIFEST.tsv");
+  cmu->add_option("--subjects", a->subjects,
+                  "subjects, comma-separated (their trials are probed 01, 02, ... up to the first missing)");
   cmu->add_option("--trials", a->trials, "trials, comma-separated (e.g. 35_01,09_05)");
   cmu->add_option("--to", a->to, "destination folder")->required();
-  cmu->add_option("--list", a->list, "trial<TAB>style file: fetch these trials with these labels (default, when no "
-                                     "--subjects or --trials: " MOTIONGEN_DEFAULT_CMU_SET ")");
+  cmu->add_option("--list", a->list,
+                  "trial<TAB>style file: fetch these trials with these labels (default, when no "
+                  "--subjects or --trials: " MOTIONGEN_DEFAULT_CMU_SET ")");
   cmu->add_option("--base-url", a->base_url, "site with the subjects/NN/ layout")->capture_default_str();
   cmu->add_option("--index", a->index, "trial<TAB>description file for the style labels (default: unknown)");
-  cmu->footer("Exit 0 when everything asked for was fetched or already there, 1 when files were missing (each named on "
-              "stderr), 2 on bad arguments or when the site cannot be reached (one line).");
+  cmu->footer(
+      "Exit 0 when everything asked for was fetched or already there, 1 when files were missing (each named on "
+      "stderr), 2 on bad arguments or when the site cannot be reached (one line).");
   registry.commands.emplace_back(cmu, [a] { return run_fetch(*a); });
 }
 

@@ -23,7 +23,7 @@ namespace {
 // `discriminator train`: the options bound to the library's settings, and the ones parsed into them.
 struct TrainArgs {
   std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler", short_crop = "auto",
-      crucial_by = "training";
+                                                              crucial_by = "training";
   discriminator::Settings settings;
 };
 
@@ -56,17 +56,18 @@ int run_train(const TrainArgs& a) {
     std::printf(" %s (%d clips)%s", model.styles[i].c_str(), n, i + 1 < model.styles.size() ? "," : "\n");
   }
   std::printf("training: %d clips, %d windows of %d frames (stride %d), %zu %s features%s, templates: %s\n",
-              model.diagnostics.training_clips, model.diagnostics.training_windows, s.window, s.stride, model.channels.size(),
-              features::kind_name(s.features).c_str(), s.root_motion ? " (with root motion)" : "",
-              discriminator::method_name(s.method).c_str());
+              model.diagnostics.training_clips, model.diagnostics.training_windows, s.window, s.stride,
+              model.channels.size(), features::kind_name(s.features).c_str(),
+              s.root_motion ? " (with root motion)" : "", discriminator::method_name(s.method).c_str());
   std::printf("crucial joints (%zu, %zu DOF): ", model.crucial_joints.size(), model.crucial_channels.size());
   for (std::size_t i = 0; i < model.crucial_joints.size(); ++i)
     std::printf("%s%s", model.crucial_joints[i].c_str(), i + 1 < model.crucial_joints.size() ? " " : "\n");
   std::printf("  rule: %s\n", model.diagnostics.crucial_rule.c_str());
   if (!model.paper_rule_can_accept())
-    std::printf("  note: the paper's threshold (9/5) h = %.1f votes exceeds the %zu crucial DOF: "
-                "the paper rule can never accept with this model; use --rule calibrated\n",
-                model.paper_threshold_per_window(), model.crucial_channels.size());
+    std::printf(
+        "  note: the paper's threshold (9/5) h = %.1f votes exceeds the %zu crucial DOF: "
+        "the paper rule can never accept with this model; use --rule calibrated\n",
+        model.paper_threshold_per_window(), model.crucial_channels.size());
   std::printf("calibrated rule: novelty (distance / vote share) <= %.4f, %s\n", model.novelty_limit,
               model.diagnostics.calibration.c_str());
   std::printf("clips shorter than a window: %s\n", model.diagnostics.short_clips.c_str());
@@ -92,16 +93,18 @@ int run_recognize(const RecognizeArgs& a) {
     if (!a.asf.empty()) opt.asf = a.asf;
     if (manifest && !opt.asf) {
       std::error_code ec;
-      const std::string rel =
-          std::filesystem::relative(std::filesystem::absolute(file, ec), std::filesystem::absolute(manifest->root, ec), ec)
-              .generic_string();
-      if (const ManifestRow* row = manifest->find(rel); row && !row->skeleton.empty()) opt.asf = manifest->root + "/" + row->skeleton;
+      const std::string rel = std::filesystem::relative(std::filesystem::absolute(file, ec),
+                                                        std::filesystem::absolute(manifest->root, ec), ec)
+                                  .generic_string();
+      if (const ManifestRow* row = manifest->find(rel); row && !row->skeleton.empty())
+        opt.asf = manifest->root + "/" + row->skeleton;
     }
     Clip clip = load_motion(file, opt);
     if (clip.skeleton()->convention() == Convention::bvh) {
       // A BVH with the CMU skeleton maps onto an ASF by joint name.
       if (a.asf.empty())
-        throw Error("a BVH needs --asf PATH: the ASF skeleton (e.g. a CMU ASF) whose bone names its joints carry", file);
+        throw Error("a BVH needs --asf PATH: the ASF skeleton (e.g. a CMU ASF) whose bone names its joints carry",
+                    file);
       try {
         BvhMapping mapping;
         clip = bvh_onto_acclaim(clip, load_asf(a.asf), &mapping);
@@ -126,7 +129,8 @@ int run_recognize(const RecognizeArgs& a) {
       for (std::size_t i = 0; i < model.styles.size(); ++i) votes[model.styles[i]] = r.votes[i];
       j["votes"] = votes;
       // Calibrated: the votes the nearest style needs at this distance.
-      j["threshold"] = rule == discriminator::Rule::paper ? r.paper_threshold : discriminator::calibrated_vote_threshold(model, r);
+      j["threshold"] =
+          rule == discriminator::Rule::paper ? r.paper_threshold : discriminator::calibrated_vote_threshold(model, r);
       j["paper"] = {{"accepted", r.accepted_paper}, {"threshold", r.paper_threshold}};
       j["paper"]["style"] = model.styles[static_cast<std::size_t>(r.best)];
       j["calibrated"] = {{"accepted", r.accepted_calibrated},
@@ -152,8 +156,8 @@ int run_recognize(const RecognizeArgs& a) {
     } else {
       std::printf("%s: %s (%s rule; nearest %s with %d of %d votes, %d window%s)\n", file.c_str(),
                   accepted ? best.c_str() : "not in the database", discriminator::rule_name(rule).c_str(), best.c_str(),
-                  r.votes[static_cast<std::size_t>(r.style(rule))], static_cast<int>(model.crucial_channels.size()) * r.windows,
-                  r.windows, r.windows == 1 ? "" : "s");
+                  r.votes[static_cast<std::size_t>(r.style(rule))],
+                  static_cast<int>(model.crucial_channels.size()) * r.windows, r.windows, r.windows == 1 ? "" : "s");
     }
   }
   return 0;
@@ -198,17 +202,19 @@ int run_show(const ShowArgs& a) {
     return 0;
   }
   std::printf("styles: %zu, training: %d clips / %d windows, features %s%s, templates %s\n", m.styles.size(),
-              m.diagnostics.training_clips, m.diagnostics.training_windows, features::kind_name(m.settings.features).c_str(),
-              m.settings.root_motion ? " + root motion" : "",
+              m.diagnostics.training_clips, m.diagnostics.training_windows,
+              features::kind_name(m.settings.features).c_str(), m.settings.root_motion ? " + root motion" : "",
               discriminator::method_name(m.settings.method).c_str());
   std::printf("%-18s %8s%s %s\n", "DOF", "Alg.2 R", oof ? " held-out R (ranks)" : "", "");
   for (std::size_t c = 0; c < m.channels.size(); ++c) {
-    const bool crucial = std::find(m.crucial_channels.begin(), m.crucial_channels.end(), static_cast<int>(c)) != m.crucial_channels.end();
+    const bool crucial = std::find(m.crucial_channels.begin(), m.crucial_channels.end(), static_cast<int>(c)) !=
+                         m.crucial_channels.end();
     if (oof)
-      std::printf("%-18s %8.3f %18.3f %s\n", m.channels[c].c_str(), m.diagnostics.channel_accuracy[c], m.diagnostics.channel_accuracy_oof[c],
-                  crucial ? "crucial" : "");
+      std::printf("%-18s %8.3f %18.3f %s\n", m.channels[c].c_str(), m.diagnostics.channel_accuracy[c],
+                  m.diagnostics.channel_accuracy_oof[c], crucial ? "crucial" : "");
     else
-      std::printf("%-18s %8.3f %s\n", m.channels[c].c_str(), m.diagnostics.channel_accuracy[c], crucial ? "crucial" : "");
+      std::printf("%-18s %8.3f %s\n", m.channels[c].c_str(), m.diagnostics.channel_accuracy[c],
+                  crucial ? "crucial" : "");
   }
   std::printf("crucial joints: %s\n", m.diagnostics.crucial_rule.c_str());
   std::printf("clips shorter than a window: %s\n", m.diagnostics.short_clips.c_str());
@@ -223,33 +229,50 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   auto t = std::make_shared<TrainArgs>();
   CLI::App* train = group->add_subcommand("train", "Build templates, crucial joints and thresholds from a manifest");
   train->add_option("--manifest", t->manifest, "MANIFEST.tsv")->required();
-  train->add_option("--styles", t->styles, "styles to learn, comma-separated (exact `style` column values)")->required();
+  train->add_option("--styles", t->styles, "styles to learn, comma-separated (exact `style` column values)")
+      ->required();
   train->add_option("-o,--output", t->out, "model file to write")->required();
   train->add_option("--root", t->root, "folder the manifest paths are relative to (default: the manifest's)");
   train->add_option("--subjects", t->subjects, "only these subjects (comma-separated)");
   train->add_option("--exclude-subjects", t->exclude, "leave these subjects out");
   train->add_option("--template", t->method, "paper (Alg. 1) or dba")->check(CLI::IsMember({"paper", "dba"}));
-  train->add_option("--features", t->features, "euler (the paper's 59 DOF) or expmap")->check(CLI::IsMember({"euler", "expmap"}));
-  train->add_option("--templates", t->settings.templates_per_style, "template sets per style (clusters of its windows; 1 = the paper's one)")
+  train->add_option("--features", t->features, "euler (the paper's 59 DOF) or expmap")
+      ->check(CLI::IsMember({"euler", "expmap"}));
+  train
+      ->add_option("--templates", t->settings.templates_per_style,
+                   "template sets per style (clusters of its windows; 1 = the paper's one)")
       ->check(CLI::PositiveNumber);
   train->add_flag("--center", t->settings.center, "subtract each clip's mean pose per DOF before normalising");
-  train->add_flag("--root-motion", t->settings.root_motion,
-                  "add the root's horizontal speed and vertical velocity (leg lengths per second) as two more DOF (not centred)");
-  train->add_option("--window", t->settings.window, "window length in frames (default " + number_text(t->settings.window) + ")")->check(CLI::PositiveNumber);
-  train->add_option("--stride", t->settings.stride, "frames between windows (default " + number_text(t->settings.stride) + ")")->check(CLI::PositiveNumber);
-  train->add_option("--band", t->settings.band_radius, "DTW band radius in frames (default " + number_text(t->settings.band_radius) + ")")->check(CLI::NonNegativeNumber);
+  train->add_flag(
+      "--root-motion", t->settings.root_motion,
+      "add the root's horizontal speed and vertical velocity (leg lengths per second) as two more DOF (not centred)");
+  train
+      ->add_option("--window", t->settings.window,
+                   "window length in frames (default " + number_text(t->settings.window) + ")")
+      ->check(CLI::PositiveNumber);
+  train
+      ->add_option("--stride", t->settings.stride,
+                   "frames between windows (default " + number_text(t->settings.stride) + ")")
+      ->check(CLI::PositiveNumber);
+  train
+      ->add_option("--band", t->settings.band_radius,
+                   "DTW band radius in frames (default " + number_text(t->settings.band_radius) + ")")
+      ->check(CLI::NonNegativeNumber);
   train->add_option("--short-crop", t->short_crop,
                     "clips shorter than a window: templates from crops of N frames, compared at every shift; 0: whole "
                     "clips along the diagonal; auto (default): both, the one better out of fold");
   train->add_flag("--full-band", t->settings.full_band, "classic DTW without a band");
   train->add_option("--crucial-threshold", t->settings.crucial_threshold,
                     "Alg. 2 accuracy threshold (default " + number_text(t->settings.crucial_threshold) + ")");
-  train->add_option("--crucial-by", t->crucial_by, "rank DOF for Alg. 2 on the training windows (the paper) or held-out ones")
+  train
+      ->add_option("--crucial-by", t->crucial_by,
+                   "rank DOF for Alg. 2 on the training windows (the paper) or held-out ones")
       ->check(CLI::IsMember({"training", "out-of-fold"}));
   train->add_option("--threads", t->settings.threads, "threads (default: all cores)");
   registry.commands.emplace_back(train, [t] { return run_train(*t); });
   auto sh = std::make_shared<ShowArgs>();
-  CLI::App* show = group->add_subcommand("show", "Print a model's styles, per-DOF accuracy (Alg. 2) and crucial joints");
+  CLI::App* show =
+      group->add_subcommand("show", "Print a model's styles, per-DOF accuracy (Alg. 2) and crucial joints");
   show->add_option("MODEL", sh->model, "discriminator model")->required();
   show->add_flag("--json", sh->json, "one JSON object");
   registry.commands.emplace_back(show, [sh] { return run_show(*sh); });
@@ -260,7 +283,8 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   rec->add_option("FILE", r->files, "clips")->required();
   rec->add_option("--manifest", r->manifest, "resolve skeletons of files listed in this manifest");
   rec->add_option("--asf", r->asf, "skeleton for the AMC files");
-  rec->add_option("--rule", r->rule, "paper or calibrated (default: " + r->rule + ")")->check(CLI::IsMember({"paper", "calibrated"}));
+  rec->add_option("--rule", r->rule, "paper or calibrated (default: " + r->rule + ")")
+      ->check(CLI::IsMember({"paper", "calibrated"}));
   rec->add_flag("--json", r->json, "one JSON object per line per file");
   rec->add_option("--threads", r->threads, "threads (default " + number_text(r->threads) + ")");
   registry.commands.emplace_back(rec, [r] { return run_recognize(*r); });

@@ -12,8 +12,8 @@
 namespace motiongen::cli {
 
 inline const std::map<std::string, discriminator::TemplateMethod>& template_methods() {
-  static const std::map<std::string, discriminator::TemplateMethod> names = {{"paper", discriminator::TemplateMethod::paper},
-                                                                             {"dba", discriminator::TemplateMethod::dba}};
+  static const std::map<std::string, discriminator::TemplateMethod> names = {
+      {"paper", discriminator::TemplateMethod::paper}, {"dba", discriminator::TemplateMethod::dba}};
   return names;
 }
 inline const std::map<std::string, discriminator::Rule>& decision_rules() {
@@ -22,8 +22,8 @@ inline const std::map<std::string, discriminator::Rule>& decision_rules() {
   return names;
 }
 inline const std::map<std::string, discriminator::CrucialBy>& crucial_rankings() {
-  static const std::map<std::string, discriminator::CrucialBy> names = {{"training", discriminator::CrucialBy::training},
-                                                                        {"out-of-fold", discriminator::CrucialBy::out_of_fold}};
+  static const std::map<std::string, discriminator::CrucialBy> names = {
+      {"training", discriminator::CrucialBy::training}, {"out-of-fold", discriminator::CrucialBy::out_of_fold}};
   return names;
 }
 

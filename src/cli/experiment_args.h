@@ -19,7 +19,7 @@ struct ReconArgs {
 
 struct RepairEvalArgs {
   std::string model, manifest, style, trials, gaps = number_list_text(eval::RepairExperimentSettings{}.gaps),
-      joints = number_list_text(eval::RepairExperimentSettings{}.joints);
+                                              joints = number_list_text(eval::RepairExperimentSettings{}.joints);
   int cases = eval::RepairExperimentSettings{}.cases;
   unsigned seed = eval::RepairExperimentSettings{}.seed;
   bool json = false;

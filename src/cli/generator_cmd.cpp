@@ -21,47 +21,84 @@ void add_generator(CLI::App& app, Registry& registry) {
   train->add_option("--exclude-subjects", t->exclude, "leave these subjects out");
   train->add_option("--trials", t->trials, "only these trials (e.g. 91_10,91_27)");
   train->add_option("--arch", t->arch, "residual (default) or paper")->check(CLI::IsMember(preset_names()));
-  train->add_option("--layers", t->layers, "GRU layers (default " + number_text(residual.layers) + ")")->check(CLI::PositiveNumber);
-  train->add_option("--hidden", t->hidden, "GRU units (default " + number_text(residual.hidden) + ")")->check(CLI::PositiveNumber);
-  train->add_option("--dropout", t->dropout, "dropout on the GRU outputs (default " + number_text(residual.dropout) + ")");
-  train->add_option("--window", t->window, "input frames at the clip's rate (default: " + number_text(residual.window) + " residual, 240 paper)");
-  train->add_option("--rollout", t->rollout, "model steps of the rollout loss; 0 (default): auto, residual: " + number_text(generator::kMaxAutoRollout) +
-                        ", fewer when a quarter of the clips are too short; paper: 1")
-      ->check(CLI::NonNegativeNumber);
-  train->add_option("--rate-step", t->rate_step, "model runs at the clip's fps / N (default: " + number_text(residual.rate_step) + " residual, 1 paper)")->check(CLI::PositiveNumber);
-  train->add_option("--relative-mean", t->relative_mean, "1: inputs relative to the window's mean pose (residual), 0: absolute (paper)")
-      ->check(CLI::IsMember({0, 1}));
-  train->add_option("--root-frame", t->root_frame,
-                    "root features: heading (default: pitch, roll, heading offset from its running mean, velocity in that heading's axes) or world (AMC root angles, world velocity; paper)")
-      ->check(CLI::IsMember({"world", "heading"}));
-  train->add_option("--tempo", t->tempo, "training copies of each clip played at these speeds, e.g. 0.8,1,1.25 (default: 1)");
-  train->add_option("--heading-seconds", t->heading_seconds, "with --root-frame heading: time constant of the running mean heading (default " + number_text(residual.heading_seconds) + ")")
+  train->add_option("--layers", t->layers, "GRU layers (default " + number_text(residual.layers) + ")")
       ->check(CLI::PositiveNumber);
-  train->add_option("--mirror", t->mirror, "1: also train on every clip mirrored left for right, 0: not (default: " + number_text(residual.mirror) + ")")
+  train->add_option("--hidden", t->hidden, "GRU units (default " + number_text(residual.hidden) + ")")
+      ->check(CLI::PositiveNumber);
+  train->add_option("--dropout", t->dropout,
+                    "dropout on the GRU outputs (default " + number_text(residual.dropout) + ")");
+  train->add_option(
+      "--window", t->window,
+      "input frames at the clip's rate (default: " + number_text(residual.window) + " residual, 240 paper)");
+  train
+      ->add_option(
+          "--rollout", t->rollout,
+          "model steps of the rollout loss; 0 (default): auto, residual: " + number_text(generator::kMaxAutoRollout) +
+              ", fewer when a quarter of the clips are too short; paper: 1")
+      ->check(CLI::NonNegativeNumber);
+  train
+      ->add_option(
+          "--rate-step", t->rate_step,
+          "model runs at the clip's fps / N (default: " + number_text(residual.rate_step) + " residual, 1 paper)")
+      ->check(CLI::PositiveNumber);
+  train
+      ->add_option("--relative-mean", t->relative_mean,
+                   "1: inputs relative to the window's mean pose (residual), 0: absolute (paper)")
       ->check(CLI::IsMember({0, 1}));
-  train->add_option("--ema", t->ema, "decay per step of the weight average that is validated and kept, 0 = off (default " + number_text(residual.ema) + ")")
+  train
+      ->add_option("--root-frame", t->root_frame,
+                   "root features: heading (default: pitch, roll, heading offset from its running mean, velocity in "
+                   "that heading's axes) or world (AMC root angles, world velocity; paper)")
+      ->check(CLI::IsMember({"world", "heading"}));
+  train->add_option("--tempo", t->tempo,
+                    "training copies of each clip played at these speeds, e.g. 0.8,1,1.25 (default: 1)");
+  train
+      ->add_option("--heading-seconds", t->heading_seconds,
+                   "with --root-frame heading: time constant of the running mean heading (default " +
+                       number_text(residual.heading_seconds) + ")")
+      ->check(CLI::PositiveNumber);
+  train
+      ->add_option(
+          "--mirror", t->mirror,
+          "1: also train on every clip mirrored left for right, 0: not (default: " + number_text(residual.mirror) + ")")
+      ->check(CLI::IsMember({0, 1}));
+  train
+      ->add_option("--ema", t->ema,
+                   "decay per step of the weight average that is validated and kept, 0 = off (default " +
+                       number_text(residual.ema) + ")")
       ->check(CLI::Range(0.0, 0.99999));
-  train->add_option("--clip-grad", t->clip_grad, "gradient-norm clipping, 0 = off (default: " + number_text(residual.clip_grad) + " residual, 0 paper)")->check(CLI::NonNegativeNumber);
-  train->add_option("--epochs", t->epochs, "epochs (default " + number_text(residual.epochs) + ")")->check(CLI::PositiveNumber);
-  train->add_option("--batch", t->batch, "batch size (default " + number_text(residual.batch) + ")")->check(CLI::PositiveNumber);
+  train
+      ->add_option(
+          "--clip-grad", t->clip_grad,
+          "gradient-norm clipping, 0 = off (default: " + number_text(residual.clip_grad) + " residual, 0 paper)")
+      ->check(CLI::NonNegativeNumber);
+  train->add_option("--epochs", t->epochs, "epochs (default " + number_text(residual.epochs) + ")")
+      ->check(CLI::PositiveNumber);
+  train->add_option("--batch", t->batch, "batch size (default " + number_text(residual.batch) + ")")
+      ->check(CLI::PositiveNumber);
   train->add_option("--lr", t->lr, "Adam learning rate (default " + number_text(residual.lr) + ")");
-  train->add_option("--weight-decay", t->weight_decay, "weight decay (default " + number_text(residual.weight_decay) + ")");
+  train->add_option("--weight-decay", t->weight_decay,
+                    "weight decay (default " + number_text(residual.weight_decay) + ")");
   train->add_option("--seed", t->seed, "random seed (default " + number_text(residual.seed) + ")");
-  train->add_option("--threads", t->threads, "torch threads (default " + number_text(residual.threads) + ")")->check(CLI::PositiveNumber);
+  train->add_option("--threads", t->threads, "torch threads (default " + number_text(residual.threads) + ")")
+      ->check(CLI::PositiveNumber);
   train->add_option("--max-minutes", t->max_minutes, "time budget; stops after the epoch that passes it");
   train->add_option("--resume", t->resume, "continue from a checkpoint (OUT.ckpt is written after every epoch)");
   registry.commands.emplace_back(train, [t] { return run_torch_command("generator_train", *t); });
 
   auto gen = std::make_shared<GenerateArgs>();
-  CLI::App* generate = app.add_subcommand("generate", "Continue a clip in a style for any length, or splice styles from a bank");
+  CLI::App* generate =
+      app.add_subcommand("generate", "Continue a clip in a style for any length, or splice styles from a bank");
   generate->add_option("MODEL", gen->model, "generator model (or --bank)");
   generate->add_option("--bank", gen->bank, "folder of generator models (each file's style is read from it)");
   generate->add_option("--styles", gen->styles, "with --bank: STYLE:N,... new frames per style, in order");
   generate->add_option("--seed-clip", gen->seed, "AMC clip to continue")->required();
   generate->add_option("--asf", gen->asf, "skeleton of the seed clip (then no ASF is written beside an AMC output)");
   generate->add_option("--seed-frames", gen->seed_frames, "use the first N frames of the seed clip (default: all)");
-  generate->add_option("--frames", gen->frames, "frames to generate, at the clip's rate (with MODEL)")->check(CLI::PositiveNumber);
-  generate->add_option("-o,--output", gen->out, "OUT.amc or OUT.bvh: the seed frames followed by the new ones")->required();
+  generate->add_option("--frames", gen->frames, "frames to generate, at the clip's rate (with MODEL)")
+      ->check(CLI::PositiveNumber);
+  generate->add_option("-o,--output", gen->out, "OUT.amc or OUT.bvh: the seed frames followed by the new ones")
+      ->required();
   registry.commands.emplace_back(generate, [gen] { return run_torch_command("generate", *gen); });
 
   auto r = std::make_shared<RepairArgs>();
@@ -77,13 +114,15 @@ void add_generator(CLI::App& app, Registry& registry) {
   registry.commands.emplace_back(rp, [r] { return run_torch_command("repair", *r); });
 
   auto ra = std::make_shared<RunArgs>();
-  CLI::App* run = app.add_subcommand("run", "Recognise a clip's style, then continue it in that style (the paper's Fig. 1)");
+  CLI::App* run =
+      app.add_subcommand("run", "Recognise a clip's style, then continue it in that style (the paper's Fig. 1)");
   run->add_option("CLIP", ra->clip, "AMC clip")->required();
   run->add_option("--asf", ra->asf, "skeleton of the clip (then no ASF is written beside an AMC output)");
   run->add_option("--discriminator", ra->discriminator, "discriminator model")->required();
   run->add_option("--bank", ra->bank, "folder of generator models")->required();
   run->add_option("--frames", ra->frames, "frames to generate")->required()->check(CLI::PositiveNumber);
-  run->add_option("-o,--output", ra->out, "OUT.amc or OUT.bvh: the clip followed by the new frames (and OUT.json)")->required();
+  run->add_option("-o,--output", ra->out, "OUT.amc or OUT.bvh: the clip followed by the new frames (and OUT.json)")
+      ->required();
   run->add_option("--style", ra->style, "generate in this style even when the clip is not in the database");
   run->add_option("--rule", ra->rule, ra->rule + " (default) or paper")->check(CLI::IsMember({"paper", "calibrated"}));
   run->add_flag("--json", ra->json, "print one JSON object");

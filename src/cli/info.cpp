@@ -13,7 +13,6 @@
 
 namespace motiongen::cli {
 
-
 namespace {
 
 struct InfoArgs {
@@ -115,7 +114,8 @@ void add_info(CLI::App& app, Registry& registry) {
   CLI::App* sub = app.add_subcommand("info", "Describe a motion file: skeleton, frames, fps, value ranges");
   sub->add_option("FILE", args->file, "an .amc, .bvh or .asf file")->required();
   sub->add_option("--asf", args->asf, "skeleton for an AMC (default: found beside it or via MANIFEST.tsv)");
-  sub->add_option("--input-fps", args->fps, "frame rate of an AMC (default: its '# fps' comment, else " + number_text(kDefaultAmcFps) + ")")
+  sub->add_option("--input-fps", args->fps,
+                  "frame rate of an AMC (default: its '# fps' comment, else " + number_text(kDefaultAmcFps) + ")")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--json", args->json, "print one JSON object");
   registry.commands.emplace_back(sub, [args] { return run_info(*args); });

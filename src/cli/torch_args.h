@@ -19,16 +19,17 @@ namespace motiongen::cli {
 struct TrainArgs {
   std::string manifest, style, out, root, subjects, exclude, trials, arch = "residual", resume;
   int layers = generator::Settings{}.layers, hidden = generator::Settings{}.hidden, window = 0,
-      epochs = generator::Settings{}.epochs, batch = generator::Settings{}.batch, threads = generator::Settings{}.threads;
-  double dropout = generator::Settings{}.dropout, lr = generator::Settings{}.lr, weight_decay = generator::Settings{}.weight_decay,
-         max_minutes = generator::Settings{}.max_minutes;
+      epochs = generator::Settings{}.epochs, batch = generator::Settings{}.batch,
+      threads = generator::Settings{}.threads;
+  double dropout = generator::Settings{}.dropout, lr = generator::Settings{}.lr,
+         weight_decay = generator::Settings{}.weight_decay, max_minutes = generator::Settings{}.max_minutes;
   unsigned seed = generator::Settings{}.seed;
   // The residual recipe's ingredients, each switchable (0 / -1: the arch's default).
   int rollout = generator::Settings::kAutoRollout, rate_step = 0, relative_mean = -1;
   double clip_grad = -1;
-  std::string root_frame;  // "" : the arch's default
-  std::string tempo;       // "0.8,1,1.25"; "" : the default
-  int mirror = -1;         // 0 / 1; -1: the default
+  std::string root_frame;      // "" : the arch's default
+  std::string tempo;           // "0.8,1,1.25"; "" : the default
+  int mirror = -1;             // 0 / 1; -1: the default
   double heading_seconds = 0;  // 0: the default
   double ema = -1;             // -1: the default
 };
@@ -43,7 +44,8 @@ struct RepairArgs {
 };
 
 struct GenEvalArgs {
-  std::string model, manifest, style, trials, database, horizons = number_list_text(eval::GeneratorEvalSettings{}.horizons);
+  std::string model, manifest, style, trials, database,
+      horizons = number_list_text(eval::GeneratorEvalSettings{}.horizons);
   int seed_frames = eval::GeneratorEvalSettings{}.seed_frames;
   bool json = false;
 };
@@ -59,8 +61,8 @@ struct CmuBenchmarkArgs {
   std::string data, arch = "residual", out, model, norm = recipe().generator.uniform_scale ? "uniform" : "minmax";
   unsigned seed = recipe().generator.seed;
   int threads = recipe().generator.threads, layers = recipe().generator.layers, hidden = recipe().generator.hidden,
-      epochs = recipe().generator.epochs, batch = recipe().generator.batch, window_stride = recipe().generator.window_stride,
-      max_train_files = recipe().max_train_files;
+      epochs = recipe().generator.epochs, batch = recipe().generator.batch,
+      window_stride = recipe().generator.window_stride, max_train_files = recipe().max_train_files;
   double dropout = recipe().generator.dropout, lr = recipe().generator.lr, max_minutes = recipe().generator.max_minutes;
   bool json = false, no_model = false, log = false, zero_init = recipe().generator.zero_init_output,
        velocity_inputs = recipe().velocity_inputs, no_clamp = false;
@@ -69,20 +71,22 @@ struct CmuBenchmarkArgs {
 
 // `motiongen run`: recognise, then continue in the recognised style.
 struct RunArgs {
-  std::string clip, asf, discriminator, bank, out, style, rule = discriminator::rule_name(pipeline::PipelineSettings{}.rule);
+  std::string clip, asf, discriminator, bank, out, style,
+      rule = discriminator::rule_name(pipeline::PipelineSettings{}.rule);
   int frames = pipeline::PipelineSettings{}.frames;
   bool json = false;
 };
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out, style, rule, frames, json)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume, layers,
-                                   hidden, window, epochs, batch, threads, dropout, lr, weight_decay, max_minutes, seed,
-                                   rollout, rate_step, relative_mean, clip_grad, root_frame, tempo, mirror, heading_seconds, ema)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume,
+                                   layers, hidden, window, epochs, batch, threads, dropout, lr, weight_decay,
+                                   max_minutes, seed, rollout, rate_step, relative_mean, clip_grad, root_frame, tempo,
+                                   mirror, heading_seconds, ema)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, epochs, batch,
-                                   window_stride, max_train_files, dropout, lr, max_minutes, json, no_model, log, norm, zero_init,
-                                   velocity_inputs, no_clamp, clamp_margin)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, epochs,
+                                   batch, window_stride, max_train_files, dropout, lr, max_minutes, json, no_model, log,
+                                   norm, zero_init, velocity_inputs, no_clamp, clamp_margin)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, database, horizons, seed_frames, json)
 
 // Runs a torch command ("generator_train", "generate", "repair",

@@ -42,7 +42,8 @@ eval::BenchmarkModelSettings benchmark_settings(const CmuBenchmarkArgs& a) {
 void check_saved_settings(const generator::Settings& saved, const generator::Settings& asked, const std::string& path) {
   std::string diff;
   auto check = [&](const char* name, const std::string& saved_value, const std::string& asked_value) {
-    if (saved_value != asked_value) diff += std::string(diff.empty() ? "" : ", ") + name + " " + saved_value + " (asked " + asked_value + ")";
+    if (saved_value != asked_value)
+      diff += std::string(diff.empty() ? "" : ", ") + name + " " + saved_value + " (asked " + asked_value + ")";
   };
   auto norm = [](const generator::Settings& s) { return s.uniform_scale ? "uniform" : "minmax"; };
   check("--arch", generator::arch_name(saved.arch), generator::arch_name(asked.arch));
@@ -52,7 +53,8 @@ void check_saved_settings(const generator::Settings& saved, const generator::Set
   check("--batch", std::to_string(saved.batch), std::to_string(asked.batch));
   check("--window-stride", std::to_string(saved.window_stride), std::to_string(asked.window_stride));
   check("--norm", norm(saved), norm(asked));
-  if (!diff.empty()) throw Error("the saved model was trained with other settings: " + diff + "; delete it or use another --out", path);
+  if (!diff.empty())
+    throw Error("the saved model was trained with other settings: " + diff + "; delete it or use another --out", path);
 }
 
 // Trains the model (saved as `saved` unless ""), filling `info` with what training did.
@@ -68,9 +70,12 @@ generator::Model train_model(const CmuBenchmarkArgs& a, eval::BenchmarkModelSett
   generator::keep_training_buffers_resident();
   generator::TrainReport rep;
   const bool log = a.log || stderr_is_terminal();
-  generator::Model model = eval::train_benchmark_model(series, settings, &rep, [log](const generator::EpochReport& e, int total) {
-    if (log) std::fprintf(stderr, "epoch %d/%d  loss %.6f  val %.6f  %.0f s\n", e.epoch, total, e.train_loss, e.val_loss, e.seconds);
-  });
+  generator::Model model =
+      eval::train_benchmark_model(series, settings, &rep, [log](const generator::EpochReport& e, int total) {
+        if (log)
+          std::fprintf(stderr, "epoch %d/%d  loss %.6f  val %.6f  %.0f s\n", e.epoch, total, e.train_loss, e.val_loss,
+                       e.seconds);
+      });
   if (!saved.empty()) model.save(saved);
   const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
   info["file"] = saved.empty() ? nlohmann::json(nullptr) : nlohmann::json(saved);
@@ -127,7 +132,8 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
   }
   describe_model(model, info);
   const std::vector<eval::BenchmarkChannel> channels = eval::channels_of(model, a.model.empty() ? saved : a.model);
-  info["velocity_inputs"] = std::any_of(channels.begin(), channels.end(), [](const eval::BenchmarkChannel& c) { return c.velocity; });
+  info["velocity_inputs"] =
+      std::any_of(channels.begin(), channels.end(), [](const eval::BenchmarkChannel& c) { return c.velocity; });
   info["clamp_margin"] = a.no_clamp ? nlohmann::json(nullptr) : nlohmann::json(a.clamp_margin);
   const eval::Predictor predict = eval::benchmark_predictor(model, channels, static_cast<float>(settings.clamp_margin));
   const auto t0 = std::chrono::steady_clock::now();
@@ -143,10 +149,11 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
   std::printf("%s", eval::benchmark_text(table, label).c_str());
   if (info.value("trained_in_this_run", false))
     std::printf("model: %s %dx%d, %d epochs in %.0f s (best %d%s), %d training windows from %zu files%s%s\n",
-                generator::arch_name(s.arch).c_str(), s.layers, s.hidden, info["epochs_run"].get<int>(), info["train_seconds"].get<double>(),
-                info["best_epoch"].get<int>(), info["stopped_by_budget"].get<bool>() ? ", stopped by --max-minutes" : "",
-                info["train_windows"].get<int>(), info["train_files"].get<std::size_t>(), saved.empty() ? "" : "; wrote ",
-                saved.c_str());
+                generator::arch_name(s.arch).c_str(), s.layers, s.hidden, info["epochs_run"].get<int>(),
+                info["train_seconds"].get<double>(), info["best_epoch"].get<int>(),
+                info["stopped_by_budget"].get<bool>() ? ", stopped by --max-minutes" : "",
+                info["train_windows"].get<int>(), info["train_files"].get<std::size_t>(),
+                saved.empty() ? "" : "; wrote ", saved.c_str());
   else
     std::printf("model: %s (loaded)\n", info["file"].get<std::string>().c_str());
   return 0;

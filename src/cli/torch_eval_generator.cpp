@@ -50,14 +50,17 @@ int run_eval_generator(const GenEvalArgs& a) {
   const eval::GeneratorEvalClips clips = eval::split_generator_eval_clips(all, trials, split_list(a.database));
   if (clips.test.empty()) throw Error("no clip of style '" + a.style + "' among --trials " + a.trials, a.manifest);
   if (clips.database.empty() || (trials.empty() && clips.database.size() < 2))
-    throw Error("no clip of style '" + a.style + "' is left for the nearest-neighbour baseline (use --database-trials)", a.manifest);
+    throw Error("no clip of style '" + a.style + "' is left for the nearest-neighbour baseline (use --database-trials)",
+                a.manifest);
   eval::GeneratorEvalSettings s;
   s.seed_frames = a.seed_frames;
   s.horizons = parse_horizons(a.horizons);
   eval::GeneratorReport rep = eval::evaluate_generator(model, clips.test, clips.database, s);
   for (const auto& c : clips.database) rep.database.push_back(trial_id(*c.row));
-  if (a.json) std::printf("%s\n", eval::generator_report_json(rep).c_str());
-  else print_report(rep, s);
+  if (a.json)
+    std::printf("%s\n", eval::generator_report_json(rep).c_str());
+  else
+    print_report(rep, s);
   return 0;
 }
 

@@ -51,9 +51,12 @@ int run_reconstruction(const ReconArgs& a) {
     std::printf("%s\n", eval::reconstruction_json(r).c_str());
     return 0;
   }
-  std::printf("style %s: one-step reconstruction over %zu clips (context %d frames, %d frame(s) ahead)\n", r.style.c_str(), r.clips.size(), s.context, s.ahead);
-  for (const auto& c : r.clips) std::printf("  %-28s %5d frames  MSE %.5f  RMSE %6.2f deg\n", c.clip.c_str(), c.frames, c.mse, c.rmse_deg);
-  std::printf("MSE %.5f +- %.5f, RMSE %.2f +- %.2f deg, R^2 %.4f\n", r.mse_mean, r.mse_sd, r.rmse_mean, r.rmse_sd, r.r2);
+  std::printf("style %s: one-step reconstruction over %zu clips (context %d frames, %d frame(s) ahead)\n",
+              r.style.c_str(), r.clips.size(), s.context, s.ahead);
+  for (const auto& c : r.clips)
+    std::printf("  %-28s %5d frames  MSE %.5f  RMSE %6.2f deg\n", c.clip.c_str(), c.frames, c.mse, c.rmse_deg);
+  std::printf("MSE %.5f +- %.5f, RMSE %.2f +- %.2f deg, R^2 %.4f\n", r.mse_mean, r.mse_sd, r.rmse_mean, r.rmse_sd,
+              r.r2);
   return 0;
 }
 
@@ -73,7 +76,8 @@ int run_repair_eval(const RepairEvalArgs& a) {
   }
   std::printf("style %s: repair RMSE (deg) over the masked values, %zu clips\n", r.style.c_str(), clips.size());
   std::printf("%5s %6s %6s %8s %8s %8s\n", "gap", "joints", "cases", "model", "linear", "cubic");
-  for (const auto& c : r.cells) std::printf("%5d %6d %6d %8.2f %8.2f %8.2f\n", c.gap, c.joints, c.cases, c.model, c.linear, c.cubic);
+  for (const auto& c : r.cells)
+    std::printf("%5d %6d %6d %8.2f %8.2f %8.2f\n", c.gap, c.joints, c.cases, c.model, c.linear, c.cubic);
   return 0;
 }
 
@@ -90,7 +94,8 @@ int run_transitions(const TransitionArgs& a) {
   const auto keep = split_list(a.trials);
   std::vector<DatasetClip> seeds;
   for (const auto& c : real)
-    if (c.row->style == s.styles.front() && (keep.empty() || std::find(keep.begin(), keep.end(), trial_id(*c.row)) != keep.end()))
+    if (c.row->style == s.styles.front() &&
+        (keep.empty() || std::find(keep.begin(), keep.end(), trial_id(*c.row)) != keep.end()))
       seeds.push_back(c);
   if (seeds.empty()) throw Error("no AMC clip of the style(s) and trials asked for", a.manifest);
   const eval::TransitionReport r = eval::transition_experiment(bank, seeds, real, s);
@@ -104,17 +109,22 @@ int run_transitions(const TransitionArgs& a) {
     for (double p : c.seam_peaks) std::printf(" %7.2f", p);
     std::printf("   naive cut %7.2f\n", c.naive_peak);
   }
-  std::printf("seams within the real range: %.0f %%, naive cuts: %.0f %%\n", 100 * r.seams_within, 100 * r.naive_within);
+  std::printf("seams within the real range: %.0f %%, naive cuts: %.0f %%\n", 100 * r.seams_within,
+              100 * r.naive_within);
   return 0;
 }
 
 }  // namespace
 
 bool run_experiment_command(const std::string& name, const nlohmann::json& args, int& rc) {
-  if (name == "eval_reconstruction") rc = run_reconstruction(args.get<ReconArgs>());
-  else if (name == "eval_repair") rc = run_repair_eval(args.get<RepairEvalArgs>());
-  else if (name == "eval_transitions") rc = run_transitions(args.get<TransitionArgs>());
-  else return false;
+  if (name == "eval_reconstruction")
+    rc = run_reconstruction(args.get<ReconArgs>());
+  else if (name == "eval_repair")
+    rc = run_repair_eval(args.get<RepairEvalArgs>());
+  else if (name == "eval_transitions")
+    rc = run_transitions(args.get<TransitionArgs>());
+  else
+    return false;
   return true;
 }
 

@@ -69,19 +69,27 @@ int run_repair(const RepairArgs& a) {
   check_motion_output(a.out);
   const Clip clip = pipeline::load_amc_clip(a.in, a.asf);
   const std::size_t dash = a.frames.find('-');
-  const int first = std::atoi(a.frames.c_str()), last = dash == std::string::npos ? 0 : std::atoi(a.frames.c_str() + dash + 1);
+  const int first = std::atoi(a.frames.c_str()),
+            last = dash == std::string::npos ? 0 : std::atoi(a.frames.c_str() + dash + 1);
   if (dash == std::string::npos || first < 1 || last < first)
     throw Error("--frames takes A-B (AMC frame numbers, 1-based, inclusive), not '" + a.frames + "'");
   const auto bones = split_list(a.missing);
   if (bones.empty()) throw Error("--missing needs bone names, comma-separated");
   Clip out;
   switch (repair_methods().at(a.method)) {
-    case RepairMethod::linear: out = eval::repair_linear(clip, bones, first - 1, last - 1); break;
-    case RepairMethod::cubic: out = eval::repair_cubic(clip, bones, first - 1, last - 1); break;
-    case RepairMethod::model: out = generator::repair(generator::Model::load(a.model), clip, bones, first - 1, last - 1); break;
+    case RepairMethod::linear:
+      out = eval::repair_linear(clip, bones, first - 1, last - 1);
+      break;
+    case RepairMethod::cubic:
+      out = eval::repair_cubic(clip, bones, first - 1, last - 1);
+      break;
+    case RepairMethod::model:
+      out = generator::repair(generator::Model::load(a.model), clip, bones, first - 1, last - 1);
+      break;
   }
   write_motion(out, a.out, true);
-  std::printf("wrote %s (%zu bones repaired over frames %d-%d, %s)\n", a.out.c_str(), bones.size(), first, last, a.method.c_str());
+  std::printf("wrote %s (%zu bones repaired over frames %d-%d, %s)\n", a.out.c_str(), bones.size(), first, last,
+              a.method.c_str());
   return 0;
 }
 

@@ -22,9 +22,11 @@ int run_pipeline_command(const RunArgs& a) {
   s.rule = enum_from_name(decision_rules(), a.rule);
   const pipeline::PipelineResult r = pipeline::run_pipeline(s);
   if (r.style_generated.empty()) {
-    if (a.json) std::printf("%s\n", pipeline::result_json(r, a.out).c_str());
-    else std::printf("%s: not in the database (nearest %s); nothing generated (use --style S to force one)\n",
-                     a.clip.c_str(), r.nearest_style.c_str());
+    if (a.json)
+      std::printf("%s\n", pipeline::result_json(r, a.out).c_str());
+    else
+      std::printf("%s: not in the database (nearest %s); nothing generated (use --style S to force one)\n",
+                  a.clip.c_str(), r.nearest_style.c_str());
     return 0;
   }
   // The motion, and the record beside it (which `motiongen view` reads for its label).

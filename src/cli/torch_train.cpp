@@ -35,7 +35,8 @@ generator::Settings train_settings(const TrainArgs& a) {
   if (a.mirror >= 0) s.mirror = a.mirror != 0;
   if (a.heading_seconds > 0) s.heading_seconds = a.heading_seconds;
   if (a.ema >= 0) s.ema = a.ema;
-  if (a.heading_seconds > 0 && s.root != generator::RootFrame::heading) throw Error("--heading-seconds needs --root-frame heading");
+  if (a.heading_seconds > 0 && s.root != generator::RootFrame::heading)
+    throw Error("--heading-seconds needs --root-frame heading");
   if (!a.tempo.empty()) {
     s.tempo.clear();
     for (const std::string& t : split_list(a.tempo)) s.tempo.push_back(parse_number(t, "--tempo"));
@@ -48,8 +49,8 @@ generator::Settings train_settings(const TrainArgs& a) {
 void show_progress(const generator::EpochReport& e, int total) {
   const double eta = e.seconds / e.epoch * (total - e.epoch);
   const int width = 30, done = width * e.epoch / total;
-  std::fprintf(stderr, "\r[%.*s%*s] epoch %d/%d  loss %.5f  val %.5f  ETA %.0f s   ", done, "##############################",
-               width - done, "", e.epoch, total, e.train_loss, e.val_loss, eta);
+  std::fprintf(stderr, "\r[%.*s%*s] epoch %d/%d  loss %.5f  val %.5f  ETA %.0f s   ", done,
+               "##############################", width - done, "", e.epoch, total, e.train_loss, e.val_loss, eta);
   if (e.epoch == total) std::fprintf(stderr, "\n");
 }
 
@@ -70,18 +71,23 @@ int run_generator_train(const TrainArgs& a) {
   generator::keep_training_buffers_resident();
   generator::TrainReport rep;
   const bool tty = stderr_is_terminal();
-  const generator::Model model = generator::train(clips, a.style, s, &rep, [tty](const generator::EpochReport& e, int total) {
-    if (tty) show_progress(e, total);
-  }, a.resume);
+  const generator::Model model = generator::train(
+      clips, a.style, s, &rep,
+      [tty](const generator::EpochReport& e, int total) {
+        if (tty) show_progress(e, total);
+      },
+      a.resume);
   model.save(a.out);
   std::string val;
   for (const std::string& v : rep.val_clips) val += (val.empty() ? ": " : ", ") + v;
-  std::printf("style %s: %zu clips (%zu for validation%s), %d training windows, %s arch %dx%d, window %d frames, "
-              "rollout %d, rate step %d, %s, clip %g, root frame %s, tempo %s%s\n",
-              a.style.c_str(), clips.size(), rep.val_clips.size(), val.c_str(), rep.train_windows,
-              generator::arch_name(s.arch).c_str(), s.layers, s.hidden, s.window, rep.rollout, s.rate_step,
-              s.relative_to_seed_mean ? "relative to the window mean" : "absolute", s.clip_grad,
-              generator::root_frame_name(s.root).c_str(), nlohmann::json(s.tempo).dump().c_str(), s.mirror ? ", mirrored copies" : "");
+  std::printf(
+      "style %s: %zu clips (%zu for validation%s), %d training windows, %s arch %dx%d, window %d frames, "
+      "rollout %d, rate step %d, %s, clip %g, root frame %s, tempo %s%s\n",
+      a.style.c_str(), clips.size(), rep.val_clips.size(), val.c_str(), rep.train_windows,
+      generator::arch_name(s.arch).c_str(), s.layers, s.hidden, s.window, rep.rollout, s.rate_step,
+      s.relative_to_seed_mean ? "relative to the window mean" : "absolute", s.clip_grad,
+      generator::root_frame_name(s.root).c_str(), nlohmann::json(s.tempo).dump().c_str(),
+      s.mirror ? ", mirrored copies" : "");
   const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
   std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
               best.train_loss, best.val_loss, rep.stopped_by_budget ? " (stopped by --max-minutes)" : "");

@@ -83,10 +83,13 @@ int run_view(const ViewArgs& a) {
   server.Get("/", file(web + "/index.html", "text/html"));
   server.Get("/viewer.js", file(web + "/viewer.js", "text/javascript"));
   server.Get("/three.module.js", file(three, "text/javascript"));
-  server.Get("/clips.json", [&body](const httplib::Request&, httplib::Response& res) { res.set_content(body, "application/json"); });
-  const int port = a.port == 0 ? server.bind_to_any_port("127.0.0.1") : (server.bind_to_port("127.0.0.1", a.port) ? a.port : -1);
+  server.Get("/clips.json",
+             [&body](const httplib::Request&, httplib::Response& res) { res.set_content(body, "application/json"); });
+  const int port =
+      a.port == 0 ? server.bind_to_any_port("127.0.0.1") : (server.bind_to_port("127.0.0.1", a.port) ? a.port : -1);
   if (port <= 0) throw Error("cannot listen on 127.0.0.1:" + std::to_string(a.port) + " (in use? try --port 0)");
-  std::printf("serving http://127.0.0.1:%d/ (%zu clip%s; Ctrl-C to stop)\n", port, a.files.size(), a.files.size() == 1 ? "" : "s");
+  std::printf("serving http://127.0.0.1:%d/ (%zu clip%s; Ctrl-C to stop)\n", port, a.files.size(),
+              a.files.size() == 1 ? "" : "s");
   std::fflush(stdout);
   server.listen_after_bind();
   return 0;
@@ -99,7 +102,8 @@ void add_view(CLI::App& app, Registry& registry) {
   CLI::App* v = app.add_subcommand("view", "Play clips as 3D skeletons side by side in the browser (127.0.0.1)");
   v->add_option("FILE", a->files, "AMC or BVH clips")->required();
   v->add_option("--asf", a->asf, "skeleton for the AMC files");
-  v->add_option("--label", a->labels, "label of each clip, in order (default: the style in FILE.json, else the file name)");
+  v->add_option("--label", a->labels,
+                "label of each clip, in order (default: the style in FILE.json, else the file name)");
   v->add_option("--port", a->port, "port on 127.0.0.1 (default " + number_text(a->port) + "; 0: any free port)");
   registry.commands.emplace_back(v, [a] { return run_view(*a); });
 }

@@ -60,7 +60,7 @@ std::string two_digits(int k) {
 struct Remote {
   std::unique_ptr<httplib::Client> client;
   std::string prefix;  // path part of the base URL
-  std::string site;   // scheme, host and port
+  std::string site;    // scheme, host and port
   // Set at the first request that could not connect; later requests are not
   // tried (a site that is down would cost a timeout per file).
   std::string unreachable;
@@ -102,7 +102,7 @@ struct Remote {
 };
 
 struct Entry {
-  std::string path;        // relative to DIR
+  std::string path;  // relative to DIR
   std::string subject, trial, skeleton, description;
   long long frames = -1;
   int values = 0;
@@ -155,8 +155,8 @@ FetchReport fetch_cmu(const FetchSettings& s, const std::function<void(const std
   std::string any_skeleton_path;
 
   // Fetches (or finds) one file, checked by `check` before it is renamed in.
-  auto obtain = [&](const std::string& rel, const std::string& remote_path, const std::function<void(const std::string&)>& check,
-                    std::string& data) -> bool {
+  auto obtain = [&](const std::string& rel, const std::string& remote_path,
+                    const std::function<void(const std::string&)>& check, std::string& data) -> bool {
     const std::string local = s.to + "/" + rel;
     if (fs::exists(local)) {
       try {
@@ -192,7 +192,9 @@ FetchReport fetch_cmu(const FetchSettings& s, const std::function<void(const std
     std::shared_ptr<const Skeleton> sk;
     std::string data;
     const std::string asf_rel = subj + "/" + subj + ".asf";
-    if (obtain(asf_rel, "subjects/" + subj + "/" + subj + ".asf", [&](const std::string& d) { sk = parse_asf(d); }, data)) {
+    if (obtain(
+            asf_rel, "subjects/" + subj + "/" + subj + ".asf", [&](const std::string& d) { sk = parse_asf(d); },
+            data)) {
       Entry e;
       e.path = asf_rel;
       e.subject = subj;
@@ -227,8 +229,8 @@ FetchReport fetch_cmu(const FetchSettings& s, const std::function<void(const std
       }
       long long frames = 0;
       const std::size_t before = rep.missing.size();
-      const bool ok = obtain(rel, "subjects/" + rel,
-                             [&](const std::string& d) { frames = parse_amc(d, use).frames(); }, data);
+      const bool ok = obtain(
+          rel, "subjects/" + rel, [&](const std::string& d) { frames = parse_amc(d, use).frames(); }, data);
       if (!ok) {
         // Probing ends at the first missing trial; that one is not an error.
         if (probe && rep.missing.size() > before && rep.missing.back().find("HTTP 404") != std::string::npos)
@@ -278,18 +280,21 @@ FetchReport fetch_cmu(const FetchSettings& s, const std::function<void(const std
       "source_repo\tsource_path\tsource_commit\tsource_description\tnotes\n";
   for (const Entry& e : entries) {
     const bool amc = e.frames >= 0;
-    manifest += e.path + "\tCMU\t" + e.subject + "\t" + e.trial + "\t" + (amc ? e.description : "skeleton (ASF)") + "\t" +
-                e.skeleton + "\t" + (amc ? std::to_string(e.frames) : "") + "\t" + (amc ? "120" : "") + "\t" +
-                (amc ? std::to_string(e.values) : "") + "\t" + e.endings + "\t" + e.sha + "\t" + std::to_string(e.bytes) +
-                "\t" + s.base_url + "\t" + e.remote + "\t\t" + e.description + "\t" +
-                (amc && e.skeleton != e.subject + "/" + e.subject + ".asf" ? "no ASF of its own; checked with " + e.skeleton : "") +
-                "\n";
+    manifest +=
+        e.path + "\tCMU\t" + e.subject + "\t" + e.trial + "\t" + (amc ? e.description : "skeleton (ASF)") + "\t" +
+        e.skeleton + "\t" + (amc ? std::to_string(e.frames) : "") + "\t" + (amc ? "120" : "") + "\t" +
+        (amc ? std::to_string(e.values) : "") + "\t" + e.endings + "\t" + e.sha + "\t" + std::to_string(e.bytes) +
+        "\t" + s.base_url + "\t" + e.remote + "\t\t" + e.description + "\t" +
+        (amc && e.skeleton != e.subject + "/" + e.subject + ".asf" ? "no ASF of its own; checked with " + e.skeleton
+                                                                   : "") +
+        "\n";
   }
   for (const std::string& k : kept) manifest += k + "\n";
   rep.manifest = manifest_path;
   rep.manifest_rows = static_cast<int>(entries.size() + kept.size());
   write_file_atomic(rep.manifest, manifest);
-  if (!remote.unreachable.empty()) throw Error(remote.unreachable + "; the files fetched so far are in " + rep.manifest);
+  if (!remote.unreachable.empty())
+    throw Error(remote.unreachable + "; the files fetched so far are in " + rep.manifest);
   return rep;
 }
 

@@ -15,7 +15,8 @@
 namespace motiongen::discriminator {
 
 std::string Folds::description() const {
-  return by_subject ? "folds by subject (" + std::to_string(count) + ")" : "folds by clip (" + std::to_string(count) + ")";
+  return by_subject ? "folds by subject (" + std::to_string(count) + ")"
+                    : "folds by clip (" + std::to_string(count) + ")";
 }
 
 Folds assign_folds(const std::vector<int>& clip_style, const std::vector<std::string>& clip_subject, int asked) {
@@ -84,8 +85,8 @@ std::size_t calibrate_novelty(const FoldTemplates& folds, const std::vector<int>
     std::map<int, std::vector<const Sample*>> held;
     for (const Sample* smp : folds.held[k]) held[smp->clip].push_back(smp);
     for (const auto& [clip, smps] : held) {
-      const ClipScore cs = score_samples(smps, folds.sets[k], styles, channels, model.crucial_channels,
-                                         settings.band(), thread_count(settings.threads));
+      const ClipScore cs = score_samples(smps, folds.sets[k], styles, channels, model.crucial_channels, settings.band(),
+                                         thread_count(settings.threads));
       ++diagnostics.oof_clips;
       {  // (a style with no template set in this fold has an infinite distance: such clips are not counted)
         const std::size_t own = static_cast<std::size_t>(clip_style[static_cast<std::size_t>(clip)]);
@@ -104,7 +105,8 @@ std::size_t calibrate_novelty(const FoldTemplates& folds, const std::vector<int>
     }
   }
   if (ratio_clips > 0) diagnostics.oof_ratio /= ratio_clips;
-  if (scores.empty()) throw Error("calibration: no out-of-fold clip was named correctly; more training clips are needed");
+  if (scores.empty())
+    throw Error("calibration: no out-of-fold clip was named correctly; more training clips are needed");
   // One limit: the (1 - target) quantile of the out-of-fold novelty scores
   // of correctly named clips, with a 10 % margin (out-of-fold data is small
   // and its top quantile sits on the edge).

@@ -45,8 +45,9 @@ CrucialChoice rank_joints(const std::vector<std::string>& channels, const std::v
   out.rule = "only " + std::to_string(out.joints.size()) + " joints reach the threshold " +
              std::to_string(settings.crucial_threshold) + "; took the " + std::to_string(settings.min_crucial_joints) +
              " best-ranked joints (by mean DOF accuracy, then worst DOF)";
-  out.joints.assign(ranked.begin(),
-                    ranked.begin() + std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(settings.min_crucial_joints)));
+  out.joints.assign(
+      ranked.begin(),
+      ranked.begin() + std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(settings.min_crucial_joints)));
   return out;
 }
 
@@ -86,7 +87,8 @@ void choose_crucial_joints(const std::vector<const Sample*>& windows, const Fold
     if (held_windows > 0)
       diagnostics.channel_accuracy_oof[c] = static_cast<double>(correct_oof[c]) / static_cast<double>(held_windows);
   }
-  const std::vector<double>& ranking = held_windows > 0 ? diagnostics.channel_accuracy_oof : diagnostics.channel_accuracy;
+  const std::vector<double>& ranking =
+      held_windows > 0 ? diagnostics.channel_accuracy_oof : diagnostics.channel_accuracy;
   CrucialChoice choice = rank_joints(model.channels, ranking, settings);
   diagnostics.crucial_rule = std::move(choice.rule);
   if (settings.crucial_by == CrucialBy::out_of_fold)

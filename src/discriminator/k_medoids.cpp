@@ -10,9 +10,12 @@ namespace motiongen::discriminator {
 
 Clustering k_medoids(const std::vector<double>& dist, int n, int k, int max_iterations) {
   if (n < 1 || k < 1) throw Error("k-medoids needs at least one item and one cluster");
-  if (dist.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n)) throw Error("k-medoids: distance matrix size");
+  if (dist.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n))
+    throw Error("k-medoids: distance matrix size");
   k = std::min(k, n);
-  auto distance = [&](int i, int j) { return dist[static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)]; };
+  auto distance = [&](int i, int j) {
+    return dist[static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)];
+  };
   // BUILD (PAM): the overall medoid, then greedily the item that lowers the
   // total distance to the nearest medoid most.
   std::vector<double> nearest(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
@@ -36,7 +39,8 @@ Clustering k_medoids(const std::vector<double>& dist, int n, int k, int max_iter
     }
     medoids.push_back(pick);
     is_medoid[static_cast<std::size_t>(pick)] = 1;
-    for (int i = 0; i < n; ++i) nearest[static_cast<std::size_t>(i)] = std::min(nearest[static_cast<std::size_t>(i)], distance(i, pick));
+    for (int i = 0; i < n; ++i)
+      nearest[static_cast<std::size_t>(i)] = std::min(nearest[static_cast<std::size_t>(i)], distance(i, pick));
   }
   Clustering out;
   out.cluster.assign(static_cast<std::size_t>(n), 0);
@@ -47,7 +51,8 @@ Clustering k_medoids(const std::vector<double>& dist, int n, int k, int max_iter
     for (int i = 0; i < n; ++i) {
       int best = 0;
       for (int g = 1; g < k; ++g)
-        if (distance(i, medoids[static_cast<std::size_t>(g)]) < distance(i, medoids[static_cast<std::size_t>(best)])) best = g;
+        if (distance(i, medoids[static_cast<std::size_t>(g)]) < distance(i, medoids[static_cast<std::size_t>(best)]))
+          best = g;
       out.cluster[static_cast<std::size_t>(i)] = best;
     }
     for (int g = 0; g < k; ++g) out.cluster[static_cast<std::size_t>(medoids[static_cast<std::size_t>(g)])] = g;

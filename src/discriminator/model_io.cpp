@@ -54,8 +54,8 @@ Settings settings_from(const json& j) {
   s.center = j.value("center", false);
   s.root_motion = j.value("root_motion", false);
   s.max_clustered_windows = j.value("max_clustered_windows", 600);  // what files before the setting used
-  s.short_crop = j.value("short_crop", 0);  // files before the setting: whole short clips
-  s.short_crop_stride = j.value("short_crop_stride", 8);  // what files before the setting used
+  s.short_crop = j.value("short_crop", 0);                          // files before the setting: whole short clips
+  s.short_crop_stride = j.value("short_crop_stride", 8);            // what files before the setting used
   const std::string by = j.value("crucial_by", std::string("training"));
   if (by != "training" && by != "out-of-fold") throw Error("unknown crucial_by '" + by + "'");
   s.crucial_by = by == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;
@@ -137,12 +137,13 @@ Model load(const std::string& path) {
   }
   const std::size_t style_count = m.styles.size(), channel_count = m.channels.size();
   const TrainingDiagnostics& diagnostics = m.diagnostics;
-  bool ok = style_count >= 2 && channel_count > 0 && !m.template_style.empty() &&
-            m.templates.size() == m.template_style.size() * channel_count && m.normalizer.min.size() == channel_count &&
-            m.normalizer.max.size() == channel_count && !m.crucial_channels.empty() &&
-            diagnostics.channel_accuracy.size() == channel_count &&
-            (diagnostics.channel_accuracy_oof.empty() || diagnostics.channel_accuracy_oof.size() == channel_count) &&
-            (version >= 2 ? std::isfinite(m.novelty_limit) && m.novelty_limit > 0 : m.distance_limit.size() == style_count);
+  bool ok =
+      style_count >= 2 && channel_count > 0 && !m.template_style.empty() &&
+      m.templates.size() == m.template_style.size() * channel_count && m.normalizer.min.size() == channel_count &&
+      m.normalizer.max.size() == channel_count && !m.crucial_channels.empty() &&
+      diagnostics.channel_accuracy.size() == channel_count &&
+      (diagnostics.channel_accuracy_oof.empty() || diagnostics.channel_accuracy_oof.size() == channel_count) &&
+      (version >= 2 ? std::isfinite(m.novelty_limit) && m.novelty_limit > 0 : m.distance_limit.size() == style_count);
   for (int c : m.crucial_channels) ok = ok && c >= 0 && static_cast<std::size_t>(c) < channel_count;
   for (int st : m.template_style) ok = ok && st >= 0 && static_cast<std::size_t>(st) < style_count;
   for (std::size_t st = 0; st < style_count; ++st) ok = ok && m.first_set(static_cast<int>(st)) >= 0;

@@ -108,7 +108,8 @@ void packed_sample_distances(const Sample& smp, const PackedTemplates& packed, c
       const std::size_t k = std::min<std::size_t>(dtw::kMaxBlocks, nb - b0);
       for (std::size_t q = 0; q < k; ++q) blocks[q] = &g.blocks[b0 + q];
       auto run = [&](int sh) {
-        for (std::size_t q = 0; q < k; ++q) a[q] = rows.data() + static_cast<std::size_t>(sh) * width + ((b0 + q) * lanes) % crucial_count;
+        for (std::size_t q = 0; q < k; ++q)
+          a[q] = rows.data() + static_cast<std::size_t>(sh) * width + ((b0 + q) * lanes) % crucial_count;
         dtw::lane_distances(a, static_cast<std::ptrdiff_t>(width), n, blocks, static_cast<int>(k), band, ws, d);
         for (std::size_t q = 0; q < k; ++q)
           for (std::size_t l = 0; l < lanes; ++l) {

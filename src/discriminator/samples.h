@@ -19,7 +19,9 @@ struct Sample {
   int len = 0;
   bool whole = false;  // a clip shorter than the window: compared at every shift (Settings::short_crop)
   std::vector<float> data;
-  const float* channel(int c) const { return data.data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(len); }
+  const float* channel(int c) const {
+    return data.data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(len);
+  }
 };
 
 Sample make_sample(const ClipView& window, int clip_index, int style);

@@ -52,7 +52,8 @@ float vote_cost(float per_cell, const Sample& smp, const std::vector<float>& tmp
 
 std::size_t voted_set(const float* dist, const Sample& smp, const SetsView& ts, int channels, int channel) {
   auto cost = [&](std::size_t set) {
-    return vote_cost(dist[set], smp, ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(channel)]);
+    return vote_cost(dist[set], smp,
+                     ts.templates[set * static_cast<std::size_t>(channels) + static_cast<std::size_t>(channel)]);
   };
   std::size_t best = 0;
   for (std::size_t set = 1; set < ts.style.size(); ++set)

@@ -34,10 +34,10 @@ std::size_t voted_set(const float* dist, const Sample& smp, const SetsView& ts, 
 struct ClipScore {
   std::vector<int> votes;
   std::vector<WindowVotes> windows;
-  int best = -1;           // most votes (Alg. 3)
-  int nearest = -1;        // smallest mean crucial-DOF distance
+  int best = -1;     // most votes (Alg. 3)
+  int nearest = -1;  // smallest mean crucial-DOF distance
   double agreement = 0;
-  double distance = 0;     // mean per-cell distance to `best`
+  double distance = 0;  // mean per-cell distance to `best`
   double nearest_distance = 0;
   double nearest_agreement = 0;  // share of crucial-DOF votes for `nearest`
   std::vector<double> style_distance;

@@ -25,12 +25,13 @@ struct SetsView {
 // every a[i] and b[j]: a.size() x b.size(), row-major (`symmetric`: b is a,
 // only j > i is computed and mirrored; the diagonal is 0). Rows go to the DTW
 // batch a block at a time, so memory stays bounded whatever the counts.
-std::vector<double> cross_distances(const std::vector<const Sample*>& a, const std::vector<const Sample*>& b, int channels,
-                                    const Settings& settings, bool symmetric = false);
+std::vector<double> cross_distances(const std::vector<const Sample*>& a, const std::vector<const Sample*>& b,
+                                    int channels, const Settings& settings, bool symmetric = false);
 
 // Template sets from the given samples: per style, its windows clustered
 // into up to templates_per_style groups, one template per group and DOF
 // (styles with no sample get no set).
-TemplateSets build_templates(const std::vector<const Sample*>& samples, int styles, int channels, const Settings& settings);
+TemplateSets build_templates(const std::vector<const Sample*>& samples, int styles, int channels,
+                             const Settings& settings);
 
 }  // namespace motiongen::discriminator

@@ -15,7 +15,8 @@ std::vector<float> build_template(const std::vector<std::vector<float>>& seqs, T
   if (seqs.empty()) throw Error("no sequences for a template");
   if (reference >= static_cast<int>(seqs.size())) throw Error("template reference out of range");
   std::size_t ref = 0;
-  if (reference >= 0) ref = static_cast<std::size_t>(reference);
+  if (reference >= 0)
+    ref = static_cast<std::size_t>(reference);
   else
     for (std::size_t i = 1; i < seqs.size(); ++i)
       if (seqs[i].size() > seqs[ref].size()) ref = i;
@@ -60,13 +61,14 @@ std::vector<float> build_template(const std::vector<std::vector<float>>& seqs, T
       }
     }
     for (int t = 0; t < n; ++t)
-      e[static_cast<std::size_t>(t)] = static_cast<float>(sum[static_cast<std::size_t>(t)] / count[static_cast<std::size_t>(t)]);
+      e[static_cast<std::size_t>(t)] =
+          static_cast<float>(sum[static_cast<std::size_t>(t)] / count[static_cast<std::size_t>(t)]);
   }
   return e;
 }
 
-std::vector<double> cross_distances(const std::vector<const Sample*>& a, const std::vector<const Sample*>& b, int channels,
-                                    const Settings& s, bool symmetric) {
+std::vector<double> cross_distances(const std::vector<const Sample*>& a, const std::vector<const Sample*>& b,
+                                    int channels, const Settings& s, bool symmetric) {
   const std::size_t na = a.size(), nb = b.size();
   std::vector<double> out(na * nb, 0.0);
   const std::size_t per_row = nb * static_cast<std::size_t>(channels);
@@ -164,7 +166,8 @@ TemplateSets build_templates(const std::vector<const Sample*>& samples, int styl
     std::vector<std::vector<float>> seqs;
     seqs.reserve(g.members.size());
     for (const Sample* smp : g.members) seqs.emplace_back(smp->channel(c), smp->channel(c) + smp->len);
-    out.templates[static_cast<std::size_t>(task)] = build_template(seqs, s.method, s.band(), s.dba_iterations, g.reference);
+    out.templates[static_cast<std::size_t>(task)] =
+        build_template(seqs, s.method, s.band(), s.dba_iterations, g.reference);
   }
   return out;
 }

@@ -24,8 +24,9 @@ void say(const Progress& progress, const std::string& message) {
 
 std::string templates_message(const Model& model, const TrainingSamples& samples, std::size_t clips) {
   const std::vector<Sample>& material = samples.material();
-  return "templates (" + method_name(model.settings.method) + "): " + std::to_string(model.styles.size()) + " styles x " +
-         std::to_string(model.channels.size()) + " DOF from " + std::to_string(material.size()) + " windows" +
+  return "templates (" + method_name(model.settings.method) + "): " + std::to_string(model.styles.size()) +
+         " styles x " + std::to_string(model.channels.size()) + " DOF from " + std::to_string(material.size()) +
+         " windows" +
          (material.size() != samples.windows.size()
               ? " (clips shorter than a window as crops of " + std::to_string(model.settings.short_crop) + " frames)"
               : "") +
@@ -33,8 +34,8 @@ std::string templates_message(const Model& model, const TrainingSamples& samples
 }
 
 // One model with the settings as they are (short_crop not auto).
-Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::string>& styles, const Settings& settings,
-                const Progress& progress) {
+Model train_one(const std::vector<TrainingClip>& input, const std::vector<std::string>& styles,
+                const Settings& settings, const Progress& progress) {
   if (styles.size() < 2) throw Error("a discriminator needs at least two styles");
   Model model;
   model.settings = settings;
@@ -141,7 +142,8 @@ Model train_choosing_short_crop(const std::vector<TrainingClip>& input, const st
   Model& kept = crop ? cropped : whole;
   kept.diagnostics.short_clips =
       crop ? crops + " (auto: " + out_of_fold_summary(cropped) + ", whole clips " + out_of_fold_summary(whole) + ")"
-           : "whole clips (auto: " + out_of_fold_summary(whole) + ", " + crops + " " + out_of_fold_summary(cropped) + ")";
+           : "whole clips (auto: " + out_of_fold_summary(whole) + ", " + crops + " " + out_of_fold_summary(cropped) +
+                 ")";
   say(progress, "kept " + kept.diagnostics.short_clips);
   return std::move(kept);
 }
@@ -151,7 +153,8 @@ Model train_choosing_short_crop(const std::vector<TrainingClip>& input, const st
 Model train(const std::vector<TrainingClip>& input, const std::vector<std::string>& styles, const Settings& settings,
             const Progress& progress) {
   settings.validate();
-  if (settings.short_crop == Settings::kAutoShortCrop) return train_choosing_short_crop(input, styles, settings, progress);
+  if (settings.short_crop == Settings::kAutoShortCrop)
+    return train_choosing_short_crop(input, styles, settings, progress);
   Model model = train_one(input, styles, settings, progress);
   model.diagnostics.short_clips = settings.short_crop > 0
                                       ? "crops of " + std::to_string(settings.short_crop) + " frames (asked)"

@@ -18,8 +18,8 @@ Clip feature_clip(const Clip& clip, const Settings& settings);
 // first such clip's rate (others resampled to it).
 struct TrainingFeatures {
   std::vector<Clip> clips;
-  std::vector<int> style;             // per clip, into model.styles
-  std::vector<std::string> subject;   // per clip
+  std::vector<int> style;            // per clip, into model.styles
+  std::vector<std::string> subject;  // per clip
 };
 // Sets model.fps, model.channels and model.normalizer (fitted on these
 // clips); throws Error when a style has no clip.

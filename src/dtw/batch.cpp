@@ -114,9 +114,9 @@ __attribute__((target("avx512f"))) void run_blocks_avx512(const float* const* A,
 
 template <int K>
 __attribute__((target_clones("avx2", "default"))) void run_blocks_avx2(const float* const* A, std::ptrdiff_t as,
-                                                                     const float* const* B, int n, int m,
-                                                                     const int* wlo, const int* whi, float* prev,
-                                                                     float* cur, float* out) {
+                                                                       const float* const* B, int n, int m,
+                                                                       const int* wlo, const int* whi, float* prev,
+                                                                       float* cur, float* out) {
   run_blocks_impl<K, 8>(A, as, B, n, m, wlo, whi, prev, cur, out);
 }
 
@@ -153,7 +153,8 @@ void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* ou
     const Pair& first = pairs[static_cast<std::size_t>(order[s])];
     std::size_t e = s;
     while (e < order.size() && e - s < static_cast<std::size_t>(kLanes) &&
-           pairs[static_cast<std::size_t>(order[e])].n == first.n && pairs[static_cast<std::size_t>(order[e])].m == first.m)
+           pairs[static_cast<std::size_t>(order[e])].n == first.n &&
+           pairs[static_cast<std::size_t>(order[e])].m == first.m)
       ++e;
     groups.emplace_back(static_cast<int>(s), static_cast<int>(e));
     s = e;
@@ -212,7 +213,8 @@ void LaneBlock::pack(const float* const* seqs, int count, int len) {
   lanes = count;
   data.resize(static_cast<std::size_t>(len) * kLanes);
   for (int t = 0; t < len; ++t)
-    for (int l = 0; l < kLanes; ++l) data[static_cast<std::size_t>(t) * kLanes + static_cast<std::size_t>(l)] = seqs[std::min(l, count - 1)][t];
+    for (int l = 0; l < kLanes; ++l)
+      data[static_cast<std::size_t>(t) * kLanes + static_cast<std::size_t>(l)] = seqs[std::min(l, count - 1)][t];
 }
 
 const LaneWorkspace::Windows& LaneWorkspace::windows_for(int n, int m, const Band& band) {
@@ -256,10 +258,18 @@ void lane_distances(const float* const* a, std::ptrdiff_t a_stride, int n, const
     const float* const* A = a + s;
     const int *lo = w.lo.data(), *hi = w.hi.data();
     switch (k) {
-      case 1: run_blocks<1>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o); break;
-      case 2: run_blocks<2>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o); break;
-      case 3: run_blocks<3>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o); break;
-      default: run_blocks<4>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o); break;
+      case 1:
+        run_blocks<1>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o);
+        break;
+      case 2:
+        run_blocks<2>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o);
+        break;
+      case 3:
+        run_blocks<3>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o);
+        break;
+      default:
+        run_blocks<4>(A, a_stride, B, n, m, lo, hi, ws.prev.data(), ws.cur.data(), o);
+        break;
     }
   }
 }

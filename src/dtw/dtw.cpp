@@ -63,25 +63,28 @@ float distance(const float* a, int n, int as, const float* b, int m, int bs, con
   return prev[m - 1];
 }
 
-float distance_with_path(const float* a, int n, int as, const float* b, int m, int bs, const Band& band,
-                         Workspace& ws, std::vector<std::pair<int, int>>& path) {
+float distance_with_path(const float* a, int n, int as, const float* b, int m, int bs, const Band& band, Workspace& ws,
+                         std::vector<std::pair<int, int>>& path) {
   band_windows(n, m, band, ws.lo, ws.hi);
   ws.row_offset.resize(static_cast<std::size_t>(n) + 1);
   ws.row_offset[0] = 0;
   for (int i = 0; i < n; ++i)
-    ws.row_offset[static_cast<std::size_t>(i) + 1] =
-        ws.row_offset[static_cast<std::size_t>(i)] + ws.hi[static_cast<std::size_t>(i)] - ws.lo[static_cast<std::size_t>(i)] + 1;
+    ws.row_offset[static_cast<std::size_t>(i) + 1] = ws.row_offset[static_cast<std::size_t>(i)] +
+                                                     ws.hi[static_cast<std::size_t>(i)] -
+                                                     ws.lo[static_cast<std::size_t>(i)] + 1;
   ws.matrix.resize(static_cast<std::size_t>(ws.row_offset[static_cast<std::size_t>(n)]));
   auto at = [&](int i, int j) -> float {
     if (i < 0 || j < ws.lo[static_cast<std::size_t>(i)] || j > ws.hi[static_cast<std::size_t>(i)]) return kInf;
-    return ws.matrix[static_cast<std::size_t>(ws.row_offset[static_cast<std::size_t>(i)] + j - ws.lo[static_cast<std::size_t>(i)])];
+    return ws.matrix[static_cast<std::size_t>(ws.row_offset[static_cast<std::size_t>(i)] + j -
+                                              ws.lo[static_cast<std::size_t>(i)])];
   };
   for (int i = 0; i < n; ++i) {
     const int lo = ws.lo[static_cast<std::size_t>(i)], hi = ws.hi[static_cast<std::size_t>(i)];
     const float ai = a[static_cast<std::ptrdiff_t>(i) * as];
     float* row = ws.matrix.data() + ws.row_offset[static_cast<std::size_t>(i)] - lo;
     for (int j = lo; j <= hi; ++j) {
-      float best = (i == 0 && j == 0) ? 0.0f : std::min(j > lo ? row[j - 1] : kInf, std::min(at(i - 1, j), at(i - 1, j - 1)));
+      float best =
+          (i == 0 && j == 0) ? 0.0f : std::min(j > lo ? row[j - 1] : kInf, std::min(at(i - 1, j), at(i - 1, j - 1)));
       row[j] = best + std::abs(ai - b[static_cast<std::ptrdiff_t>(j) * bs]);
     }
   }

@@ -19,8 +19,10 @@ LegacyRandomState::LegacyRandomState(std::uint32_t seed) {
 std::uint32_t LegacyRandomState::next_uint32() {
   if (index_ >= 624) {
     for (int i = 0; i < 624; ++i) {
-      const std::uint32_t y = (mt_[static_cast<std::size_t>(i)] & 0x80000000u) | (mt_[static_cast<std::size_t>((i + 1) % 624)] & 0x7fffffffu);
-      mt_[static_cast<std::size_t>(i)] = mt_[static_cast<std::size_t>((i + 397) % 624)] ^ (y >> 1) ^ ((y & 1u) ? 0x9908b0dfu : 0u);
+      const std::uint32_t y = (mt_[static_cast<std::size_t>(i)] & 0x80000000u) |
+                              (mt_[static_cast<std::size_t>((i + 1) % 624)] & 0x7fffffffu);
+      mt_[static_cast<std::size_t>(i)] =
+          mt_[static_cast<std::size_t>((i + 397) % 624)] ^ (y >> 1) ^ ((y & 1u) ? 0x9908b0dfu : 0u);
     }
     index_ = 0;
   }
@@ -126,7 +128,8 @@ std::vector<double> sample_error(const double* truth, const double* prediction, 
     double s = 0;
     for (int d = 0; d < values; ++d) {
       if (!used[static_cast<std::size_t>(d)]) continue;
-      const double e = pr[static_cast<std::size_t>(f * values + d)] - gt[static_cast<std::size_t>((kObserved + f) * values + d)];
+      const double e =
+          pr[static_cast<std::size_t>(f * values + d)] - gt[static_cast<std::size_t>((kObserved + f) * values + d)];
       s += e * e;
     }
     err[static_cast<std::size_t>(f)] = std::sqrt(s);
@@ -151,7 +154,8 @@ std::vector<double> mean_error(const ExpmapSequence& seq, const std::vector<int>
       throw Error("a benchmark predictor returned " + std::to_string(pred.size()) + " values, expected " +
                   std::to_string(kPredicted * seq.values));
     const std::vector<double> e = sample_error(truth, pred.data(), seq.values);
-    for (int f = 0; f < kPredicted; ++f) mean[static_cast<std::size_t>(f)] += e[static_cast<std::size_t>(f)] / static_cast<double>(starts.size());
+    for (int f = 0; f < kPredicted; ++f)
+      mean[static_cast<std::size_t>(f)] += e[static_cast<std::size_t>(f)] / static_cast<double>(starts.size());
   }
   return mean;
 }
@@ -164,12 +168,14 @@ std::vector<SplitFile> load_split(const std::string& data, const std::string& sp
   namespace fs = std::filesystem;
   const std::string dir = data + "/" + split;
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw Error("no " + split + " split here (expected <action>/<action>_N.txt files)", dir);
+  if (!fs::is_directory(dir, ec))
+    throw Error("no " + split + " split here (expected <action>/<action>_N.txt files)", dir);
   std::vector<std::pair<std::string, std::string>> files;
   for (const auto& a : fs::directory_iterator(dir, ec)) {
     if (!a.is_directory()) continue;
     for (const auto& f : fs::directory_iterator(a.path(), ec))
-      if (f.is_regular_file() && f.path().extension() == ".txt") files.emplace_back(a.path().filename().string(), f.path().string());
+      if (f.is_regular_file() && f.path().extension() == ".txt")
+        files.emplace_back(a.path().filename().string(), f.path().string());
   }
   std::sort(files.begin(), files.end());
   if (files.empty()) throw Error("no <action>/*.txt files in the " + split + " split", dir);
@@ -179,7 +185,8 @@ std::vector<SplitFile> load_split(const std::string& data, const std::string& sp
 }
 
 void check_test_split(const std::string& data) {
-  for (const std::string& action : benchmark_actions()) load_expmap_txt(data + "/test/" + action + "/" + action + "_1.txt");
+  for (const std::string& action : benchmark_actions())
+    load_expmap_txt(data + "/test/" + action + "/" + action + "_1.txt");
 }
 
 BenchmarkTable run_benchmark(const std::string& data, const Predictor& model) {
@@ -203,8 +210,9 @@ BenchmarkTable run_benchmark(const std::string& data, const Predictor& model) {
   for (const std::string& action : t.actions) {
     const ExpmapSequence seq = load_expmap_txt(data + "/test/" + action + "/" + action + "_1.txt");
     if (seq.frames < kObserved + kPredicted)
-      throw Error("the test sequence has " + std::to_string(seq.frames) + " frames after subsampling; the protocol needs " +
-                  std::to_string(kObserved + kPredicted), data + "/test/" + action + "/" + action + "_1.txt");
+      throw Error("the test sequence has " + std::to_string(seq.frames) +
+                      " frames after subsampling; the protocol needs " + std::to_string(kObserved + kPredicted),
+                  data + "/test/" + action + "/" + action + "_1.txt");
     const std::vector<int> starts = benchmark_starts(seq.frames);
     std::vector<int> every;
     for (int st = 0; st + kObserved + kPredicted <= seq.frames; ++st) every.push_back(st);
@@ -221,7 +229,9 @@ BenchmarkTable run_benchmark(const std::string& data, const Predictor& model) {
 
 std::string benchmark_json(const BenchmarkTable& t, const std::string& model_info) {
   using nlohmann::json;
-  auto row = [&](const std::vector<std::vector<double>>& v, std::size_t a) { return t.has_model ? json(v[a]) : json(nullptr); };
+  auto row = [&](const std::vector<std::vector<double>>& v, std::size_t a) {
+    return t.has_model ? json(v[a]) : json(nullptr);
+  };
   json j;
   j["frames"] = std::vector<int>(kReportFrames.begin(), kReportFrames.end());
   j["milliseconds"] = {80, 160, 320, 400, 560, 1000};
@@ -233,8 +243,9 @@ std::string benchmark_json(const BenchmarkTable& t, const std::string& model_inf
   }
   j["actions"] = acts;
   j["mean"] = {{"model", t.has_model ? json(t.mean_model) : json(nullptr)}, {"zero_velocity", t.mean_zero}};
-  j["all_windows"] = {{"actions", all},
-                      {"mean", {{"model", t.has_model ? json(t.mean_model_all) : json(nullptr)}, {"zero_velocity", t.mean_zero_all}}}};
+  j["all_windows"] = {
+      {"actions", all},
+      {"mean", {{"model", t.has_model ? json(t.mean_model_all) : json(nullptr)}, {"zero_velocity", t.mean_zero_all}}}};
   j["ltd_published_mean"] = {{"values", {0.25, 0.39, 0.68, 0.79, nullptr, 1.33}},
                              {"source", "LTD repository README, 8-action mean (not strictly comparable)"}};
   j["model_info"] = model_info.empty() ? json(nullptr) : json::parse(model_info);
@@ -242,8 +253,9 @@ std::string benchmark_json(const BenchmarkTable& t, const std::string& model_inf
 }
 
 std::string benchmark_text(const BenchmarkTable& t, const std::string& model_label) {
-  std::string out = "CMU-Mocap test split, Euler-angle L2 at 80 160 320 400 560 1000 ms (8 samples per action; "
-                    "the all-windows variant at the end)\n";
+  std::string out =
+      "CMU-Mocap test split, Euler-angle L2 at 80 160 320 400 560 1000 ms (8 samples per action; "
+      "the all-windows variant at the end)\n";
   char buf[256];
   auto line = [&](const std::string& name, const std::vector<double>& v) {
     std::snprintf(buf, sizeof buf, "  %-22s", name.c_str());

@@ -26,7 +26,8 @@ std::vector<Split> random_splits(const std::vector<DatasetClip>& known, const st
       for (std::size_t i = 0; i < known.size(); ++i)
         if (known[i].row->style == style) idx.push_back(static_cast<int>(i));
       std::shuffle(idx.begin(), idx.end(), rng);
-      const std::size_t ntrain = std::max<std::size_t>(1, std::min(idx.size() - 1, static_cast<std::size_t>(std::lround(train_fraction * idx.size()))));
+      const std::size_t ntrain = std::max<std::size_t>(
+          1, std::min(idx.size() - 1, static_cast<std::size_t>(std::lround(train_fraction * idx.size()))));
       for (std::size_t k = 0; k < idx.size(); ++k) (k < ntrain ? s.train : s.test).push_back(idx[k]);
     }
     out.push_back(std::move(s));
@@ -34,12 +35,14 @@ std::vector<Split> random_splits(const std::vector<DatasetClip>& known, const st
   return out;
 }
 
-std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& subjects) {
+std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known,
+                                         const std::vector<std::string>& subjects) {
   std::vector<Split> out;
   for (const std::string& subj : subjects) {
     Split s;
     s.name = "hold out subject " + subj;
-    for (std::size_t i = 0; i < known.size(); ++i) (known[i].row->subject == subj ? s.test : s.train).push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < known.size(); ++i)
+      (known[i].row->subject == subj ? s.test : s.train).push_back(static_cast<int>(i));
     if (!s.test.empty() && !s.train.empty()) out.push_back(std::move(s));
   }
   return out;
@@ -47,9 +50,21 @@ std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known, 
 
 namespace {
 
-Decision decision(const std::string& split, const DatasetClip& c, bool known, const discriminator::Model& model, const discriminator::Recognition& r) {
-  Decision d{split, c.row->path, c.row->style, known, model.styles[static_cast<std::size_t>(r.nearest)], r.nearest_distance,
-             r.nearest_agreement, r.novelty, model.novelty_limit, r.accepted_calibrated, model.styles, r.style_distance, {}};
+Decision decision(const std::string& split, const DatasetClip& c, bool known, const discriminator::Model& model,
+                  const discriminator::Recognition& r) {
+  Decision d{split,
+             c.row->path,
+             c.row->style,
+             known,
+             model.styles[static_cast<std::size_t>(r.nearest)],
+             r.nearest_distance,
+             r.nearest_agreement,
+             r.novelty,
+             model.novelty_limit,
+             r.accepted_calibrated,
+             model.styles,
+             r.style_distance,
+             {}};
   const double cells = static_cast<double>(model.crucial_channels.size()) * r.windows;
   for (int v : r.votes) d.style_share.push_back(cells > 0 ? v / cells : 0.0);
   return d;
@@ -58,8 +73,8 @@ Decision decision(const std::string& split, const DatasetClip& c, bool known, co
 // 1-NN-DTW on all feature DOF: every test window takes the label of its
 // nearest training window (sum of per-DOF banded DTW); a clip takes the
 // majority of its windows. It never rejects (closed set).
-int nn_dtw_label(const discriminator::Model& model, const std::vector<Clip>& train_feats, const std::vector<int>& train_style,
-                 const Clip& test_feat, int styles) {
+int nn_dtw_label(const discriminator::Model& model, const std::vector<Clip>& train_feats,
+                 const std::vector<int>& train_style, const Clip& test_feat, int styles) {
   const auto test_windows = windows(test_feat, model.settings.window, model.settings.stride);
   std::vector<int> votes(static_cast<std::size_t>(styles), 0);
   const int C = test_feat.channels();
@@ -67,7 +82,9 @@ int nn_dtw_label(const discriminator::Model& model, const std::vector<Clip>& tra
   auto channel_major = [&](const ClipView& v) {
     std::vector<float> out(static_cast<std::size_t>(v.frames) * static_cast<std::size_t>(C));
     for (int t = 0; t < v.frames; ++t)
-      for (int c = 0; c < C; ++c) out[static_cast<std::size_t>(c) * static_cast<std::size_t>(v.frames) + static_cast<std::size_t>(t)] = v.at(t, c);
+      for (int c = 0; c < C; ++c)
+        out[static_cast<std::size_t>(c) * static_cast<std::size_t>(v.frames) + static_cast<std::size_t>(t)] =
+            v.at(t, c);
     return out;
   };
   std::vector<std::vector<float>> refs;
@@ -86,7 +103,8 @@ int nn_dtw_label(const discriminator::Model& model, const std::vector<Clip>& tra
     for (std::size_t r = 0; r < refs.size(); ++r)
       for (int c = 0; c < C; ++c)
         pairs.push_back({q.data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(v.frames), v.frames,
-                         refs[r].data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(ref_len[r]), ref_len[r]});
+                         refs[r].data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(ref_len[r]),
+                         ref_len[r]});
     out.resize(pairs.size());
     dtw::batch_distances(pairs, model.settings.band(), out.data(), model.settings.threads);
     double best = 1e300;
@@ -117,7 +135,8 @@ double sd(const std::vector<double>& v) {
 
 }  // namespace
 
-DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known, const std::vector<DatasetClip>& unknown,
+DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known,
+                                           const std::vector<DatasetClip>& unknown,
                                            const std::vector<std::string>& styles, const std::vector<Split>& splits,
                                            const discriminator::Settings& settings, const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -126,9 +145,13 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
   const int S = static_cast<int>(styles.size());
   std::map<std::string, int> sidx;
   for (int i = 0; i < S; ++i) sidx[styles[static_cast<std::size_t>(i)]] = i;
-  rep.methods = {{"discriminator_paper", {}, {}, {}, {}}, {"discriminator_calibrated", {}, {}, {}, {}},
-                 {"nn_dtw", {}, {}, {}, {}}, {"discriminator_closed_set", {}, {}, {}, {}}, {"svm", {}, {}, {}, {}}};
-  for (auto& m : rep.methods) m.confusion.assign(static_cast<std::size_t>(S), std::vector<int>(static_cast<std::size_t>(S) + 1, 0));
+  rep.methods = {{"discriminator_paper", {}, {}, {}, {}},
+                 {"discriminator_calibrated", {}, {}, {}, {}},
+                 {"nn_dtw", {}, {}, {}, {}},
+                 {"discriminator_closed_set", {}, {}, {}, {}},
+                 {"svm", {}, {}, {}, {}}};
+  for (auto& m : rep.methods)
+    m.confusion.assign(static_cast<std::size_t>(S), std::vector<int>(static_cast<std::size_t>(S) + 1, 0));
   for (const Split& sp : splits) {
     rep.splits.push_back(sp.name);
     std::vector<discriminator::TrainingClip> train;
@@ -139,7 +162,8 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
     // Styles present on the training side of this split.
     std::vector<std::string> present;
     for (const std::string& s : styles)
-      if (std::any_of(train.begin(), train.end(), [&](const discriminator::TrainingClip& t) { return t.style == s; })) present.push_back(s);
+      if (std::any_of(train.begin(), train.end(), [&](const discriminator::TrainingClip& t) { return t.style == s; }))
+        present.push_back(s);
     if (present.size() < 2) continue;
     const discriminator::Model model = discriminator::train(train, present, settings);
     if (rep.crucial_joints.empty()) {
@@ -156,7 +180,8 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
     int correct[5] = {0, 0, 0, 0, 0}, rejected[5] = {0, 0, 0, 0, 0};
     // RBF-SVM on the same split (closed set), features as the model sees them.
     std::vector<Clip> test_feats;
-    for (int i : sp.test) test_feats.push_back(discriminator::model_features(model, known[static_cast<std::size_t>(i)].clip));
+    for (int i : sp.test)
+      test_feats.push_back(discriminator::model_features(model, known[static_cast<std::size_t>(i)].clip));
     std::vector<const Clip*> svm_train, svm_test;
     for (const Clip& c : train_feats) svm_train.push_back(&c);
     for (const Clip& c : test_feats) svm_test.push_back(&c);
@@ -172,9 +197,12 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
       const int pred[2] = {sidx[model.styles[static_cast<std::size_t>(r.best)]],
                            sidx[model.styles[static_cast<std::size_t>(r.nearest)]]};
       for (int k = 0; k < 2; ++k) {
-        if (!acc[k]) ++rejected[k];
-        else if (pred[k] == truth) ++correct[k];
-        ++rep.methods[static_cast<std::size_t>(k)].confusion[static_cast<std::size_t>(truth)][acc[k] ? static_cast<std::size_t>(pred[k]) : static_cast<std::size_t>(S)];
+        if (!acc[k])
+          ++rejected[k];
+        else if (pred[k] == truth)
+          ++correct[k];
+        ++rep.methods[static_cast<std::size_t>(k)].confusion[static_cast<std::size_t>(
+            truth)][acc[k] ? static_cast<std::size_t>(pred[k]) : static_cast<std::size_t>(S)];
       }
       correct[3] += pred[1] == truth ? 1 : 0;
       ++rep.methods[3].confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(pred[1])];
@@ -197,11 +225,14 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
       rep.methods[static_cast<std::size_t>(k)].accuracy.push_back(correct[k] / n);
       rep.methods[static_cast<std::size_t>(k)].false_reject.push_back(rejected[k] / n);
       if (!unknown.empty())
-        rep.methods[static_cast<std::size_t>(k)].unknown_reject.push_back(k < 2 ? unknown_rej[k] / static_cast<double>(unknown.size()) : 0.0);
+        rep.methods[static_cast<std::size_t>(k)].unknown_reject.push_back(
+            k < 2 ? unknown_rej[k] / static_cast<double>(unknown.size()) : 0.0);
     }
     if (log) {
       char buf[256];
-      std::snprintf(buf, sizeof buf, "%s: closed-set %.3f, paper %.3f (reject %.2f), calibrated %.3f (reject %.2f, unknown rejected %.2f), 1-NN-DTW %.3f, RBF-SVM %.3f",
+      std::snprintf(buf, sizeof buf,
+                    "%s: closed-set %.3f, paper %.3f (reject %.2f), calibrated %.3f (reject %.2f, unknown rejected "
+                    "%.2f), 1-NN-DTW %.3f, RBF-SVM %.3f",
                     sp.name.c_str(), correct[3] / n, correct[0] / n, rejected[0] / n, correct[1] / n, rejected[1] / n,
                     unknown.empty() ? 0.0 : unknown_rej[1] / static_cast<double>(unknown.size()), correct[2] / n,
                     correct[4] / n);
@@ -212,9 +243,11 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
   return rep;
 }
 
-std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
-                                            const std::vector<std::string>& subjects, const discriminator::Settings& settings,
-                                            const Log& log, std::vector<Decision>* decisions) {
+std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& known,
+                                            const std::vector<std::string>& styles,
+                                            const std::vector<std::string>& subjects,
+                                            const discriminator::Settings& settings, const Log& log,
+                                            std::vector<Decision>* decisions) {
   std::vector<OpenSetRun> out;
   for (std::size_t k = 0; k < styles.size(); ++k) {
     OpenSetRun run;
@@ -226,9 +259,12 @@ std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& know
     std::vector<discriminator::TrainingClip> train;
     std::vector<const DatasetClip*> test, unknown;
     for (const DatasetClip& c : known) {
-      if (c.row->style == run.left_out) unknown.push_back(&c);
-      else if (c.row->subject == run.held_out_subject) test.push_back(&c);
-      else train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+      if (c.row->style == run.left_out)
+        unknown.push_back(&c);
+      else if (c.row->subject == run.held_out_subject)
+        test.push_back(&c);
+      else
+        train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
     }
     if (unknown.empty() || test.empty()) continue;
     const discriminator::Model model = discriminator::train(train, trained, settings);
@@ -258,9 +294,11 @@ std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& know
     run.false_reject_calibrated = fr[1] / static_cast<double>(test.size());
     if (log) {
       char buf[256];
-      std::snprintf(buf, sizeof buf, "open set, %s left out (subject %s held out): unknown rejected %.2f, known rejected %.2f (calibrated)",
-                    run.left_out.c_str(), run.held_out_subject.c_str(), run.unknown_reject_calibrated,
-                    run.false_reject_calibrated);
+      std::snprintf(
+          buf, sizeof buf,
+          "open set, %s left out (subject %s held out): unknown rejected %.2f, known rejected %.2f (calibrated)",
+          run.left_out.c_str(), run.held_out_subject.c_str(), run.unknown_reject_calibrated,
+          run.false_reject_calibrated);
       log(buf);
     }
     out.push_back(run);
@@ -307,7 +345,8 @@ std::string report_json(const DiscriminatorReport& r) {
                  {"per_style", per_style},
                  {"confusion", m.confusion},
                  {"false_reject", mean(m.false_reject)},
-                 {"unknown_reject", m.unknown_reject.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean(m.unknown_reject))}};
+                 {"unknown_reject",
+                  m.unknown_reject.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean(m.unknown_reject))}};
   }
   if (!r.open_set.empty()) {
     nlohmann::json runs = nlohmann::json::array();
@@ -336,11 +375,13 @@ std::string report_json(const DiscriminatorReport& r) {
 
 std::string decisions_csv(const std::vector<Decision>& ds) {
   std::string out =
-      "split,file,style,known,nearest,distance,agreement,novelty,novelty_limit,accepted,style_distances,style_vote_shares\n";
+      "split,file,style,known,nearest,distance,agreement,novelty,novelty_limit,accepted,style_distances,style_vote_"
+      "shares\n";
   char buf[160];
   for (const Decision& d : ds) {
-    std::snprintf(buf, sizeof buf, ",%s,%s,%.6f,%.4f,%.6f,%.6f,%s,", d.known ? "yes" : "no", csv_quoted(d.nearest).c_str(), d.distance,
-                  d.agreement, d.novelty, d.novelty_limit, d.accepted ? "yes" : "no");
+    std::snprintf(buf, sizeof buf, ",%s,%s,%.6f,%.4f,%.6f,%.6f,%s,", d.known ? "yes" : "no",
+                  csv_quoted(d.nearest).c_str(), d.distance, d.agreement, d.novelty, d.novelty_limit,
+                  d.accepted ? "yes" : "no");
     out += csv_quoted(d.split) + "," + csv_quoted(d.file) + "," + csv_quoted(d.truth) + buf;
     // "style:value;..." in the model's style order.
     auto listing = [&](const std::vector<double>& v, const char* fmt) {

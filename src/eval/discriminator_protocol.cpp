@@ -24,7 +24,8 @@ bool contains(const std::vector<std::string>& list, const std::string& item) {
 // when fewer than kCmuMinStylesForLoso styles qualify.
 std::optional<DiscriminatorReport> leave_one_subject_out_report(const std::vector<DatasetClip>& known,
                                                                 const std::vector<std::string>& styles,
-                                                                const discriminator::Settings& settings, const Log& log) {
+                                                                const discriminator::Settings& settings,
+                                                                const Log& log) {
   std::map<std::string, std::set<std::string>> subjects_of;
   for (const auto& c : known) subjects_of[c.row->style].insert(c.row->subject);
   std::vector<std::string> multi;
@@ -46,8 +47,8 @@ std::optional<DiscriminatorReport> leave_one_subject_out_report(const std::vecto
 
 }  // namespace
 
-DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest, const DiscriminatorProtocolSettings& settings,
-                                                       const Log& log) {
+DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest,
+                                                       const DiscriminatorProtocolSettings& settings, const Log& log) {
   const Dataset dataset = settings.dataset;
   const std::vector<std::string>& styles = known_styles(dataset);
   DatasetFilter filter;
@@ -57,14 +58,16 @@ DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest,
   std::vector<DatasetClip> known, unknown;
   for (auto& c : load_dataset(manifest, manifest.root, filter))
     (contains(styles, c.row->style) ? known : unknown).push_back(std::move(c));
-  const std::vector<Split> splits = dataset == Dataset::cmu ? random_splits(known, styles, settings.repeats, settings.seed)
-                                                            : leave_one_subject_out(known, hdm05_actors());
+  const std::vector<Split> splits = dataset == Dataset::cmu
+                                        ? random_splits(known, styles, settings.repeats, settings.seed)
+                                        : leave_one_subject_out(known, hdm05_actors());
   DiscriminatorProtocolResult result;
   DiscriminatorReport& report = result.report;
   report = evaluate_discriminator(known, unknown, styles, splits, settings.discriminator, log);
   report.dataset = dataset_name(dataset);
   if (dataset == Dataset::hdm05)
-    report.open_set = leave_one_style_out(known, styles, hdm05_actors(), settings.discriminator, log, &report.decisions);
+    report.open_set =
+        leave_one_style_out(known, styles, hdm05_actors(), settings.discriminator, log, &report.decisions);
   if (dataset == Dataset::cmu) {
     result.leave_one_subject_out = leave_one_subject_out_report(known, styles, settings.discriminator, log);
     if (result.leave_one_subject_out) {
@@ -78,7 +81,8 @@ DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest,
 std::string DiscriminatorProtocolResult::summary_json() const {
   nlohmann::json summary = nlohmann::json::parse(report_json(report));
   summary["what_the_splits_measure"] = what_the_splits_measure(dataset_from_name(report.dataset));
-  if (leave_one_subject_out) summary["leave_one_subject_out"] = nlohmann::json::parse(report_json(*leave_one_subject_out));
+  if (leave_one_subject_out)
+    summary["leave_one_subject_out"] = nlohmann::json::parse(report_json(*leave_one_subject_out));
   return summary.dump(2) + "\n";
 }
 
@@ -119,8 +123,10 @@ std::string crucial_joints_csv(const discriminator::Model& model) {
     const std::string& channel = model.channels[c];
     const std::string joint = channel.substr(0, channel.find('.'));
     const bool crucial = contains(model.crucial_joints, joint);
-    table += joint + "," + channel.substr(channel.find('.') + 1) + "," + std::to_string(model.diagnostics.channel_accuracy[c]) + "," +
-             (out_of_fold ? std::to_string(model.diagnostics.channel_accuracy_oof[c]) + "," : "") + (crucial ? "yes" : "no") + "\n";
+    table += joint + "," + channel.substr(channel.find('.') + 1) + "," +
+             std::to_string(model.diagnostics.channel_accuracy[c]) + "," +
+             (out_of_fold ? std::to_string(model.diagnostics.channel_accuracy_oof[c]) + "," : "") +
+             (crucial ? "yes" : "no") + "\n";
   }
   return table;
 }
@@ -138,7 +144,8 @@ bool write_discriminator_protocol(const DiscriminatorProtocolResult& result, con
   for (const auto& m : report.methods) {
     write_file_atomic(dir + "/confusion_" + m.name + ".csv", confusion_csv(report, m));
     figures = plot_confusion(dir + "/confusion_" + m.name + ".png", report.styles, columns, m.confusion,
-                             report.dataset + ": " + m.name + " (rows sum to 1)") && figures;
+                             report.dataset + ": " + m.name + " (rows sum to 1)") &&
+              figures;
   }
   const discriminator::Model& model = report.first_model;
   write_file_atomic(dir + "/crucial_joints.csv", crucial_joints_csv(model));
@@ -153,11 +160,13 @@ bool write_discriminator_protocol(const DiscriminatorProtocolResult& result, con
       for (std::size_t c = 0; c < model.channels.size(); ++c)
         if (model.channels[c].rfind(bone_prefix, 0) == 0) {
           labels.push_back(style + " " + model.channels[c]);
-          curves.push_back(model.template_of(model.first_set(static_cast<int>(found - model.styles.begin())), static_cast<int>(c)));
+          curves.push_back(
+              model.template_of(model.first_set(static_cast<int>(found - model.styles.begin())), static_cast<int>(c)));
         }
     }
     figures = plot_curves(dir + "/templates_" + kTemplateFigureBone + ".png", labels, curves,
-                          "mean templates of rhumerus, run/jog vs walk (normalised)", "normalised angle") && figures;
+                          "mean templates of rhumerus, run/jog vs walk (normalised)", "normalised angle") &&
+              figures;
   }
   return figures;
 }

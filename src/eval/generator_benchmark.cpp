@@ -13,7 +13,8 @@ BenchmarkModelSettings benchmark_model_settings(generator::Preset preset) {
   return benchmark_model_settings(generator::Settings::preset(preset));
 }
 
-std::vector<float> benchmark_features(const double* rows, int frames, int values, const std::vector<BenchmarkChannel>& channels) {
+std::vector<float> benchmark_features(const double* rows, int frames, int values,
+                                      const std::vector<BenchmarkChannel>& channels) {
   const std::size_t width = channels.size();
   std::vector<float> out(static_cast<std::size_t>(frames) * width);
   auto value = [&](int frame, int dim) { return rows[static_cast<std::ptrdiff_t>(frame) * values + dim]; };
@@ -56,7 +57,9 @@ std::vector<BenchmarkChannel> benchmark_channels(const std::vector<int>& dims, b
   return channels;
 }
 
-std::string channel_name(const BenchmarkChannel& channel) { return (channel.velocity ? "v" : "d") + std::to_string(channel.dim); }
+std::string channel_name(const BenchmarkChannel& channel) {
+  return (channel.velocity ? "v" : "d") + std::to_string(channel.dim);
+}
 
 std::vector<BenchmarkChannel> channels_of(const generator::Model& model, const std::string& model_file) {
   std::vector<BenchmarkChannel> channels;
@@ -86,8 +89,9 @@ BenchmarkSeries load_benchmark_series(const std::string& data, const BenchmarkMo
   BenchmarkSeries out;
   out.files = files.size();
   for (const auto& f : files)
-    out.series.push_back({f.path, Clip(nullptr, names, 25.0, benchmark_features(f.seq.row(0), f.seq.frames, values, channels),
-                                       AngleUnit::radians)});
+    out.series.push_back(
+        {f.path, Clip(nullptr, names, 25.0, benchmark_features(f.seq.row(0), f.seq.frames, values, channels),
+                      AngleUnit::radians)});
   return out;
 }
 
@@ -96,7 +100,8 @@ generator::Model train_benchmark_model(const BenchmarkSeries& series, const Benc
   return generator::train_series(series.series, "cmu-mocap", settings.generator, report, progress);
 }
 
-Predictor benchmark_predictor(const generator::Model& model, const std::vector<BenchmarkChannel>& channels, float clamp_margin) {
+Predictor benchmark_predictor(const generator::Model& model, const std::vector<BenchmarkChannel>& channels,
+                              float clamp_margin) {
   const int width = static_cast<int>(channels.size());
   return [&model, channels, width, clamp_margin](const double* observed, int values) {
     for (const BenchmarkChannel& c : channels)
@@ -107,7 +112,8 @@ Predictor benchmark_predictor(const generator::Model& model, const std::vector<B
     for (int t = 0; t < kPredicted; ++t)
       for (int k = 0; k < width; ++k) {
         const BenchmarkChannel& c = channels[static_cast<std::size_t>(k)];
-        if (!c.velocity) out[static_cast<std::size_t>(t * values + c.dim)] = predicted[static_cast<std::size_t>(t * width + k)];
+        if (!c.velocity)
+          out[static_cast<std::size_t>(t * values + c.dim)] = predicted[static_cast<std::size_t>(t * width + k)];
       }
     return out;
   };

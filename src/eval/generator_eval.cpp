@@ -20,10 +20,12 @@ double wrap180(double d) { return std::remainder(d, 360.0); }
 // `match` frames (rotations) are closest to the seed's last `match` frames,
 // continued for `h` frames; rotations copied (shifted by whole turns to join
 // the seed), root motion copied as displacement from the seed's end.
-Clip nearest_neighbour(const Clip& seed, const ManifestRow* self, const std::vector<DatasetClip>& db, int match, int h) {
+Clip nearest_neighbour(const Clip& seed, const ManifestRow* self, const std::vector<DatasetClip>& db, int match,
+                       int h) {
   const int C = seed.channels();
   std::vector<char> rot(static_cast<std::size_t>(C));
-  for (int c = 0; c < C; ++c) rot[static_cast<std::size_t>(c)] = is_rotation_channel(seed.channel_names()[static_cast<std::size_t>(c)]);
+  for (int c = 0; c < C; ++c)
+    rot[static_cast<std::size_t>(c)] = is_rotation_channel(seed.channel_names()[static_cast<std::size_t>(c)]);
   const int s0 = seed.frames() - match;
   double best = std::numeric_limits<double>::infinity();
   const Clip* best_clip = nullptr;
@@ -88,7 +90,8 @@ std::vector<double> normalised_scales(const generator::Model& model, const Clip&
   return scale;
 }
 
-GeneratorEvalClips split_generator_eval_clips(const std::vector<DatasetClip>& clips, const std::vector<std::string>& trials,
+GeneratorEvalClips split_generator_eval_clips(const std::vector<DatasetClip>& clips,
+                                              const std::vector<std::string>& trials,
                                               const std::vector<std::string>& database_trials) {
   auto listed = [](const std::vector<std::string>& list, const ManifestRow& row) {
     return std::find(list.begin(), list.end(), trial_id(row)) != list.end();
@@ -110,7 +113,8 @@ GeneratorReport evaluate_generator(const generator::Model& model, const std::vec
   rep.horizons = s.horizons;
   rep.clips_used.assign(s.horizons.size(), 0);
   for (int m = 0; m < kMethodCount; ++m)
-    rep.methods.push_back({kMethods[m], std::vector<double>(s.horizons.size(), 0.0), std::vector<double>(s.horizons.size(), 0.0)});
+    rep.methods.push_back(
+        {kMethods[m], std::vector<double>(s.horizons.size(), 0.0), std::vector<double>(s.horizons.size(), 0.0)});
   const int hmax = *std::max_element(s.horizons.begin(), s.horizons.end());
   for (const DatasetClip& dc : test) {
     const Clip& clip = dc.clip;
@@ -127,7 +131,8 @@ GeneratorReport evaluate_generator(const generator::Model& model, const std::vec
     Clip zv = Clip::zeros(clip.skeleton(), clip.fps(), h_avail), cv = zv, sm = zv;
     std::vector<double> mean(static_cast<std::size_t>(C), 0.0);
     for (int f = 0; f < s.seed_frames; ++f)
-      for (int c = 0; c < C; ++c) mean[static_cast<std::size_t>(c)] += seed.at(f, c) / static_cast<double>(s.seed_frames);
+      for (int c = 0; c < C; ++c)
+        mean[static_cast<std::size_t>(c)] += seed.at(f, c) / static_cast<double>(s.seed_frames);
     for (int f = 0; f < h_avail; ++f)
       for (int c = 0; c < C; ++c) {
         const double a = seed.at(last, c), b = seed.at(std::max(0, last - 1), c);
@@ -208,7 +213,8 @@ std::string generator_report_json(const GeneratorReport& r) {
   for (const ClipErrors& c : r.clips) {
     nlohmann::json e = {{"clip", c.clip}, {"horizons", c.horizons}};
     for (int m = 0; m < kMethodCount; ++m)
-      e[kMethods[m]] = {{"mse", c.mse[static_cast<std::size_t>(m)]}, {"rmse_deg", c.rmse_deg[static_cast<std::size_t>(m)]}};
+      e[kMethods[m]] = {{"mse", c.mse[static_cast<std::size_t>(m)]},
+                        {"rmse_deg", c.rmse_deg[static_cast<std::size_t>(m)]}};
     clips.push_back(e);
   }
   j["per_clip"] = clips;

@@ -99,7 +99,9 @@ ReconstructionReport reconstruct(const generator::Model& model, const std::vecto
       ++cr.frames;
     }
     for (int c = 0; c < C; ++c)
-      if (cr.frames > 0) cr.ss_tot += tsq[static_cast<std::size_t>(c)] - tsum[static_cast<std::size_t>(c)] * tsum[static_cast<std::size_t>(c)] / cr.frames;
+      if (cr.frames > 0)
+        cr.ss_tot += tsq[static_cast<std::size_t>(c)] -
+                     tsum[static_cast<std::size_t>(c)] * tsum[static_cast<std::size_t>(c)] / cr.frames;
     cr.mse = sum_mse / std::max(1, cr.frames);
     cr.rmse_deg = sum_rmse / std::max(1, cr.frames);
     res += cr.ss_res;
@@ -123,7 +125,10 @@ std::string reconstruction_json(const ReconstructionReport& r) {
   j["r2"] = num(r.r2);
   nlohmann::json clips = nlohmann::json::array();
   for (const auto& c : r.clips) {
-    nlohmann::json e = {{"clip", c.clip}, {"frames", c.frames}, {"mse", c.mse}, {"rmse_deg", c.rmse_deg},
+    nlohmann::json e = {{"clip", c.clip},
+                        {"frames", c.frames},
+                        {"mse", c.mse},
+                        {"rmse_deg", c.rmse_deg},
                         {"r2", c.ss_tot > 0 ? num(1.0 - c.ss_res / c.ss_tot) : nlohmann::json(nullptr)}};
     if (!c.actual.empty()) e["curve"] = {{"predicted", c.predicted}, {"actual", c.actual}};
     clips.push_back(e);
@@ -168,8 +173,8 @@ RepairReport repair_experiment(const generator::Model& model, const std::vector<
         const int first = std::uniform_int_distribution<int>(s.context, hi)(rng);
         const int last = first + cell.gap - 1;
         const std::vector<int> chans = bone_channels(clip, bones);
-        const Clip fills[3] = {generator::repair(model, clip, bones, first, last), repair_linear(clip, bones, first, last),
-                               repair_cubic(clip, bones, first, last)};
+        const Clip fills[3] = {generator::repair(model, clip, bones, first, last),
+                               repair_linear(clip, bones, first, last), repair_cubic(clip, bones, first, last)};
         double err[3] = {0, 0, 0};
         for (int m = 0; m < 3; ++m) {
           double sum = 0;
@@ -203,8 +208,12 @@ std::string repair_json(const RepairReport& r) {
   j["style"] = r.style;
   nlohmann::json cells = nlohmann::json::array();
   for (const auto& c : r.cells)
-    cells.push_back({{"gap", c.gap}, {"joints", c.joints}, {"cases", c.cases}, {"model", num(c.model)},
-                     {"linear", num(c.linear)}, {"cubic", num(c.cubic)}});
+    cells.push_back({{"gap", c.gap},
+                     {"joints", c.joints},
+                     {"cases", c.cases},
+                     {"model", num(c.model)},
+                     {"linear", num(c.linear)},
+                     {"cubic", num(c.cubic)}});
   j["cells"] = cells;
   return j.dump();
 }
@@ -263,7 +272,8 @@ TransitionReport transition_experiment(const generator::Bank& bank, const std::v
   }
   if (speeds.empty()) throw Error("no real clip of the transition's styles");
   std::sort(speeds.begin(), speeds.end());
-  rep.real_p99 = speeds[std::min(speeds.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(speeds.size())))];
+  rep.real_p99 =
+      speeds[std::min(speeds.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(speeds.size())))];
   int seams = 0, within = 0, naive_within = 0;
   for (const DatasetClip& dc : seeds) {
     if (dc.clip.frames() < s.seed_frames) continue;

@@ -47,11 +47,13 @@ bool plot_confusion(const std::string& png, const std::vector<std::string>& rows
   for (std::size_t c = 0; c < cols.size(); ++c) xt += (c ? ", " : "") + quoted(cols[c]) + " " + std::to_string(c);
   for (std::size_t r = 0; r < rows.size(); ++r) yt += (r ? ", " : "") + quoted(rows[r]) + " " + std::to_string(r);
   const std::string script =
-      "set terminal pngcairo noenhanced size 900,760 font 'sans,10'\nset output " + quoted(png) + "\nset title " + quoted(title) +
-      "\nset xlabel 'recognised as'\nset ylabel 'true style'\nset xtics (" + xt + ") rotate by 35 right\nset ytics (" + yt +
-      ")\nset yrange [" + std::to_string(rows.size()) + "-0.5:-0.5]\nset xrange [-0.5:" + std::to_string(cols.size()) +
+      "set terminal pngcairo noenhanced size 900,760 font 'sans,10'\nset output " + quoted(png) + "\nset title " +
+      quoted(title) + "\nset xlabel 'recognised as'\nset ylabel 'true style'\nset xtics (" + xt +
+      ") rotate by 35 right\nset ytics (" + yt + ")\nset yrange [" + std::to_string(rows.size()) +
+      "-0.5:-0.5]\nset xrange [-0.5:" + std::to_string(cols.size()) +
       "-0.5]\nset cbrange [0:1]\nset palette defined (0 'white', 1 '#08519c')\nunset key\n"
-      "plot " + quoted(base + ".tsv") + " using 1:2:3 with image, '' using 1:2:(sprintf('%.2f',$3)) with labels font 'sans,9'\n";
+      "plot " +
+      quoted(base + ".tsv") + " using 1:2:3 with image, '' using 1:2:(sprintf('%.2f',$3)) with labels font 'sans,9'\n";
   write_file_atomic(base + ".gp", script);
   return run_gnuplot(base + ".gp");
 }
@@ -72,16 +74,18 @@ bool plot_curves(const std::string& png, const std::vector<std::string>& labels,
   write_file_atomic(base + ".tsv", data);
   std::string plot = "plot ";
   for (std::size_t k = 0; k < labels.size(); ++k)
-    plot += (k ? ", " : "") + quoted(base + ".tsv") + " using 1:" + std::to_string(k + 2) + " with lines lw 2 title " + quoted(labels[k]);
-  const std::string script = "set terminal pngcairo noenhanced size 900,500 font 'sans,10'\nset output " + quoted(png) + "\nset title " +
-                             quoted(title) + "\nset xlabel 'frame (120 fps)'\nset ylabel " + quoted(ylabel) +
-                             "\nset key top right\nset grid\n" + plot + "\n";
+    plot += (k ? ", " : "") + quoted(base + ".tsv") + " using 1:" + std::to_string(k + 2) + " with lines lw 2 title " +
+            quoted(labels[k]);
+  const std::string script = "set terminal pngcairo noenhanced size 900,500 font 'sans,10'\nset output " + quoted(png) +
+                             "\nset title " + quoted(title) + "\nset xlabel 'frame (120 fps)'\nset ylabel " +
+                             quoted(ylabel) + "\nset key top right\nset grid\n" + plot + "\n";
   write_file_atomic(base + ".gp", script);
   return run_gnuplot(base + ".gp");
 }
 
-bool plot_bars(const std::string& png, const std::vector<std::string>& categories, const std::vector<std::string>& series,
-               const std::vector<std::vector<double>>& values, const std::string& title, const std::string& ylabel) {
+bool plot_bars(const std::string& png, const std::vector<std::string>& categories,
+               const std::vector<std::string>& series, const std::vector<std::vector<double>>& values,
+               const std::string& title, const std::string& ylabel) {
   const std::string base = stem(png);
   std::string data = "category";
   for (const std::string& l : series) data += "\t" + l;
@@ -89,17 +93,21 @@ bool plot_bars(const std::string& png, const std::vector<std::string>& categorie
   for (std::size_t c = 0; c < categories.size(); ++c) {
     data += quoted(categories[c]);
     for (std::size_t k = 0; k < series.size(); ++k)
-      data += "\t" + (c < values[k].size() && std::isfinite(values[k][c]) ? std::to_string(values[k][c]) : std::string("NaN"));
+      data += "\t" +
+              (c < values[k].size() && std::isfinite(values[k][c]) ? std::to_string(values[k][c]) : std::string("NaN"));
     data += "\n";
   }
   write_file_atomic(base + ".tsv", data);
   std::string plot = "plot ";
   for (std::size_t k = 0; k < series.size(); ++k)
-    plot += (k ? ", " : "") + quoted(base + ".tsv") + " skip 1 using " + std::to_string(k + 2) + (k == 0 ? ":xtic(1)" : "") + " title " + quoted(series[k]);
-  const std::string script = "set terminal pngcairo noenhanced size 900,500 font 'sans,10'\nset output " + quoted(png) + "\nset title " +
-                             quoted(title) + "\nset ylabel " + quoted(ylabel) +
-                             "\nset style data histogram\nset style histogram cluster gap 1\nset style fill solid 0.8 border -1\n"
-                             "set datafile separator '\\t'\nset yrange [0:105]\nset key outside bottom center horizontal\nset grid ytics\n" + plot + "\n";
+    plot += (k ? ", " : "") + quoted(base + ".tsv") + " skip 1 using " + std::to_string(k + 2) +
+            (k == 0 ? ":xtic(1)" : "") + " title " + quoted(series[k]);
+  const std::string script =
+      "set terminal pngcairo noenhanced size 900,500 font 'sans,10'\nset output " + quoted(png) + "\nset title " +
+      quoted(title) + "\nset ylabel " + quoted(ylabel) +
+      "\nset style data histogram\nset style histogram cluster gap 1\nset style fill solid 0.8 border -1\n"
+      "set datafile separator '\\t'\nset yrange [0:105]\nset key outside bottom center horizontal\nset grid ytics\n" +
+      plot + "\n";
   write_file_atomic(base + ".gp", script);
   return run_gnuplot(base + ".gp");
 }

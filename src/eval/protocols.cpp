@@ -26,7 +26,7 @@ const std::vector<std::string>& cmu_styles() {
 }
 
 const std::vector<std::string>& hdm05_styles() {
-  static const std::vector<std::string> styles = {"deposit", "elbow", "grab", "hop", "jog",
+  static const std::vector<std::string> styles = {"deposit", "elbow",  "grab",  "hop",   "jog",
                                                   "lie",     "rotate", "sneak", "squat", "throw"};
   return styles;
 }
@@ -41,9 +41,11 @@ const std::vector<std::string>& hdm05_actors() {
 const char* what_the_splits_measure(Dataset d) {
   return d == Dataset::cmu
              ? "random 70/30 splits by trial within each style; CMU styles are tied to subjects (11 of 13 walks are "
-               "subject 35, run only 09, forward jump only 91), so these mostly measure new trials of known performers; "
+               "subject 35, run only 09, forward jump only 91), so these mostly measure new trials of known "
+               "performers; "
                "leave_one_subject_out measures new performers on the styles that have two or more subjects"
-             : "leave-one-actor-out over bd, bk, dg, mm: new performers; open_set leaves each class out of training in turn";
+             : "leave-one-actor-out over bd, bk, dg, mm: new performers; open_set leaves each class out of training in "
+               "turn";
 }
 
 const std::vector<std::string>& template_figure_styles() {

@@ -177,7 +177,8 @@ void Normalizer::fit(const std::vector<const Clip*>& clips) {
 }
 
 void Normalizer::apply(Clip& clip) const {
-  if (static_cast<std::size_t>(clip.channels()) != min.size()) throw Error("feature layout does not match the normaliser");
+  if (static_cast<std::size_t>(clip.channels()) != min.size())
+    throw Error("feature layout does not match the normaliser");
   for (int f = 0; f < clip.frames(); ++f) {
     float* row = clip.row(f);
     for (std::size_t k = 0; k < min.size(); ++k) {
@@ -220,7 +221,8 @@ RootHeading::RootHeading(const Skeleton& skeleton) : convention_(skeleton.conven
     ++n;
   }
   if (n != 3 || axis_[0] == axis_[1] || axis_[1] == axis_[2] || axis_[0] == axis_[2])
-    throw Error("the root '" + root.name + "' needs three rotational DOF about different axes for heading-relative features");
+    throw Error("the root '" + root.name +
+                "' needs three rotational DOF about different axes for heading-relative features");
   if (convention_ == Convention::acclaim) {
     c_ = root.axis_matrix;
     c_inv_ = root.axis_matrix_inv;
@@ -233,7 +235,8 @@ std::array<double, 3> RootHeading::split(const float* row, AngleUnit unit, doubl
   // channel is the leftmost factor.
   Mat3 r = Mat3::identity();
   for (int k = 0; k < 3; ++k) {
-    const Mat3 a = axis_rotation(axis_[static_cast<std::size_t>(k)], row[channel_[static_cast<std::size_t>(k)]] * to_rad);
+    const Mat3 a =
+        axis_rotation(axis_[static_cast<std::size_t>(k)], row[channel_[static_cast<std::size_t>(k)]] * to_rad);
     r = convention_ == Convention::acclaim ? a * r : r * a;
   }
   const Mat3 g = convention_ == Convention::acclaim ? c_ * r * c_inv_ : r;
@@ -242,7 +245,8 @@ std::array<double, 3> RootHeading::split(const float* row, AngleUnit unit, doubl
 
 void RootHeading::compose(const std::array<double, 3>& hpr, float* row, AngleUnit unit) const {
   const double to_deg = unit == AngleUnit::degrees ? 1.0 : rad2deg(1.0);
-  const Mat3 g = axis_rotation(1, deg2rad(hpr[0])) * axis_rotation(0, deg2rad(hpr[1])) * axis_rotation(2, deg2rad(hpr[2]));
+  const Mat3 g =
+      axis_rotation(1, deg2rad(hpr[0])) * axis_rotation(0, deg2rad(hpr[1])) * axis_rotation(2, deg2rad(hpr[2]));
   const Mat3 r = convention_ == Convention::acclaim ? c_inv_ * g * c_ : g;
   // Euler order of the factors, leftmost first.
   std::array<int, 3> axes = axis_, ch = channel_;
@@ -253,7 +257,8 @@ void RootHeading::compose(const std::array<double, 3>& hpr, float* row, AngleUni
   std::array<double, 3> near;
   for (int k = 0; k < 3; ++k) near[static_cast<std::size_t>(k)] = row[ch[static_cast<std::size_t>(k)]] * to_deg;
   const std::array<double, 3> e = euler_from_matrix(r, axes, near);
-  for (int k = 0; k < 3; ++k) row[ch[static_cast<std::size_t>(k)]] = static_cast<float>(e[static_cast<std::size_t>(k)] / to_deg);
+  for (int k = 0; k < 3; ++k)
+    row[ch[static_cast<std::size_t>(k)]] = static_cast<float>(e[static_cast<std::size_t>(k)] / to_deg);
 }
 
 }  // namespace motiongen::features

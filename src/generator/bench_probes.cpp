@@ -5,8 +5,9 @@
 namespace motiongen::generator {
 
 struct TrainingStepProbe::State {
-  State(const Settings& settings, int features) : net(features, settings),
-      optimizer(net->parameters(), torch::optim::AdamOptions(settings.lr).weight_decay(settings.weight_decay)) {}
+  State(const Settings& settings, int features)
+      : net(features, settings),
+        optimizer(net->parameters(), torch::optim::AdamOptions(settings.lr).weight_decay(settings.weight_decay)) {}
   Net net;
   torch::optim::Adam optimizer;
   torch::Tensor x, y;

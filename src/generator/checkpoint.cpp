@@ -30,7 +30,8 @@ std::vector<torch::Tensor> tensors_from_json(const nlohmann::json& j, const std:
   std::vector<torch::Tensor> out;
   for (std::size_t i = 0; i < like.size(); ++i) {
     const auto v = j[i].get<std::vector<float>>();
-    if (static_cast<long>(v.size()) != like[i].numel()) throw Error("checkpoint was made with another model size", path);
+    if (static_cast<long>(v.size()) != like[i].numel())
+      throw Error("checkpoint was made with another model size", path);
     out.push_back(torch::from_blob(const_cast<float*>(v.data()), like[i].sizes(), torch::kFloat).clone());
   }
   return out;
@@ -70,7 +71,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& state, Net& net
   rs << state.rng;
   j["rng"] = rs.str();
   const torch::Tensor st = at::detail::getDefaultCPUGenerator().get_state();
-  j["torch_rng"] = nlohmann::json::binary(std::vector<std::uint8_t>(st.data_ptr<std::uint8_t>(), st.data_ptr<std::uint8_t>() + st.numel()));
+  j["torch_rng"] = nlohmann::json::binary(
+      std::vector<std::uint8_t>(st.data_ptr<std::uint8_t>(), st.data_ptr<std::uint8_t>() + st.numel()));
   j["order"] = state.order;
   j["best"] = tensors_json(state.best);
   j["ema"] = state.average.decay;

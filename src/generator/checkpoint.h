@@ -22,9 +22,9 @@ struct Checkpoint {
   double best_loss = std::numeric_limits<double>::infinity();
   int best_epoch = 0;
   std::vector<EpochReport> epochs;
-  std::mt19937 rng;                  // the validation split's and every epoch's shuffle
-  std::vector<int> order;            // the training windows in the last shuffle's order
-  std::vector<torch::Tensor> best;   // the best epoch's weights
+  std::mt19937 rng;                 // the validation split's and every epoch's shuffle
+  std::vector<int> order;           // the training windows in the last shuffle's order
+  std::vector<torch::Tensor> best;  // the best epoch's weights
   WeightAverage average;
 };
 

@@ -52,7 +52,8 @@ float sigmoid(float v) { return 1.0f / (1.0f + std::exp(-v)); }
 FastNet::FastNet(int features, int hidden, const std::vector<LayerWeights>& layers, const float* dense_weight,
                  const float* dense_bias, bool residual, bool relu)
     : features_(features), hidden_(hidden), residual_(residual), relu_(relu) {
-  if (features < 1 || hidden < 1 || layers.empty()) throw Error("FastNet: features, hidden units and layers must be positive");
+  if (features < 1 || hidden < 1 || layers.empty())
+    throw Error("FastNet: features, hidden units and layers must be positive");
   const int G = 3 * hidden;
   for (std::size_t l = 0; l < layers.size(); ++l) {
     const LayerWeights& w = layers[l];

@@ -36,8 +36,8 @@ class FastNet {
 
   // Per-sequence state: the hidden state of every layer plus scratch.
   struct State {
-    std::vector<float> h;        // layers x H
-    std::vector<float> gi, gh;   // 3H each
+    std::vector<float> h;       // layers x H
+    std::vector<float> gi, gh;  // 3H each
   };
   State make_state() const;      // zero hidden state (a fresh sequence)
   static void reset(State& st);  // back to the zero hidden state

@@ -69,7 +69,8 @@ Clip features_of(const Clip& clip, RootFrame root, double heading_seconds, std::
     const double alpha = heading_alpha(clip.fps(), heading_seconds);
     std::vector<std::array<double, 3>> hpr(static_cast<std::size_t>(clip.frames()));
     for (int f = 0; f < clip.frames(); ++f)
-      hpr[static_cast<std::size_t>(f)] = split.split(clip.row(f), clip.angle_unit(), f ? hpr[static_cast<std::size_t>(f - 1)][0] : 0.0);
+      hpr[static_cast<std::size_t>(f)] =
+          split.split(clip.row(f), clip.angle_unit(), f ? hpr[static_cast<std::size_t>(f - 1)][0] : 0.0);
     if (mean_before) mean_before->resize(static_cast<std::size_t>(clip.frames()));
     double mean = hpr[0][0];
     for (int f = 0; f < clip.frames(); ++f) {

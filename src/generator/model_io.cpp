@@ -50,14 +50,29 @@ void Model::save(const std::string& path) const {
   const Impl& m = *impl_;
   const Settings& s = m.settings;
   nlohmann::json j;
-  j["settings"] = {{"arch", arch_name(s.arch)}, {"layers", s.layers}, {"hidden", s.hidden}, {"dropout", s.dropout},
-                   {"window", s.window}, {"rate_step", s.rate_step}, {"rollout", s.rollout},
-                   {"relative_to_seed_mean", s.relative_to_seed_mean}, {"relu_output", s.relu_output},
-                   {"clip_grad", s.clip_grad}, {"epochs", s.epochs}, {"batch", s.batch}, {"lr", s.lr},
-                   {"weight_decay", s.weight_decay}, {"seed", s.seed}, {"window_stride", s.window_stride},
-                   {"uniform_scale", s.uniform_scale}, {"zero_init_output", s.zero_init_output},
-                   {"root", root_frame_name(s.root)}, {"tempo", s.tempo}, {"mirror", s.mirror},
-                   {"heading_seconds", s.heading_seconds}, {"ema", s.ema}};
+  j["settings"] = {{"arch", arch_name(s.arch)},
+                   {"layers", s.layers},
+                   {"hidden", s.hidden},
+                   {"dropout", s.dropout},
+                   {"window", s.window},
+                   {"rate_step", s.rate_step},
+                   {"rollout", s.rollout},
+                   {"relative_to_seed_mean", s.relative_to_seed_mean},
+                   {"relu_output", s.relu_output},
+                   {"clip_grad", s.clip_grad},
+                   {"epochs", s.epochs},
+                   {"batch", s.batch},
+                   {"lr", s.lr},
+                   {"weight_decay", s.weight_decay},
+                   {"seed", s.seed},
+                   {"window_stride", s.window_stride},
+                   {"uniform_scale", s.uniform_scale},
+                   {"zero_init_output", s.zero_init_output},
+                   {"root", root_frame_name(s.root)},
+                   {"tempo", s.tempo},
+                   {"mirror", s.mirror},
+                   {"heading_seconds", s.heading_seconds},
+                   {"ema", s.ema}};
   j["style"] = m.style;
   j["fps"] = m.fps;
   j["features"] = m.names;
@@ -127,15 +142,18 @@ Model Model::load(const std::string& path) {
     m.net = Net(static_cast<int>(m.names.size()), s);
     auto named = m.net->named_parameters();
     const auto& params = j.at("parameters");
-    if (params.size() != named.size()) throw Error("generator model has " + std::to_string(params.size()) + " tensors, expected " +
-                                                   std::to_string(named.size()), path);
+    if (params.size() != named.size())
+      throw Error(
+          "generator model has " + std::to_string(params.size()) + " tensors, expected " + std::to_string(named.size()),
+          path);
     torch::NoGradGuard ng;
     for (const auto& p : params) {
       const std::string name = p.at("name").get<std::string>();
       torch::Tensor* t = named.find(name);
       if (!t) throw Error("generator model has an unknown tensor '" + name + "'", path);
       const auto data = p.at("data").get<std::vector<float>>();
-      if (static_cast<long>(data.size()) != t->numel()) throw Error("generator model tensor '" + name + "' has the wrong size", path);
+      if (static_cast<long>(data.size()) != t->numel())
+        throw Error("generator model tensor '" + name + "' has the wrong size", path);
       t->copy_(torch::from_blob(const_cast<float*>(data.data()), t->sizes(), torch::kFloat));
     }
   } catch (const nlohmann::json::exception& e) {

@@ -38,7 +38,8 @@ FastNet fast_net(Net& net, const Settings& s) {
   std::vector<FastNet::LayerWeights> layers;
   for (int l = 0; l < s.layers; ++l) {
     const std::string k = std::to_string(l);
-    layers.push_back({ptr("gru.weight_ih_l" + k), ptr("gru.weight_hh_l" + k), ptr("gru.bias_ih_l" + k), ptr("gru.bias_hh_l" + k)});
+    layers.push_back(
+        {ptr("gru.weight_ih_l" + k), ptr("gru.weight_hh_l" + k), ptr("gru.bias_ih_l" + k), ptr("gru.bias_hh_l" + k)});
   }
   const float* dw = ptr("dense.weight");
   const float* db = ptr("dense.bias");

@@ -21,11 +21,12 @@ namespace {
 // range, and clamping it into the range would pull it away from where the
 // seed is) after a normalised context of context_frames x features, predictions fed back in.
 // The libtorch reference.
-std::vector<float> rollout_libtorch(const Model::Impl& m, const float* context, int context_frames, int steps, float margin,
-                                    bool widen_to_context) {
+std::vector<float> rollout_libtorch(const Model::Impl& m, const float* context, int context_frames, int steps,
+                                    float margin, bool widen_to_context) {
   const int feature_count = static_cast<int>(m.names.size());
   torch::NoGradGuard ng;
-  torch::Tensor x = torch::from_blob(const_cast<float*>(context), {1, context_frames, feature_count}, torch::kFloat).clone();
+  torch::Tensor x =
+      torch::from_blob(const_cast<float*>(context), {1, context_frames, feature_count}, torch::kFloat).clone();
   torch::Tensor mean = m.settings.relative_to_seed_mean ? x.mean(1, true) : torch::zeros({1, 1, feature_count});
   std::vector<float> out(static_cast<std::size_t>(steps) * static_cast<std::size_t>(feature_count));
   torch::Tensor lo, hi;
@@ -37,10 +38,13 @@ std::vector<float> rollout_libtorch(const Model::Impl& m, const float* context, 
   for (int k = 0; k < steps; ++k) {
     // Back to absolute normalised values, kept inside the allowed range.
     torch::Tensor abs = y + mean.squeeze(1);
-    if (widen_to_context) abs = torch::max(torch::min(abs, hi), lo);
-    else if (std::isfinite(margin)) abs = abs.clamp(-margin, 1.0 + margin);
+    if (widen_to_context)
+      abs = torch::max(torch::min(abs, hi), lo);
+    else if (std::isfinite(margin))
+      abs = abs.clamp(-margin, 1.0 + margin);
     abs = abs.contiguous();
-    std::copy(abs.data_ptr<float>(), abs.data_ptr<float>() + feature_count, out.begin() + static_cast<std::ptrdiff_t>(k) * feature_count);
+    std::copy(abs.data_ptr<float>(), abs.data_ptr<float>() + feature_count,
+              out.begin() + static_cast<std::ptrdiff_t>(k) * feature_count);
     if (k + 1 == steps) break;
     auto next = m.net->forward((abs - mean.squeeze(1)).unsqueeze(1), h);
     y = next.first;
@@ -56,7 +60,8 @@ std::vector<float> rollout_fast(const Model::Impl& m, const float* context, int 
   const FastNet& net = m.fast;
   const std::size_t feature_count = m.names.size();
   const auto row = [&](int t) { return context + static_cast<std::size_t>(t) * feature_count; };
-  std::vector<float> mean(feature_count, 0.0f), lo(feature_count), hi(feature_count), in(feature_count), y(feature_count);
+  std::vector<float> mean(feature_count, 0.0f), lo(feature_count), hi(feature_count), in(feature_count),
+      y(feature_count);
   if (m.settings.relative_to_seed_mean)
     for (std::size_t c = 0; c < feature_count; ++c) {
       double sum = 0;
@@ -83,8 +88,10 @@ std::vector<float> rollout_fast(const Model::Impl& m, const float* context, int 
     float* abs = out.data() + static_cast<std::size_t>(k) * feature_count;
     for (std::size_t c = 0; c < feature_count; ++c) {
       float v = y[c] + mean[c];
-      if (widen_to_context) v = std::max(std::min(v, hi[c]), lo[c]);
-      else if (clamp) v = std::min(std::max(v, low), high);
+      if (widen_to_context)
+        v = std::max(std::min(v, hi[c]), lo[c]);
+      else if (clamp)
+        v = std::min(std::max(v, low), high);
       abs[c] = v;
     }
     if (k + 1 == steps) break;
@@ -95,9 +102,10 @@ std::vector<float> rollout_fast(const Model::Impl& m, const float* context, int 
 }
 
 // `steps` next frames on the model's inference path (see rollout_libtorch).
-std::vector<float> rollout(const Model::Impl& m, const float* context, int context_frames, int steps, float margin = 0.0f,
-                           bool widen_to_context = false) {
-  if (m.inference == Inference::libtorch || m.fast.empty()) return rollout_libtorch(m, context, context_frames, steps, margin, widen_to_context);
+std::vector<float> rollout(const Model::Impl& m, const float* context, int context_frames, int steps,
+                           float margin = 0.0f, bool widen_to_context = false) {
+  if (m.inference == Inference::libtorch || m.fast.empty())
+    return rollout_libtorch(m, context, context_frames, steps, margin, widen_to_context);
   return rollout_fast(m, context, context_frames, steps, margin, widen_to_context);
 }
 
@@ -121,7 +129,9 @@ Clip Model::generate(const Clip& seed, int frames) const {
   // made over the last 10 time constants of it (the first frame's weight is
   // then e^-10), at least the context_frames that feed the model; a long seed or a
   // style sequence does not recompute its whole history at every call.
-  const int history = heading ? std::max(context_frames, static_cast<int>(std::ceil(10.0 * s.heading_seconds * m.fps / step))) : context_frames;
+  const int history =
+      heading ? std::max(context_frames, static_cast<int>(std::ceil(10.0 * s.heading_seconds * m.fps / step)))
+              : context_frames;
   Clip ctx = subsample(seed, step, last - (std::min(history, last / step + 1) - 1) * step);
   std::vector<double> mean_before;
   double mean_after = 0;
@@ -163,7 +173,8 @@ Clip Model::generate(const Clip& seed, int frames) const {
   Clip result = Clip::zeros(seed.skeleton(), seed.fps(), frames);
   const int tx = seed.find_channel("root.tx"), ty = seed.find_channel("root.ty"), tz = seed.find_channel("root.tz");
   std::vector<int> map(static_cast<std::size_t>(result.channels()), -1);
-  for (int c = 0; c < result.channels(); ++c) map[static_cast<std::size_t>(c)] = gen.find_channel(result.channel_names()[static_cast<std::size_t>(c)]);
+  for (int c = 0; c < result.channels(); ++c)
+    map[static_cast<std::size_t>(c)] = gen.find_channel(result.channel_names()[static_cast<std::size_t>(c)]);
   double px = seed.at(last, tx), pz = seed.at(last, tz);
   // Heading: the root's angles composed from heading, pitch and roll, the
   // Euler solution nearest the previous frame's.
@@ -181,7 +192,9 @@ Clip Model::generate(const Clip& seed, int frames) const {
     if (heading) std::copy(previous.begin(), previous.end(), row);  // the root's angles continue the previous frame's
     for (int c = 0; c < result.channels(); ++c)
       if (map[static_cast<std::size_t>(c)] >= 0) row[c] = gen.at(g, map[static_cast<std::size_t>(c)]);
-    if (heading) split->compose({gen.at(g, offset) * unit, gen.at(g, pitch) * unit, gen.at(g, roll) * unit}, row, seed.angle_unit());
+    if (heading)
+      split->compose({gen.at(g, offset) * unit, gen.at(g, pitch) * unit, gen.at(g, roll) * unit}, row,
+                     seed.angle_unit());
     px += gen.at(g, vx) / step;
     pz += gen.at(g, vz) / step;
     row[tx] = static_cast<float>(px);
@@ -206,7 +219,8 @@ std::vector<float> Model::predict_series(const float* window, int frames, int st
   const int feature_count = static_cast<int>(m.names.size());
   const int context_frames = std::min(m.settings.model_window(), frames);
   const float* first = window + static_cast<std::ptrdiff_t>(frames - context_frames) * feature_count;
-  Clip ctx(nullptr, m.names, m.fps / m.settings.rate_step, std::vector<float>(first, first + static_cast<std::ptrdiff_t>(context_frames) * feature_count));
+  Clip ctx(nullptr, m.names, m.fps / m.settings.rate_step,
+           std::vector<float>(first, first + static_cast<std::ptrdiff_t>(context_frames) * feature_count));
   m.norm.apply(ctx);
   Clip pred(nullptr, m.names, ctx.fps(), rollout(m, ctx.data().data(), context_frames, steps, clamp_margin));
   m.norm.invert(pred);
@@ -215,17 +229,20 @@ std::vector<float> Model::predict_series(const float* window, int frames, int st
 
 std::vector<float> Model::next_frame(const std::vector<float>& window, int frames) const {
   const int feature_count = static_cast<int>(impl_->names.size());
-  if (static_cast<int>(window.size()) != frames * feature_count) throw Error("next_frame: input size does not match the features");
+  if (static_cast<int>(window.size()) != frames * feature_count)
+    throw Error("next_frame: input size does not match the features");
   if (impl_->inference == Inference::fast && !impl_->fast.empty()) {
     const FastNet& net = impl_->fast;
     FastNet::State st = net.make_state();
     std::vector<float> y(static_cast<std::size_t>(feature_count));
     for (int t = 0; t < frames; ++t)
-      net.step(window.data() + static_cast<std::ptrdiff_t>(t) * feature_count, st, t + 1 == frames ? y.data() : nullptr);
+      net.step(window.data() + static_cast<std::ptrdiff_t>(t) * feature_count, st,
+               t + 1 == frames ? y.data() : nullptr);
     return y;
   }
   torch::NoGradGuard ng;
-  torch::Tensor x = torch::from_blob(const_cast<float*>(window.data()), {1, frames, feature_count}, torch::kFloat).clone();
+  torch::Tensor x =
+      torch::from_blob(const_cast<float*>(window.data()), {1, frames, feature_count}, torch::kFloat).clone();
   const torch::Tensor y = impl_->net->forward(x, torch::Tensor()).first.contiguous();
   return std::vector<float>(y.data_ptr<float>(), y.data_ptr<float>() + feature_count);
 }

@@ -61,8 +61,8 @@ std::vector<TrainingSeries> clip_series(const std::vector<TrainingClip>& clips, 
         // Played `tempo` times as fast: the same frames taken as a clip at
         // fps * tempo, resampled back to fps.
         const Clip played = tempo == 1.0 ? *source
-                                         : resample(Clip(source->skeleton(), source->channel_names(), fps * tempo, source->data(),
-                                                         source->angle_unit()),
+                                         : resample(Clip(source->skeleton(), source->channel_names(), fps * tempo,
+                                                         source->data(), source->angle_unit()),
                                                     fps);
         for (int phase = 0; phase < s.rate_step; ++phase) {
           const Clip part = subsample(played, s.rate_step, phase);
@@ -79,7 +79,8 @@ std::vector<TrainingSeries> clip_series(const std::vector<TrainingClip>& clips, 
 
 // The world-frame root features' ranges over the training part of `world`
 // (all copies), for errors normalised like a world-frame model's.
-void set_reference_ranges(Model::Impl& m, const std::vector<TrainingSeries>& world, const std::vector<std::string>& val_clips) {
+void set_reference_ranges(Model::Impl& m, const std::vector<TrainingSeries>& world,
+                          const std::vector<std::string>& val_clips) {
   std::vector<const Clip*> ptrs;
   for (const TrainingSeries& w : world)
     if (std::find(val_clips.begin(), val_clips.end(), w.id) == val_clips.end()) ptrs.push_back(&w.features);
@@ -112,7 +113,8 @@ Split split_by_id(const std::vector<TrainingSeries>& series, std::mt19937& rng) 
     if (it == ids.end()) ids.push_back(series[i].id);
     if (series[i].features.channel_names() != series[0].features.channel_names())
       throw Error("training series with different feature layouts");
-    if (std::abs(series[i].features.fps() - series[0].features.fps()) > 1e-6) throw Error("training series at different frame rates");
+    if (std::abs(series[i].features.fps() - series[0].features.fps()) > 1e-6)
+      throw Error("training series at different frame rates");
   }
   std::vector<int> order(ids.size());
   std::iota(order.begin(), order.end(), 0);
@@ -170,8 +172,10 @@ torch::Tensor batch_tensor(const Windows& w, const std::vector<int>& pick, int l
   float* p = t.data_ptr<float>();
   for (std::size_t b = 0; b < pick.size(); ++b) {
     const auto [series, start] = w.starts[static_cast<std::size_t>(pick[b])];
-    const float* src = w.series[static_cast<std::size_t>(series)].data() + static_cast<std::size_t>(start) * static_cast<std::size_t>(feature_count);
-    std::copy(src, src + static_cast<std::size_t>(len) * static_cast<std::size_t>(feature_count), p + b * static_cast<std::size_t>(len) * static_cast<std::size_t>(feature_count));
+    const float* src = w.series[static_cast<std::size_t>(series)].data() +
+                       static_cast<std::size_t>(start) * static_cast<std::size_t>(feature_count);
+    std::copy(src, src + static_cast<std::size_t>(len) * static_cast<std::size_t>(feature_count),
+              p + b * static_cast<std::size_t>(len) * static_cast<std::size_t>(feature_count));
   }
   return t;
 }
@@ -209,7 +213,8 @@ Net make_net(int features, const Settings& s) {
 }
 
 // One pass over the training windows in a new shuffled order; the mean batch loss.
-double train_epoch(Net& net, torch::optim::Adam& opt, const Windows& tw, int features, const Settings& s, Checkpoint& state) {
+double train_epoch(Net& net, torch::optim::Adam& opt, const Windows& tw, int features, const Settings& s,
+                   Checkpoint& state) {
   const int len = s.model_window() + s.rollout;
   std::vector<int>& idx = state.order;
   net->train();
@@ -217,8 +222,9 @@ double train_epoch(Net& net, torch::optim::Adam& opt, const Windows& tw, int fea
   double sum = 0;
   int batches = 0;
   for (std::size_t b = 0; b < idx.size(); b += static_cast<std::size_t>(s.batch)) {
-    const std::vector<int> pick(idx.begin() + static_cast<std::ptrdiff_t>(b),
-                                idx.begin() + static_cast<std::ptrdiff_t>(std::min(idx.size(), b + static_cast<std::size_t>(s.batch))));
+    const std::vector<int> pick(
+        idx.begin() + static_cast<std::ptrdiff_t>(b),
+        idx.begin() + static_cast<std::ptrdiff_t>(std::min(idx.size(), b + static_cast<std::size_t>(s.batch))));
     opt.zero_grad();
     torch::Tensor loss = batch_loss(net, batch_tensor(tw, pick, len, features), s);
     loss.backward();
@@ -278,8 +284,8 @@ int resolve_rollout(const Settings& s, const std::vector<TrainingClip>& clips) {
   return rollout_for_room(room);
 }
 
-Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings, TrainReport* report,
-            const Progress& progress, const std::string& resume) {
+Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings,
+            TrainReport* report, const Progress& progress, const std::string& resume) {
   settings.validate();
   if (clips.empty()) throw Error("no training clips for style '" + style + "'");
   Settings s = settings;

@@ -15,7 +15,8 @@ void WeightAverage::update(Net& net) {
   auto params = net->parameters();
   ++steps;
   const double step_decay = std::min(decay, (1.0 + static_cast<double>(steps)) / (10.0 + static_cast<double>(steps)));
-  for (std::size_t i = 0; i < params.size(); ++i) tensors[i].mul_(step_decay).add_(params[i].detach(), 1.0 - step_decay);
+  for (std::size_t i = 0; i < params.size(); ++i)
+    tensors[i].mul_(step_decay).add_(params[i].detach(), 1.0 - step_decay);
 }
 
 void WeightAverage::swap_in(Net& net) {

@@ -17,12 +17,12 @@ struct FrameState {
   int seen = 0;
 };
 
-[[noreturn]] void incomplete(const Skeleton& sk, const std::vector<int>& stamp, int frame_index,
-                             const FrameState& fs, bool at_end, int last_line) {
+[[noreturn]] void incomplete(const Skeleton& sk, const std::vector<int>& stamp, int frame_index, const FrameState& fs,
+                             bool at_end, int last_line) {
   for (int b = 0; b < sk.bone_count(); ++b) {
     if (!sk.bone(b).dofs.empty() && stamp[static_cast<std::size_t>(b)] != frame_index) {
-      std::string why = "frame " + std::to_string(fs.number) + " is incomplete: no line for bone '" +
-                        sk.bone(b).name + "'";
+      std::string why =
+          "frame " + std::to_string(fs.number) + " is incomplete: no line for bone '" + sk.bone(b).name + "'";
       if (at_end) why += " (the file ends at line " + std::to_string(last_line) + ")";
       fail(fs.line, why);
     }
@@ -96,7 +96,8 @@ Clip parse_amc(std::string_view data, std::shared_ptr<const Skeleton> skeleton, 
     if (is_digit(first) || first == '-' || first == '+') {
       const std::string_view tok = text::trim(line.substr(p));
       long long n = 0;
-      if (!text::parse_int(tok, n)) fail(ln, "frame number " + text::quote(tok) + " is not an integer", static_cast<int>(p) + 1);
+      if (!text::parse_int(tok, n))
+        fail(ln, "frame number " + text::quote(tok) + " is not an integer", static_cast<int>(p) + 1);
       if (frame_index >= 0) {
         if (fs.seen != required) incomplete(sk, stamp, frame_index, fs, false, ln);
         if (n != fs.number + 1)
@@ -117,11 +118,14 @@ Clip parse_amc(std::string_view data, std::shared_ptr<const Skeleton> skeleton, 
     std::size_t e = p;
     while (e < line.size() && !text::is_space(line[e])) ++e;
     const std::string_view name = line.substr(p, e - p);
-    if (frame_index < 0) fail(ln, "bone data " + text::quote(name) + " before the first frame number", static_cast<int>(p) + 1);
+    if (frame_index < 0)
+      fail(ln, "bone data " + text::quote(name) + " before the first frame number", static_cast<int>(p) + 1);
     int b = -1;
     const std::size_t k = current.size();
-    if (k < predicted.size() && sk.bone(predicted[k]).name == name) b = predicted[k];
-    else b = sk.find_bone(name);
+    if (k < predicted.size() && sk.bone(predicted[k]).name == name)
+      b = predicted[k];
+    else
+      b = sk.find_bone(name);
     if (b < 0) fail(ln, "unknown bone " + text::quote(name) + " (not in the skeleton)", static_cast<int>(p) + 1);
     if (stamp[static_cast<std::size_t>(b)] == frame_index)
       fail(ln, "bone '" + std::string(name) + "' appears twice in frame " + std::to_string(fs.number));

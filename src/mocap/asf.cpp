@@ -70,7 +70,7 @@ RawSkeleton parse_asf_raw(std::string_view data) {
   text::LineReader reader(data);
   std::string_view line;
   Section section = Section::none;
-  bool in_block = false;         // inside begin/end in :bonedata or :hierarchy
+  bool in_block = false;  // inside begin/end in :bonedata or :hierarchy
   int block_line = 0;
   bool in_limits = false;
   bool any_content = false;
@@ -140,9 +140,12 @@ RawSkeleton parse_asf_raw(std::string_view data) {
           raw.units.length = number(value, ln, t.column());
           if (!(raw.units.length > 0)) fail(ln, "length unit must be positive", t.column());
         } else if (key == "angle") {
-          if (value == "deg" || value == "degrees") raw.units.angle = AngleUnit::degrees;
-          else if (value == "rad" || value == "radians") raw.units.angle = AngleUnit::radians;
-          else fail(ln, "angle unit must be 'deg' or 'rad', not " + text::quote(value), t.column());
+          if (value == "deg" || value == "degrees")
+            raw.units.angle = AngleUnit::degrees;
+          else if (value == "rad" || value == "radians")
+            raw.units.angle = AngleUnit::radians;
+          else
+            fail(ln, "angle unit must be 'deg' or 'rad', not " + text::quote(value), t.column());
         } else {
           fail(ln, "unknown units entry " + text::quote(key));
         }
@@ -287,8 +290,10 @@ namespace {
 void put(std::string& out, double v) { text::append_number(out, v); }
 
 void put_limit(std::string& out, double v) {
-  if (std::isinf(v)) out += v < 0 ? "-inf" : "inf";
-  else put(out, v);
+  if (std::isinf(v))
+    out += v < 0 ? "-inf" : "inf";
+  else
+    put(out, v);
 }
 
 std::string upper(std::string_view s) {
@@ -344,8 +349,7 @@ std::string write_asf(const Skeleton& sk) {
   out += "\n:bonedata\n";
   for (int b = 1; b < sk.bone_count(); ++b) {
     const Bone& bone = sk.bone(b);
-    out += "  begin\n    id " + std::to_string(bone.id ? bone.id : b) + "\n    name " + bone.name +
-           "\n    direction ";
+    out += "  begin\n    id " + std::to_string(bone.id ? bone.id : b) + "\n    name " + bone.name + "\n    direction ";
     for (int i = 0; i < 3; ++i) {
       if (i) out += ' ';
       put(out, bone.direction[i]);

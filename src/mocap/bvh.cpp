@@ -32,13 +32,20 @@ std::optional<Dof> channel_dof(std::string_view name) {
 
 const char* channel_name(Dof d) {
   switch (d) {
-    case Dof::rx: return "Xrotation";
-    case Dof::ry: return "Yrotation";
-    case Dof::rz: return "Zrotation";
-    case Dof::tx: return "Xposition";
-    case Dof::ty: return "Yposition";
-    case Dof::tz: return "Zposition";
-    case Dof::l: break;
+    case Dof::rx:
+      return "Xrotation";
+    case Dof::ry:
+      return "Yrotation";
+    case Dof::rz:
+      return "Zrotation";
+    case Dof::tx:
+      return "Xposition";
+    case Dof::ty:
+      return "Yposition";
+    case Dof::tz:
+      return "Zposition";
+    case Dof::l:
+      break;
   }
   return "?";
 }
@@ -153,7 +160,8 @@ class HierarchyParser {
         if (o.text != "OFFSET") fail(o.line, "End Site needs an OFFSET, found " + text::quote(o.text), o.column);
         bone.end_site = offset();
         const Token& close = take("'}'");
-        if (close.text != "}") fail(close.line, "End Site may only hold an OFFSET, found " + text::quote(close.text), close.column);
+        if (close.text != "}")
+          fail(close.line, "End Site may only hold an OFFSET, found " + text::quote(close.text), close.column);
       } else if (x.text == "MOTION" || x.text == "ROOT") {
         fail(x.line, "joint '" + name + "' is not closed with '}' before " + text::quote(x.text));
       } else {
@@ -239,8 +247,10 @@ Clip parse_bvh(std::string_view data) {
       if (got < channels) {
         const auto st = text::parse_number(tok, values[base + static_cast<std::size_t>(got)]);
         if (st != text::NumberStatus::ok)
-          fail(ln, "frame " + std::to_string(row + 1) + " value " + std::to_string(got + 1) + ": " +
-                       text::describe(st, tok), t.column());
+          fail(
+              ln,
+              "frame " + std::to_string(row + 1) + " value " + std::to_string(got + 1) + ": " + text::describe(st, tok),
+              t.column());
       }
       ++got;
     }
@@ -250,8 +260,8 @@ Clip parse_bvh(std::string_view data) {
     ++row;
   }
   if (row != frames)
-    fail(reader.line_number(), "'Frames: " + std::to_string(frames) + "' but the file has " + std::to_string(row) +
-                                   " frame rows");
+    fail(reader.line_number(),
+         "'Frames: " + std::to_string(frames) + "' but the file has " + std::to_string(row) + " frame rows");
   // Frame Time is printed with few digits (Blender: 6 decimals): snap the rate
   // to a whole number of frames per second when the printed value allows it.
   double fps = 1.0 / frame_time;

@@ -7,8 +7,8 @@
 
 namespace motiongen {
 
-Clip::Clip(std::shared_ptr<const Skeleton> skeleton, std::vector<std::string> channel_names,
-           double fps, std::vector<float> data, AngleUnit angle_unit)
+Clip::Clip(std::shared_ptr<const Skeleton> skeleton, std::vector<std::string> channel_names, double fps,
+           std::vector<float> data, AngleUnit angle_unit)
     : skeleton_(std::move(skeleton)),
       names_(std::move(channel_names)),
       fps_(fps),
@@ -37,14 +37,12 @@ int Clip::find_channel(std::string_view name) const {
   return -1;
 }
 
-bool Clip::has_full_layout() const {
-  return skeleton_ && skeleton_->channel_names() == names_;
-}
+bool Clip::has_full_layout() const { return skeleton_ && skeleton_->channel_names() == names_; }
 
 ClipView Clip::window(int start, int length) const {
   if (start < 0 || length < 0 || start + length > frames_)
-    throw Error("window [" + std::to_string(start) + ", " + std::to_string(start + length) +
-                ") outside a clip of " + std::to_string(frames_) + " frames");
+    throw Error("window [" + std::to_string(start) + ", " + std::to_string(start + length) + ") outside a clip of " +
+                std::to_string(frames_) + " frames");
   ClipView v;
   v.data = data_.data() + static_cast<std::ptrdiff_t>(start) * channels();
   v.start = start;
@@ -120,10 +118,11 @@ void wrap_median(Clip& clip) {
 
 Clip frame_range(const Clip& clip, int first, int count) {
   if (first < 0 || count < 0 || first + count > clip.frames())
-    throw Error("frames " + std::to_string(first + 1) + "-" + std::to_string(first + count) + " are outside the clip's " +
-                std::to_string(clip.frames()));
-  std::vector<float> d(clip.row(0) + static_cast<std::size_t>(first) * static_cast<std::size_t>(clip.channels()),
-                       clip.row(0) + static_cast<std::size_t>(first + count) * static_cast<std::size_t>(clip.channels()));
+    throw Error("frames " + std::to_string(first + 1) + "-" + std::to_string(first + count) +
+                " are outside the clip's " + std::to_string(clip.frames()));
+  std::vector<float> d(
+      clip.row(0) + static_cast<std::size_t>(first) * static_cast<std::size_t>(clip.channels()),
+      clip.row(0) + static_cast<std::size_t>(first + count) * static_cast<std::size_t>(clip.channels()));
   return Clip(clip.skeleton(), clip.channel_names(), clip.fps(), std::move(d), clip.angle_unit());
 }
 
@@ -151,8 +150,8 @@ Clip concat_channels(const Clip& features, const Clip& extra) {
 
 void check_frame_span(const Clip& clip, int first, int last) {
   if (first < 0 || last < first || last >= clip.frames())
-    throw Error("gap frames " + std::to_string(first + 1) + "-" + std::to_string(last + 1) + " are outside the clip's " +
-                std::to_string(clip.frames()) + " frames");
+    throw Error("gap frames " + std::to_string(first + 1) + "-" + std::to_string(last + 1) +
+                " are outside the clip's " + std::to_string(clip.frames()) + " frames");
 }
 
 std::vector<int> bone_channels(const Clip& clip, const std::vector<std::string>& bones) {
@@ -183,8 +182,7 @@ Clip resample(const Clip& clip, double fps) {
     const float* a = src.row(i0);
     const float* b = src.row(i1);
     float* out = data.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(channels);
-    for (int c = 0; c < channels; ++c)
-      out[c] = static_cast<float>(a[c] + w * (static_cast<double>(b[c]) - a[c]));
+    for (int c = 0; c < channels; ++c) out[c] = static_cast<float>(a[c] + w * (static_cast<double>(b[c]) - a[c]));
   }
   return Clip(src.skeleton(), src.channel_names(), fps, std::move(data), src.angle_unit());
 }

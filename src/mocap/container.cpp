@@ -20,7 +20,8 @@ void put_le(std::string& out, std::uint64_t v, int bytes) {
 
 std::uint64_t get_le(const std::string& in, std::size_t at, int bytes) {
   std::uint64_t v = 0;
-  for (int i = 0; i < bytes; ++i) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(in[at + static_cast<std::size_t>(i)])) << (8 * i);
+  for (int i = 0; i < bytes; ++i)
+    v |= static_cast<std::uint64_t>(static_cast<unsigned char>(in[at + static_cast<std::size_t>(i)])) << (8 * i);
   return v;
 }
 
@@ -53,8 +54,8 @@ std::string read_container(const std::string& path, const ContainerKind& kind, s
   if (data.size() < kHeader) throw Error(std::string("truncated ") + kind.what + " header", path);
   const auto v = static_cast<std::uint32_t>(get_le(data, kMagic, 4));
   if (v == 0 || v > kind.version)
-    throw Error(std::string(kind.what) + " version " + std::to_string(v) + " is not supported by this motiongen (reads up to " +
-                    std::to_string(kind.version) + ")",
+    throw Error(std::string(kind.what) + " version " + std::to_string(v) +
+                    " is not supported by this motiongen (reads up to " + std::to_string(kind.version) + ")",
                 path);
   const std::uint64_t size = get_le(data, kMagic + 4, 8);
   if (data.size() - kHeader != size)

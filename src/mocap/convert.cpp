@@ -24,10 +24,13 @@ Clip acclaim_to_bvh(const Clip& clip) {
   for (int b = 0; b < sk.bone_count(); ++b) {
     const Bone& bone = sk.bone(b);
     for (Dof d : bone.dofs) {
-      if (is_rotation(d)) rotates[static_cast<std::size_t>(b)] = 1;
-      else if (b == 0 && is_translation(d)) root_translates = true;
-      else throw Error("bone '" + bone.name + "' has a '" + std::string(dof_name(d)) +
-                       "' DOF; BVH conversion supports translation on the root only");
+      if (is_rotation(d))
+        rotates[static_cast<std::size_t>(b)] = 1;
+      else if (b == 0 && is_translation(d))
+        root_translates = true;
+      else
+        throw Error("bone '" + bone.name + "' has a '" + std::string(dof_name(d)) +
+                    "' DOF; BVH conversion supports translation on the root only");
     }
     if (b == 0) root_rotates = rotates[0] != 0;
     RawBone j;
@@ -46,8 +49,10 @@ Clip acclaim_to_bvh(const Clip& clip) {
       j.dofs.push_back("rx");
     }
     if (bone.children.empty() && b != 0) j.end_site = bone.offset;
-    if (b == 0) raw.root = std::move(j);
-    else raw.bones.push_back(std::move(j));
+    if (b == 0)
+      raw.root = std::move(j);
+    else
+      raw.bones.push_back(std::move(j));
   }
   (void)root_rotates;
   auto bvh = SkeletonBuilder::build(raw);
@@ -65,8 +70,10 @@ Clip acclaim_to_bvh(const Clip& clip) {
       Vec3 t{};
       for (std::size_t d = 0; d < bone.dofs.size(); ++d) {
         const double v = in[static_cast<std::size_t>(bone.first_channel) + d];
-        if (is_rotation(bone.dofs[d])) local = axis_rotation(dof_axis(bone.dofs[d]), v * to_rad) * local;
-        else t[dof_axis(bone.dofs[d])] += v;
+        if (is_rotation(bone.dofs[d]))
+          local = axis_rotation(dof_axis(bone.dofs[d]), v * to_rad) * local;
+        else
+          t[dof_axis(bone.dofs[d])] += v;
       }
       int c = joint.first_channel;
       if (b == 0 && root_translates) {  // BVH root channels: the absolute position
@@ -101,7 +108,8 @@ Clip bvh_to_acclaim(const Clip& clip) {
   for (int b = 1; b < sk.bone_count(); ++b)
     for (Dof d : sk.bone(b).dofs)
       if (!is_rotation(d))
-        throw Error("joint '" + sk.bone(b).name + "' has position channels; AMC conversion supports them on the root only");
+        throw Error("joint '" + sk.bone(b).name +
+                    "' has position channels; AMC conversion supports them on the root only");
 
   RawSkeleton raw;
   raw.convention = Convention::acclaim;
@@ -122,7 +130,8 @@ Clip bvh_to_acclaim(const Clip& clip) {
   std::vector<int> root_source;
   for (std::size_t d = 0; d < sk.bone(0).dofs.size(); ++d)
     if (is_translation(sk.bone(0).dofs[d])) {
-      raw.root.dofs.push_back(std::string(1, static_cast<char>('t')) + static_cast<char>('x' + dof_axis(sk.bone(0).dofs[d])));
+      raw.root.dofs.push_back(std::string(1, static_cast<char>('t')) +
+                              static_cast<char>('x' + dof_axis(sk.bone(0).dofs[d])));
       root_source.push_back(static_cast<int>(d));
     }
   for (std::size_t d = sk.bone(0).dofs.size(); d-- > 0;)
@@ -148,14 +157,18 @@ Clip bvh_to_acclaim(const Clip& clip) {
     auto add = [&](Vec3 off, int member) {
       for (Segment& s : segments)
         if (same(s.offset, off)) {
-          if (member >= 0) s.joints.push_back(member);
-          else s.end_site = true;
+          if (member >= 0)
+            s.joints.push_back(member);
+          else
+            s.end_site = true;
           return;
         }
       Segment s;
       s.offset = off;
-      if (member >= 0) s.joints.push_back(member);
-      else s.end_site = true;
+      if (member >= 0)
+        s.joints.push_back(member);
+      else
+        s.end_site = true;
       segments.push_back(std::move(s));
     };
     for (int c : joint.children) add(sk.bone(c).offset, c);
@@ -163,8 +176,10 @@ Clip bvh_to_acclaim(const Clip& clip) {
     for (const Segment& s : segments) {
       if (p == 0 && norm(s.offset) == 0) continue;  // children at the root itself
       std::string name;
-      if (segments.size() == 1 && p != 0) name = joint.name;
-      else name = joint.name + "_" + (s.joints.empty() ? std::string("end") : sk.bone(s.joints[0]).name);
+      if (segments.size() == 1 && p != 0)
+        name = joint.name;
+      else
+        name = joint.name + "_" + (s.joints.empty() ? std::string("end") : sk.bone(s.joints[0]).name);
       name = unique(name);
       RawBone b;
       b.name = name;
@@ -218,9 +233,9 @@ Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr, 
   const Skeleton& asf = *asf_ptr;
   if (asf.convention() != Convention::acclaim) throw Error("bvh_onto_acclaim needs an ASF skeleton");
   struct Map {
-    int joint = -1;               // BVH joint of the same name
-    std::array<int, 3> axes{};    // decomposition order (leftmost first)
-    std::vector<int> slot;        // for each DOF: index into the 3 angles, or -1 (translation)
+    int joint = -1;             // BVH joint of the same name
+    std::array<int, 3> axes{};  // decomposition order (leftmost first)
+    std::vector<int> slot;      // for each DOF: index into the 3 angles, or -1 (translation)
   };
   std::vector<Map> maps(static_cast<std::size_t>(asf.bone_count()));
   for (int b = 0; b < asf.bone_count(); ++b) {
@@ -278,8 +293,10 @@ Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr, 
       Vec3 position = length_scale * joint.offset;
       for (std::size_t d = 0; d < joint.dofs.size(); ++d) {
         const double v = in[static_cast<std::size_t>(joint.first_channel) + d];
-        if (is_rotation(joint.dofs[d])) m = m * axis_rotation(dof_axis(joint.dofs[d]), v * to_rad);
-        else if (is_translation(joint.dofs[d])) position[dof_axis(joint.dofs[d])] = v * length_scale;
+        if (is_rotation(joint.dofs[d]))
+          m = m * axis_rotation(dof_axis(joint.dofs[d]), v * to_rad);
+        else if (is_translation(joint.dofs[d]))
+          position[dof_axis(joint.dofs[d])] = v * length_scale;
       }
       const Mat3 r = bone.axis_matrix_inv * m * bone.axis_matrix;
       auto& prev = previous[static_cast<std::size_t>(b)];
@@ -287,8 +304,10 @@ Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr, 
       for (std::size_t d = 0; d < bone.dofs.size(); ++d) {
         const int slot = mp.slot[d];
         float v = 0;
-        if (slot >= 0) v = static_cast<float>(prev[static_cast<std::size_t>(slot)] * unit);
-        else if (is_translation(bone.dofs[d])) v = static_cast<float>(position[dof_axis(bone.dofs[d])] - bone.offset[dof_axis(bone.dofs[d])]);
+        if (slot >= 0)
+          v = static_cast<float>(prev[static_cast<std::size_t>(slot)] * unit);
+        else if (is_translation(bone.dofs[d]))
+          v = static_cast<float>(position[dof_axis(bone.dofs[d])] - bone.offset[dof_axis(bone.dofs[d])]);
         out[static_cast<std::size_t>(bone.first_channel) + d] = v;
       }
     }
@@ -297,7 +316,8 @@ Clip bvh_onto_acclaim(const Clip& bvh, std::shared_ptr<const Skeleton> asf_ptr, 
 }
 
 Clip mirror_left_right(const Clip& clip) {
-  if (!clip.skeleton() || !clip.has_full_layout()) throw Error("mirroring needs a clip with its skeleton's full channel layout");
+  if (!clip.skeleton() || !clip.has_full_layout())
+    throw Error("mirroring needs a clip with its skeleton's full channel layout");
   const Skeleton& sk = *clip.skeleton();
   if (sk.convention() != Convention::acclaim) throw Error("mirroring supports ASF/AMC skeletons only");
   if (std::abs(sk.root_position().x) > 1e-9) throw Error("mirroring needs the root's position on the plane x = 0");
@@ -318,8 +338,8 @@ Clip mirror_left_right(const Clip& clip) {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
         if (std::abs(want.m[r][c] - partner.axis_matrix.m[r][c]) > 1e-6)
-          throw Error("mirroring needs a left/right symmetric skeleton: the axes of '" + bone.name + "' and '" + partner.name +
-                      "' are not mirror images");
+          throw Error("mirroring needs a left/right symmetric skeleton: the axes of '" + bone.name + "' and '" +
+                      partner.name + "' are not mirror images");
     if (partner.dofs != bone.dofs)
       throw Error("mirroring needs a left/right symmetric skeleton: '" + bone.name + "' and '" + partner.name +
                   "' have different DOF");
@@ -334,7 +354,8 @@ Clip mirror_left_right(const Clip& clip) {
   for (int f = 0; f < clip.frames(); ++f) {
     const float* in = clip.row(f);
     float* o = out.row(f);
-    for (int c = 0; c < clip.channels(); ++c) o[c] = sign[static_cast<std::size_t>(c)] * in[source[static_cast<std::size_t>(c)]];
+    for (int c = 0; c < clip.channels(); ++c)
+      o[c] = sign[static_cast<std::size_t>(c)] * in[source[static_cast<std::size_t>(c)]];
   }
   return out;
 }

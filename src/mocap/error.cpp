@@ -25,8 +25,6 @@ Error::Error(std::string reason, std::string file, int line, int column)
 
 void fail(int line, const std::string& reason, int column) { throw Error(reason, {}, line, column); }
 
-void rethrow_with_file(const Error& e, const std::string& file) {
-  throw Error(e.reason(), file, e.line(), e.column());
-}
+void rethrow_with_file(const Error& e, const std::string& file) { throw Error(e.reason(), file, e.line(), e.column()); }
 
 }  // namespace motiongen

@@ -21,19 +21,22 @@ ExpmapSequence parse_expmap_txt(std::string_view data, int keep) {
     std::size_t start = 0;
     while (start <= line.size()) {
       const std::size_t comma = line.find(',', start);
-      const std::string_view cell = text::trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+      const std::string_view cell =
+          text::trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
       const bool last = comma == std::string_view::npos;
       if (!(last && cell.empty() && count > 0)) {  // a trailing comma
         double v = 0;
         const auto st = text::parse_number(cell, v);
-        if (st != text::NumberStatus::ok) fail(ln, "value " + std::to_string(count + 1) + ": " + text::describe(st, cell));
+        if (st != text::NumberStatus::ok)
+          fail(ln, "value " + std::to_string(count + 1) + ": " + text::describe(st, cell));
         seq.data.push_back(v);
         ++count;
       }
       if (last) break;
       start = comma + 1;
     }
-    if (seq.frames == 0) seq.values = count;
+    if (seq.frames == 0)
+      seq.values = count;
     else if (count != seq.values)
       fail(ln, "row has " + std::to_string(count) + " values; the first row has " + std::to_string(seq.values));
     ++seq.frames;

@@ -40,8 +40,8 @@ void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& 
       throw Error("cannot write: " + why, path);
     }
     temps.push_back(tmp);
-    const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&
-                    std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+    const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0 &&
+                    ::fsync(::fileno(f)) == 0;
     const bool closed = std::fclose(f) == 0;
     if (!ok || !closed) {
       cleanup();

@@ -3,9 +3,7 @@
 namespace motiongen {
 namespace {
 
-double wrap_near(double angle, double near) {
-  return angle + 360.0 * std::round((near - angle) / 360.0);
-}
+double wrap_near(double angle, double near) { return angle + 360.0 * std::round((near - angle) / 360.0); }
 
 double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
@@ -13,8 +11,7 @@ double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) 
 
 }  // namespace
 
-std::array<double, 3> euler_from_matrix(const Mat3& r, std::array<int, 3> axes,
-                                        std::array<double, 3> near) {
+std::array<double, 3> euler_from_matrix(const Mat3& r, std::array<int, 3> axes, std::array<double, 3> near) {
   // For R = R_i(a) R_j(b) R_k(c) with (i,j,k) a permutation, the standard
   // closed form: sign = +1 for cyclic (i,j,k), -1 otherwise.
   const int i = axes[0], j = axes[1], k = axes[2];

@@ -10,13 +10,20 @@ namespace motiongen {
 
 std::string_view dof_name(Dof d) {
   switch (d) {
-    case Dof::rx: return "rx";
-    case Dof::ry: return "ry";
-    case Dof::rz: return "rz";
-    case Dof::tx: return "tx";
-    case Dof::ty: return "ty";
-    case Dof::tz: return "tz";
-    case Dof::l: return "l";
+    case Dof::rx:
+      return "rx";
+    case Dof::ry:
+      return "ry";
+    case Dof::rz:
+      return "rz";
+    case Dof::tx:
+      return "tx";
+    case Dof::ty:
+      return "ty";
+    case Dof::tz:
+      return "tz";
+    case Dof::l:
+      return "l";
   }
   return "?";
 }
@@ -24,9 +31,9 @@ std::string_view dof_name(Dof d) {
 std::optional<Dof> dof_from_name(std::string_view s) {
   std::string lower(s);
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  static const std::pair<const char*, Dof> table[] = {
-      {"rx", Dof::rx}, {"ry", Dof::ry}, {"rz", Dof::rz}, {"tx", Dof::tx},
-      {"ty", Dof::ty}, {"tz", Dof::tz}, {"l", Dof::l}};
+  static const std::pair<const char*, Dof> table[] = {{"rx", Dof::rx}, {"ry", Dof::ry}, {"rz", Dof::rz},
+                                                      {"tx", Dof::tx}, {"ty", Dof::ty}, {"tz", Dof::tz},
+                                                      {"l", Dof::l}};
   for (const auto& [name, dof] : table)
     if (lower == name) return dof;
   return std::nullopt;
@@ -67,8 +74,7 @@ Bone make_bone(const RawBone& raw, Convention convention, AngleUnit angle) {
   b.id = raw.id;
   if (raw.name.empty()) fail(raw.line, "bone without a name");
   if (!valid_axis_order(raw.axis_order))
-    fail(raw.line, "bone '" + raw.name + "': axis order '" + raw.axis_order +
-                       "' is not a permutation of XYZ");
+    fail(raw.line, "bone '" + raw.name + "': axis order '" + raw.axis_order + "' is not a permutation of XYZ");
   b.axis_order = raw.axis_order;
   for (char& c : b.axis_order) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   b.axis_degrees = raw.axis_degrees;
@@ -84,8 +90,10 @@ Bone make_bone(const RawBone& raw, Convention convention, AngleUnit angle) {
     const double len = raw.length.value_or(0.0);
     if (len < 0) fail(raw.line, "bone '" + raw.name + "': negative length");
     const double n = norm(d);
-    if (n > 0) b.direction = (1.0 / n) * d;
-    else if (len > 0) fail(raw.line, "bone '" + raw.name + "': zero direction with non-zero length");
+    if (n > 0)
+      b.direction = (1.0 / n) * d;
+    else if (len > 0)
+      fail(raw.line, "bone '" + raw.name + "': zero direction with non-zero length");
     b.length = len;
     b.offset = len * b.direction;
   }
@@ -98,9 +106,8 @@ Bone make_bone(const RawBone& raw, Convention convention, AngleUnit angle) {
     b.dofs.push_back(*d);
   }
   if (!raw.limits.empty() && raw.limits.size() != raw.dofs.size())
-    fail(raw.limits_line ? raw.limits_line : raw.line,
-         "bone '" + raw.name + "': " + std::to_string(raw.limits.size()) + " limits for " +
-             std::to_string(raw.dofs.size()) + " DOF");
+    fail(raw.limits_line ? raw.limits_line : raw.line, "bone '" + raw.name + "': " + std::to_string(raw.limits.size()) +
+                                                           " limits for " + std::to_string(raw.dofs.size()) + " DOF");
   for (const Limit& l : raw.limits)
     if (l.min > l.max) fail(raw.limits_line, "bone '" + raw.name + "': limit minimum above maximum");
   b.limits = raw.limits;
@@ -127,8 +134,7 @@ std::shared_ptr<const Skeleton> SkeletonBuilder::build(const RawSkeleton& raw) {
   for (std::size_t i = 0; i < all.size(); ++i) {
     const RawBone& b = *all[i];
     if (b.name.empty()) fail(b.line, "bone without a name");
-    if (!index.emplace(b.name, static_cast<int>(i)).second)
-      fail(b.line, "duplicate bone name '" + b.name + "'");
+    if (!index.emplace(b.name, static_cast<int>(i)).second) fail(b.line, "duplicate bone name '" + b.name + "'");
   }
 
   // Parent of each raw bone.
@@ -184,8 +190,7 @@ std::shared_ptr<const Skeleton> SkeletonBuilder::build(const RawSkeleton& raw) {
         seen[j] = 1;
         j = static_cast<std::size_t>(parent[j]);
       }
-      if (parent[j] != -1)
-        fail(parent_line[j], "parent cycle involving bone '" + all[j]->name + "'");
+      if (parent[j] != -1) fail(parent_line[j], "parent cycle involving bone '" + all[j]->name + "'");
       fail(all[i]->line, "bone '" + all[i]->name + "' is not connected to the root in :hierarchy");
     }
   }
@@ -199,7 +204,9 @@ std::shared_ptr<const Skeleton> SkeletonBuilder::build(const RawSkeleton& raw) {
       b.direction = Vec3{};
       b.length = 0;
     }
-    b.parent = parent[static_cast<std::size_t>(i)] < 0 ? -1 : new_index[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+    b.parent = parent[static_cast<std::size_t>(i)] < 0
+                   ? -1
+                   : new_index[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
     for (int c : children[static_cast<std::size_t>(i)]) b.children.push_back(new_index[static_cast<std::size_t>(c)]);
     sk->bones_.push_back(std::move(b));
   }
@@ -211,8 +218,7 @@ std::shared_ptr<const Skeleton> SkeletonBuilder::build(const RawSkeleton& raw) {
     for (Dof d : b.dofs) sk->channel_names_.push_back(b.name + "." + std::string(dof_name(d)));
   }
   sk->channel_count_ = channel;
-  for (std::size_t i = 0; i < sk->bones_.size(); ++i)
-    sk->bone_index_.emplace(sk->bones_[i].name, static_cast<int>(i));
+  for (std::size_t i = 0; i < sk->bones_.size(); ++i) sk->bone_index_.emplace(sk->bones_[i].name, static_cast<int>(i));
   for (std::size_t i = 0; i < sk->channel_names_.size(); ++i)
     sk->channel_index_.emplace(sk->channel_names_[i], static_cast<int>(i));
   return sk;

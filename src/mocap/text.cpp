@@ -70,9 +70,7 @@ NumberStatus parse_floating(std::string_view token, T& out, bool allow_infinite)
 
 }  // namespace
 
-NumberStatus parse_number(std::string_view token, float& out) {
-  return parse_floating(token, out, false);
-}
+NumberStatus parse_number(std::string_view token, float& out) { return parse_floating(token, out, false); }
 
 NumberStatus parse_number(std::string_view token, double& out, bool allow_infinite) {
   return parse_floating(token, out, allow_infinite);
@@ -109,10 +107,14 @@ std::string quote(std::string_view token) {
 
 std::string describe(NumberStatus status, std::string_view token) {
   switch (status) {
-    case NumberStatus::not_a_number: return quote(token) + " is not a number";
-    case NumberStatus::not_finite: return quote(token) + " is not a finite number";
-    case NumberStatus::out_of_range: return quote(token) + " is out of range";
-    case NumberStatus::ok: break;
+    case NumberStatus::not_a_number:
+      return quote(token) + " is not a number";
+    case NumberStatus::not_finite:
+      return quote(token) + " is not a finite number";
+    case NumberStatus::out_of_range:
+      return quote(token) + " is out of range";
+    case NumberStatus::ok:
+      break;
   }
   return quote(token);
 }

@@ -20,7 +20,9 @@ Clip load_amc_clip(const std::string& path, const std::string& asf, int frames, 
   if (clip.skeleton()->convention() != Convention::acclaim) throw Error("the seed clip must be an AMC", path);
   if (frames > 0) {
     if (frames > clip.frames())
-      throw Error(frames_name + " " + std::to_string(frames) + " exceeds the clip's " + std::to_string(clip.frames()) + " frames", path);
+      throw Error(frames_name + " " + std::to_string(frames) + " exceeds the clip's " + std::to_string(clip.frames()) +
+                      " frames",
+                  path);
     clip = frame_range(clip, 0, frames);
   }
   return clip;

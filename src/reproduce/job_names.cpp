@@ -5,11 +5,16 @@ namespace motiongen::reproduce::job_names {
 
 const char* variant_name(DiscriminatorVariant variant) {
   switch (variant) {
-    case DiscriminatorVariant::paper: return "paper";
-    case DiscriminatorVariant::ours: return "default";
-    case DiscriminatorVariant::expmap_dba: return "expmap-dba";
-    case DiscriminatorVariant::expmap_dba_w300: return "expmap-dba-w300";
-    case DiscriminatorVariant::root_motion: return "root-motion";
+    case DiscriminatorVariant::paper:
+      return "paper";
+    case DiscriminatorVariant::ours:
+      return "default";
+    case DiscriminatorVariant::expmap_dba:
+      return "expmap-dba";
+    case DiscriminatorVariant::expmap_dba_w300:
+      return "expmap-dba-w300";
+    case DiscriminatorVariant::root_motion:
+      return "root-motion";
   }
   return "?";
 }
@@ -37,18 +42,24 @@ std::string table1_eval(int layers, int units, bool held_out) {
 
 const char* ablation_name(WalkAblation ablation) {
   switch (ablation) {
-    case WalkAblation::no_rollout: return "no-rollout";
-    case WalkAblation::full_rate: return "full-rate";
-    case WalkAblation::absolute: return "absolute";
-    case WalkAblation::no_clipping: return "no-clipping";
-    case WalkAblation::world_root: return "world-root";
+    case WalkAblation::no_rollout:
+      return "no-rollout";
+    case WalkAblation::full_rate:
+      return "full-rate";
+    case WalkAblation::absolute:
+      return "absolute";
+    case WalkAblation::no_clipping:
+      return "no-clipping";
+    case WalkAblation::world_root:
+      return "world-root";
   }
   return "?";
 }
 
 const std::vector<WalkAblation>& walk_ablations() {
-  static const std::vector<WalkAblation> ablations = {WalkAblation::no_rollout, WalkAblation::full_rate, WalkAblation::absolute,
-                                                      WalkAblation::no_clipping, WalkAblation::world_root};
+  static const std::vector<WalkAblation> ablations = {WalkAblation::no_rollout, WalkAblation::full_rate,
+                                                      WalkAblation::absolute, WalkAblation::no_clipping,
+                                                      WalkAblation::world_root};
   return ablations;
 }
 
@@ -57,10 +68,14 @@ std::string ablation_eval(WalkAblation ablation) { return std::string("goal-walk
 
 const char* ablation_name(SlowWalkAblation ablation) {
   switch (ablation) {
-    case SlowWalkAblation::world_root: return "world-root";
-    case SlowWalkAblation::no_tempo: return "no-tempo";
-    case SlowWalkAblation::no_mirror: return "no-mirror";
-    case SlowWalkAblation::short_window: return "short-window";
+    case SlowWalkAblation::world_root:
+      return "world-root";
+    case SlowWalkAblation::no_tempo:
+      return "no-tempo";
+    case SlowWalkAblation::no_mirror:
+      return "no-mirror";
+    case SlowWalkAblation::short_window:
+      return "short-window";
   }
   return "?";
 }
@@ -71,7 +86,9 @@ const std::vector<SlowWalkAblation>& slow_walk_ablations() {
   return ablations;
 }
 
-std::string ablation_model(SlowWalkAblation ablation) { return std::string("ablation-slow-") + ablation_name(ablation); }
+std::string ablation_model(SlowWalkAblation ablation) {
+  return std::string("ablation-slow-") + ablation_name(ablation);
+}
 std::string ablation_eval(SlowWalkAblation ablation) { return std::string("goal-slow-") + ablation_name(ablation); }
 
 }  // namespace motiongen::reproduce::job_names

@@ -15,7 +15,7 @@ namespace motiongen::reproduce::job_names {
 
 // The configurations evaluated on each database.
 enum class DiscriminatorVariant { paper, ours, expmap_dba, expmap_dba_w300, root_motion };
-const char* variant_name(DiscriminatorVariant variant);  // "paper", "default", "expmap-dba", ...
+const char* variant_name(DiscriminatorVariant variant);             // "paper", "default", "expmap-dba", ...
 const std::vector<DiscriminatorVariant>& discriminator_variants();  // in the report's order
 
 // "disc-cmu-paper": writes DIR/disc-cmu-paper/summary.json (and figures).

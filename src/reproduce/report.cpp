@@ -53,15 +53,20 @@ std::string rel(const std::string& dir, const std::string& path) { return fs::re
 namespace {
 
 // The paper's Table 2 (Liu & Wu 2023).
-const char* const kPaperCrucial = "root, lfemur, ltibia, lfoot, rfemur, rtibia, rfoot, lowerback, upperback, thorax, lowerneck, "
-                                  "upperneck, head, lhumerus, lradius, rhumerus, rradius";
+const char* const kPaperCrucial =
+    "root, lfemur, ltibia, lfoot, rfemur, rtibia, rfoot, lowerback, upperback, thorax, lowerneck, "
+    "upperneck, head, lhumerus, lradius, rhumerus, rradius";
 
 std::string describe(eval::Dataset ds, DiscriminatorVariant v) {
   switch (v) {
-    case DiscriminatorVariant::paper: return "the paper's: Euler + Alg. 1, one template";
-    case DiscriminatorVariant::ours: return "ours: Euler + Alg. 1, 4 template sets";
-    case DiscriminatorVariant::expmap_dba: return "expmap + DBA, one template";
-    case DiscriminatorVariant::expmap_dba_w300: return "expmap + DBA, one template, 2.5-s windows, band 5";
+    case DiscriminatorVariant::paper:
+      return "the paper's: Euler + Alg. 1, one template";
+    case DiscriminatorVariant::ours:
+      return "ours: Euler + Alg. 1, 4 template sets";
+    case DiscriminatorVariant::expmap_dba:
+      return "expmap + DBA, one template";
+    case DiscriminatorVariant::expmap_dba_w300:
+      return "expmap + DBA, one template, 2.5-s windows, band 5";
     case DiscriminatorVariant::root_motion:
       return ds == eval::Dataset::cmu ? "ours + root motion (speed, vertical velocity)"
                                       : "expmap + DBA, 2.5-s windows, band 5, + root motion";
@@ -74,15 +79,16 @@ std::string describe(eval::Dataset ds, DiscriminatorVariant v) {
 void discriminator_section(Document& doc, const Results& res, const ReportContext& ctx) {
   using eval::Dataset;
   doc.heading("Discriminator (Section 2, Algorithms 1-3)");
-  doc.paragraph("Mean spatial-temporal templates per style and DOF (Alg. 1), crucial joints (Alg. 2), voting with \"not in the "
-                "database\" (Alg. 3, the paper's 9/5·h rule and our calibrated rule), next to an RBF-SVM and 1-NN-DTW run on the "
-                "same splits. The paper reports 99.7 % accuracy (Section 2.3) and SVM below 80 % on similar motions (Fig. 7). "
-                "Configurations: the paper's (1-s windows, one template per style and DOF); ours (2-s windows, four template "
-                "sets per style: k-medoids clusters of the style's windows, each with its own Alg. 1 template); expmap + DBA "
-                "(flip-free rotations, DBA templates, 2-s windows, one template per style); on HDM05 also expmap + DBA with "
-                "2.5-s windows and band radius 5, the best of the settings measured on these actor splits (so optimistic by "
-                "that choice). Clips shorter than a window: crops compared at every shift or whole clips, whichever is "
-                "better out of fold (`--short-crop auto`).");
+  doc.paragraph(
+      "Mean spatial-temporal templates per style and DOF (Alg. 1), crucial joints (Alg. 2), voting with \"not in the "
+      "database\" (Alg. 3, the paper's 9/5·h rule and our calibrated rule), next to an RBF-SVM and 1-NN-DTW run on the "
+      "same splits. The paper reports 99.7 % accuracy (Section 2.3) and SVM below 80 % on similar motions (Fig. 7). "
+      "Configurations: the paper's (1-s windows, one template per style and DOF); ours (2-s windows, four template "
+      "sets per style: k-medoids clusters of the style's windows, each with its own Alg. 1 template); expmap + DBA "
+      "(flip-free rotations, DBA templates, 2-s windows, one template per style); on HDM05 also expmap + DBA with "
+      "2.5-s windows and band radius 5, the best of the settings measured on these actor splits (so optimistic by "
+      "that choice). Clips shorter than a window: crops compared at every shift or whole clips, whichever is "
+      "better out of fold (`--short-crop auto`).");
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> cats, sources;
   std::vector<std::vector<double>> bars(4);
@@ -94,10 +100,12 @@ void discriminator_section(Document& doc, const Results& res, const ReportContex
       const bool cmu = ds == Dataset::cmu;
       const std::string label = (cmu ? "CMU, " : "HDM05, ") + describe(ds, v) +
                                 (cmu ? " (random splits by trial)" : " (leave one actor out)");
-      auto acc = [&](const char* m) { return pm(100 * at(j, {m, "accuracy", "mean"}), 100 * at(j, {m, "accuracy", "sd"})); };
+      auto acc = [&](const char* m) {
+        return pm(100 * at(j, {m, "accuracy", "mean"}), 100 * at(j, {m, "accuracy", "sd"}));
+      };
       rows.push_back({label, acc("discriminator_paper"), acc("discriminator_calibrated"),
-                      percent(at(j, {"discriminator_calibrated", "false_reject"})), acc("discriminator_closed_set"), acc("nn_dtw"),
-                      acc("svm"),
+                      percent(at(j, {"discriminator_calibrated", "false_reject"})), acc("discriminator_closed_set"),
+                      acc("nn_dtw"), acc("svm"),
                       percent(cmu ? at(j, {"discriminator_calibrated", "unknown_reject"})
                                   : at(j, {"open_set", "unknown_reject_calibrated"}))});
       sources.push_back(name);
@@ -107,13 +115,14 @@ void discriminator_section(Document& doc, const Results& res, const ReportContex
       bars[2].push_back(100 * at(j, {"svm", "accuracy", "mean"}));
       bars[3].push_back(100 * at(j, {"nn_dtw", "accuracy", "mean"}));
     }
-  doc.table({"data, features", "paper rule (9/5·h) %", "calibrated %", "known rejected", "closed set %", "1-NN-DTW %", "RBF-SVM %",
-             "unknown styles rejected"},
-            rows, "Accuracy (mean ± sd over splits; accepted answers count, rejections are errors). Paper: 99.7 %.", sources);
+  doc.table({"data, features", "paper rule (9/5·h) %", "calibrated %", "known rejected", "closed set %", "1-NN-DTW %",
+             "RBF-SVM %", "unknown styles rejected"},
+            rows, "Accuracy (mean ± sd over splits; accepted answers count, rejections are errors). Paper: 99.7 %.",
+            sources);
   if (!cats.empty()) {
     const std::string png = ctx.dir + "/figures/fig7_baselines.png";
-    if (eval::plot_bars(png, cats, {"discriminator (calibrated)", "discriminator (closed set)", "RBF-SVM", "1-NN-DTW"}, bars,
-                        "Discriminator against the baselines (like the paper's Fig. 7)", "accuracy %"))
+    if (eval::plot_bars(png, cats, {"discriminator (calibrated)", "discriminator (closed set)", "RBF-SVM", "1-NN-DTW"},
+                        bars, "Discriminator against the baselines (like the paper's Fig. 7)", "accuracy %"))
       doc.figure(rel(ctx.dir, png), "Fig. 7: recognition accuracy of the discriminator and the baselines");
   }
   // What each HDM05 class is taken for when it is left out of training.
@@ -126,32 +135,38 @@ void discriminator_section(Document& doc, const Results& res, const ReportContex
       std::string taken;
       for (const json& t : run.value("taken_for", json::array()))
         taken += (taken.empty() ? "" : ", ") + t[0].get<std::string>() + " " + std::to_string(t[1].get<int>());
-      os.push_back({run.value("left_out", ""), run.value("held_out_subject", ""), std::to_string(run.value("unknown_clips", 0)),
-                    percent(run.value("unknown_reject_calibrated", 0.0)), percent(run.value("false_reject_calibrated", 0.0)),
-                    taken});
+      os.push_back({run.value("left_out", ""), run.value("held_out_subject", ""),
+                    std::to_string(run.value("unknown_clips", 0)), percent(run.value("unknown_reject_calibrated", 0.0)),
+                    percent(run.value("false_reject_calibrated", 0.0)), taken});
     }
-    doc.table({"HDM05 class left out (" + std::string(variant_name(v)) + ")", "actor held out", "clips", "rejected", "known rejected",
-               "nearest known class"},
+    doc.table({"HDM05 class left out (" + std::string(variant_name(v)) + ")", "actor held out", "clips", "rejected",
+               "known rejected", "nearest known class"},
               os, "Open set, one class left out of training in turn (calibrated rule).", {name});
   }
   const std::string cmu_paper = discriminator_eval(Dataset::cmu, DiscriminatorVariant::paper);
   const std::string cmu_ours = discriminator_eval(Dataset::cmu, DiscriminatorVariant::ours);
   const json cmu = res.get(cmu_paper);
-  for (const auto& [name, label] : {std::pair<std::string, std::string>{cmu_paper, "the paper's configuration"}, {cmu_ours, "ours"}}) {
+  for (const auto& [name, label] :
+       {std::pair<std::string, std::string>{cmu_paper, "the paper's configuration"}, {cmu_ours, "ours"}}) {
     const json run = res.get(name);
     if (run.is_null()) continue;
     const json loso = run.value("leave_one_subject_out", json());
     if (loso.is_null()) continue;
-    auto a = [&](const char* m) { return pm(100 * at(loso, {m, "accuracy", "mean"}), 100 * at(loso, {m, "accuracy", "sd"})); };
+    auto a = [&](const char* m) {
+      return pm(100 * at(loso, {m, "accuracy", "mean"}), 100 * at(loso, {m, "accuracy", "sd"}));
+    };
     doc.table({"CMU leave one subject out, " + label, "calibrated %", "closed set %", "1-NN-DTW %", "RBF-SVM %"},
               {{"new performers", a("discriminator_calibrated"), a("discriminator_closed_set"), a("nn_dtw"), a("svm")}},
-              "CMU styles are tied to subjects (run only from subject 09), so a held-out subject often has styles no one else shows.",
+              "CMU styles are tied to subjects (run only from subject 09), so a held-out subject often has styles no "
+              "one else shows.",
               {name});
   }
   if (!cmu.is_null()) {
     std::string ours;
-    for (const auto& c : cmu.value("crucial_joints", json::array())) ours += (ours.empty() ? "" : ", ") + c.get<std::string>();
-    doc.table({"", "crucial joints"}, {{"paper (Table 2)", kPaperCrucial}, {"ours, CMU", ours}, {"rule", cmu.value("crucial_rule", "")}},
+    for (const auto& c : cmu.value("crucial_joints", json::array()))
+      ours += (ours.empty() ? "" : ", ") + c.get<std::string>();
+    doc.table({"", "crucial joints"},
+              {{"paper (Table 2)", kPaperCrucial}, {"ours, CMU", ours}, {"rule", cmu.value("crucial_rule", "")}},
               "Table 2: crucial joints (Alg. 2).", {cmu_paper});
     const std::string templates = ctx.dir + "/" + cmu_paper + "/templates_" + eval::kTemplateFigureBone + ".png";
     if (fs::exists(templates)) doc.figure(rel(ctx.dir, templates), "Fig. 5: mean templates of r-humerus (CMU)");
@@ -160,9 +175,10 @@ void discriminator_section(Document& doc, const Results& res, const ReportContex
     for (const Dataset ds : {Dataset::cmu, Dataset::hdm05}) {
       const std::string png = ctx.dir + "/" + discriminator_eval(ds, v) + "/confusion_discriminator_calibrated.png";
       if (fs::exists(png))
-        doc.figure(rel(ctx.dir, png), std::string("Fig. 6: confusion matrix, ") + (ds == Dataset::cmu ? "CMU" : "HDM05") +
-                                          " (calibrated rule, " +
-                                          (v == DiscriminatorVariant::paper ? "the paper's configuration" : "ours") + ")");
+        doc.figure(rel(ctx.dir, png), std::string("Fig. 6: confusion matrix, ") +
+                                          (ds == Dataset::cmu ? "CMU" : "HDM05") + " (calibrated rule, " +
+                                          (v == DiscriminatorVariant::paper ? "the paper's configuration" : "ours") +
+                                          ")");
     }
 }
 
@@ -206,12 +222,15 @@ void write_reproduction_report(const ReportContext& ctx, const Plan& plan) {
   benchmark_section(doc, res);
   doc.heading("What could not be reproduced, and why");
   std::vector<std::string> notes = ctx.notes;
-  notes.push_back("The paper's data (35 actors per movement, 64 samples per style, its \"dataset 2\" classes) is not available: "
-                  "CMU here has 1-3 subjects per style, so the CMU split is by trial and HDM05 stands in for a second dataset.");
-  notes.push_back("Table 4/5's other models (ERD, SRNN, LSTM-3LR, CRBM, FCTSBN, RGP) are quoted from the paper, not re-run; our "
-                  "baselines are zero-velocity, constant velocity, seed mean and nearest neighbour, computed in the same run.");
-  notes.push_back("The paper's normalisation of its MSE is not stated; ours is min-max over the model's training ranges "
-                  "(non-constant channels), so the paper's numbers are a reference, not a like-for-like comparison.");
+  notes.push_back(
+      "The paper's data (35 actors per movement, 64 samples per style, its \"dataset 2\" classes) is not available: "
+      "CMU here has 1-3 subjects per style, so the CMU split is by trial and HDM05 stands in for a second dataset.");
+  notes.push_back(
+      "Table 4/5's other models (ERD, SRNN, LSTM-3LR, CRBM, FCTSBN, RGP) are quoted from the paper, not re-run; our "
+      "baselines are zero-velocity, constant velocity, seed mean and nearest neighbour, computed in the same run.");
+  notes.push_back(
+      "The paper's normalisation of its MSE is not stated; ours is min-max over the model's training ranges "
+      "(non-constant channels), so the paper's numbers are a reference, not a like-for-like comparison.");
   for (const Experiment& e : plan.experiments)
     if (missing(e.job.status))
       notes.push_back("job " + e.job.name + " " + job_status_name(e.job.status) + " (see logs/" + e.job.name + ".log)");
@@ -223,7 +242,8 @@ void write_reproduction_report(const ReportContext& ctx, const Plan& plan) {
     const Job& j = e.job;
     std::string cmd = "motiongen";
     for (const auto& a : j.args) cmd += " " + (a.find(' ') != std::string::npos || a.empty() ? "'" + a + "'" : a);
-    rows.push_back({j.name, job_status_name(j.status), j.status == JobStatus::done ? cell(j.seconds, 0) + " s" : "-", cmd});
+    rows.push_back(
+        {j.name, job_status_name(j.status), j.status == JobStatus::done ? cell(j.seconds, 0) + " s" : "-", cmd});
   }
   r.table({"job", "status", "time", "command"}, rows);
   write_files_atomic({{ctx.dir + "/report.md", r.markdown()},

@@ -13,11 +13,11 @@
 namespace motiongen::reproduce {
 
 struct ReportContext {
-  std::string dir, manifest, command;     // absolute folder and manifest; the command as given
+  std::string dir, manifest, command;  // absolute folder and manifest; the command as given
   unsigned seed = 1;
   ReproduceConfig config;
-  double seconds = 0;                     // wall-clock time of the whole run
-  std::vector<std::string> notes;         // what could not be reproduced, and why
+  double seconds = 0;              // wall-clock time of the whole run
+  std::vector<std::string> notes;  // what could not be reproduced, and why
 };
 
 // The git commit of the source tree the library was built from ("unknown"

@@ -39,8 +39,8 @@ class Document {
   void heading(const std::string& text, int level = 2);
   void paragraph(const std::string& text);
   void figure(const std::string& path, const std::string& caption);
-  void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows, const std::string& caption,
-             const std::vector<std::string>& jobs);
+  void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
+             const std::string& caption, const std::vector<std::string>& jobs);
 
   // A job's command line as results.md quotes it (the output folder as DIR).
   std::string command_of(const std::string& job) const;

@@ -19,9 +19,12 @@ namespace motiongen::reproduce {
 
 const char* mode_name(ReproduceMode mode) {
   switch (mode) {
-    case ReproduceMode::quick: return "quick";
-    case ReproduceMode::full: return "full";
-    case ReproduceMode::tiny: return "tiny";
+    case ReproduceMode::quick:
+      return "quick";
+    case ReproduceMode::full:
+      return "full";
+    case ReproduceMode::tiny:
+      return "tiny";
   }
   return "?";
 }
@@ -83,7 +86,8 @@ ReproduceOutcome reproduce(const ReproduceSettings& settings) {
   PlanInputs inputs;
   inputs.manifest = ctx.manifest;
   inputs.seed = settings.seed;
-  inputs.benchmark_data = fs::is_directory(fs::path(bench) / "test", ec) ? fs::absolute(bench).lexically_normal().string() : "";
+  inputs.benchmark_data =
+      fs::is_directory(fs::path(bench) / "test", ec) ? fs::absolute(bench).lexically_normal().string() : "";
   fs::create_directories(layout.results);
   fs::create_directories(layout.models);
   fs::create_directories(layout.bank);
@@ -93,7 +97,8 @@ ReproduceOutcome reproduce(const ReproduceSettings& settings) {
 
   Plan plan = build_plan(c, layout, inputs);
   std::vector<Job> jobs = plan.jobs();
-  std::fprintf(stderr, "reproduce (%s): %zu jobs, %d side by side, models trained under %s min each (Table 1: %s min)\n",
+  std::fprintf(stderr,
+               "reproduce (%s): %zu jobs, %d side by side, models trained under %s min each (Table 1: %s min)\n",
                mode_name(c.mode), jobs.size(), settings.threads, format_g(c.model_minutes).c_str(),
                format_g(c.grid_minutes).c_str());
   RunSettings run;

@@ -126,7 +126,8 @@ class Summary {
   // Quotes from one or more jobs' outputs, joined by " / " (with `group`
   // set, groups of that many by "; "). Left out when a job or a number is
   // missing.
-  void row(const std::string& what, const std::vector<std::pair<std::string, std::vector<Quote>>>& from, std::size_t group = 0) {
+  void row(const std::string& what, const std::vector<std::pair<std::string, std::vector<Quote>>>& from,
+           std::size_t group = 0) {
     std::vector<std::string> numbers, sources, commands;
     for (const auto& [name, quotes] : from) {
       const Job* job = find_job(plan_, name);
@@ -144,8 +145,10 @@ class Summary {
       commands.push_back("`" + doc_.command_of(name) + "`");
     }
     std::string figure;
-    for (std::size_t i = 0; i < numbers.size(); ++i) figure += (i == 0 ? "" : group && i % group == 0 ? "; " : " / ") + numbers[i];
-    rows_.push_back({what, figure, join(sources, "; "), join(commands, "; "), std::string("`") + source_commit() + "`"});
+    for (std::size_t i = 0; i < numbers.size(); ++i)
+      figure += (i == 0 ? "" : group && i % group == 0 ? "; " : " / ") + numbers[i];
+    rows_.push_back(
+        {what, figure, join(sources, "; "), join(commands, "; "), std::string("`") + source_commit() + "`"});
   }
 
   const std::vector<std::vector<std::string>>& rows() const { return rows_; }
@@ -181,42 +184,54 @@ void summary_rows(Summary& summary, const Results& res, const ReproduceConfig& c
       summary.row(std::string("Discriminator, ") + (ds == Dataset::cmu ? "CMU" : "HDM05") + " (" + variant_name(v) +
                       "): accepted and right (calibrated rule) mean / sd, closed set, 1-NN-DTW, RBF-SVM, %",
                   {{discriminator_eval(ds, v),
-                    {{"discriminator_calibrated.accuracy.mean", 1, 100}, {"discriminator_calibrated.accuracy.sd", 1, 100},
-                     {"discriminator_closed_set.accuracy.mean", 1, 100}, {"nn_dtw.accuracy.mean", 1, 100},
+                    {{"discriminator_calibrated.accuracy.mean", 1, 100},
+                     {"discriminator_calibrated.accuracy.sd", 1, 100},
+                     {"discriminator_closed_set.accuracy.mean", 1, 100},
+                     {"nn_dtw.accuracy.mean", 1, 100},
                      {"svm.accuracy.mean", 1, 100}}}});
   for (int L : c.grid_layers)
     for (int U : c.grid_units)
-      summary.row("Table 1, " + std::to_string(L) + " x " + std::to_string(U) + ": R² training walks / R² held-out walks / MSE held-out walks",
+      summary.row("Table 1, " + std::to_string(L) + " x " + std::to_string(U) +
+                      ": R² training walks / R² held-out walks / MSE held-out walks",
                   {{table1_eval(L, U, false), {{"r2", 3}}}, {table1_eval(L, U, true), {{"r2", 3}, {"mse.mean", 5}}}});
   const std::pair<const char*, const char*> rollouts[] = {
-      {kGoalWalkResidual, "Generator, held-out walks, residual, first seed"}, {kGoalWalkResidualSeed2, "Generator, held-out walks, residual, second seed"},
-      {kGoalWalkPaper, "Generator, held-out walks, paper architecture"}, {kGoalSlowResidual, "Generator, slow walks of new subjects, residual, first seed"},
+      {kGoalWalkResidual, "Generator, held-out walks, residual, first seed"},
+      {kGoalWalkResidualSeed2, "Generator, held-out walks, residual, second seed"},
+      {kGoalWalkPaper, "Generator, held-out walks, paper architecture"},
+      {kGoalSlowResidual, "Generator, slow walks of new subjects, residual, first seed"},
       {kGoalSlowResidualSeed2, "Generator, slow walks of new subjects, residual, second seed"},
       {kGoalSlowPaper, "Generator, slow walks of new subjects, paper architecture"},
-      {kTable4SlowResidual, "Table 4, slow walk, residual"}, {kTable4SlowPaper, "Table 4, slow walk, paper architecture"},
-      {kTable4UnevenResidual, "Table 4, uneven terrain, residual"}, {kTable4UnevenPaper, "Table 4, uneven terrain, paper architecture"}};
+      {kTable4SlowResidual, "Table 4, slow walk, residual"},
+      {kTable4SlowPaper, "Table 4, slow walk, paper architecture"},
+      {kTable4UnevenResidual, "Table 4, uneven terrain, residual"},
+      {kTable4UnevenPaper, "Table 4, uneven terrain, paper architecture"}};
   for (const auto& [name, label] : rollouts) {
     const json j = res.get(name);
     if (j.is_null()) continue;
     summary.row(std::string(label) + ": model RMSE deg / normalised MSE at h = " + horizons_of(j) + " frames",
                 {{name, rollout_quotes(j)}}, 2);
   }
-  const std::pair<const char*, const char*> reconstructions[] = {
-      {kTable5WalkResidual, "walk, residual"}, {kTable5WalkPaper, "walk, paper architecture"},
-      {kTable5RunResidual, "run, residual"}, {kTable5RunPaper, "run, paper architecture"}};
+  const std::pair<const char*, const char*> reconstructions[] = {{kTable5WalkResidual, "walk, residual"},
+                                                                 {kTable5WalkPaper, "walk, paper architecture"},
+                                                                 {kTable5RunResidual, "run, residual"},
+                                                                 {kTable5RunPaper, "run, paper architecture"}};
   for (const auto& [name, label] : reconstructions)
     summary.row(std::string("Table 5, ") + label + ": normalised MSE mean / sd; RMSE deg mean / sd",
                 {{name, {{"mse.mean", 4}, {"mse.sd", 4}, {"rmse_deg.mean", 2}, {"rmse_deg.sd", 2}}}}, 2);
   for (const char* name : {kTransitionsWalkRun, kTransitionsRunWalk})
-    summary.row(std::string("Transitions (") + name + "): real 99th percentile (deg/frame) / seams within (%) / naive cuts within (%)",
-                {{name, {{"real_p99_deg_per_frame", 2}, {"seams_within_real_range", 0, 100}, {"naive_cut_within_real_range", 0, 100}}}});
+    summary.row(std::string("Transitions (") + name +
+                    "): real 99th percentile (deg/frame) / seams within (%) / naive cuts within (%)",
+                {{name,
+                  {{"real_p99_deg_per_frame", 2},
+                   {"seams_within_real_range", 0, 100},
+                   {"naive_cut_within_real_range", 0, 100}}}});
   const json repair = res.get(kRepairWalk);
   if (!repair.is_null())
     for (std::size_t i = 0; i < repair["cells"].size(); ++i) {
       const json& cl = repair["cells"][i];
       const std::string at = "cells[" + std::to_string(i) + "].";
-      summary.row("Repair, gap " + std::to_string(cl.value("gap", 0)) + " frames, " + std::to_string(cl.value("joints", 0)) +
-                      " joints: RMSE deg model / linear / cubic spline",
+      summary.row("Repair, gap " + std::to_string(cl.value("gap", 0)) + " frames, " +
+                      std::to_string(cl.value("joints", 0)) + " joints: RMSE deg model / linear / cubic spline",
                   {{kRepairWalk, {{at + "model", 2}, {at + "linear", 2}, {at + "cubic", 2}}}});
     }
   const json bench = res.get(kBenchmarkCmuMocap);
@@ -224,9 +239,11 @@ void summary_rows(Summary& summary, const Results& res, const ReproduceConfig& c
     std::vector<Quote> quotes;
     const std::size_t n = bench["mean"].value("model", json::array()).size();
     for (const char* method : {"model", "zero_velocity"})
-      for (std::size_t i = 0; i < n; ++i) quotes.push_back({std::string("mean.") + method + "[" + std::to_string(i) + "]", 3});
-    summary.row("CMU-Mocap benchmark, 6-action mean Euler L2 at 80 / 160 / 320 / 400 / 560 / 1000 ms: model; zero-velocity",
-                {{kBenchmarkCmuMocap, quotes}}, n);
+      for (std::size_t i = 0; i < n; ++i)
+        quotes.push_back({std::string("mean.") + method + "[" + std::to_string(i) + "]", 3});
+    summary.row(
+        "CMU-Mocap benchmark, 6-action mean Euler L2 at 80 / 160 / 320 / 400 / 560 / 1000 ms: model; zero-velocity",
+        {{kBenchmarkCmuMocap, quotes}}, n);
   }
 }
 
@@ -241,16 +258,18 @@ std::string results_markdown(const ReportContext& ctx, const Plan& plan, const R
   const std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  head.paragraph(std::string("Measured by `motiongen reproduce` (mode ") + mode_name(ctx.config.mode) + ", seed " +
-                 std::to_string(ctx.seed) + ") at commit `" + source_commit() + "` on " +
-                 std::to_string(std::thread::hardware_concurrency()) + " cores, " + date + ". Data: " + ctx.manifest +
-                 ". This page is DIR/results.md of the run below (DIR: its `--out` folder); copy it to docs/results.md. "
-                 "Each figure comes with the command that measures it (DIR as above; every job's exact command line is in "
-                 "DIR/logs/NAME.cmd) and the commit it was measured at.");
+  head.paragraph(
+      std::string("Measured by `motiongen reproduce` (mode ") + mode_name(ctx.config.mode) + ", seed " +
+      std::to_string(ctx.seed) + ") at commit `" + source_commit() + "` on " +
+      std::to_string(std::thread::hardware_concurrency()) + " cores, " + date + ". Data: " + ctx.manifest +
+      ". This page is DIR/results.md of the run below (DIR: its `--out` folder); copy it to docs/results.md. "
+      "Each figure comes with the command that measures it (DIR as above; every job's exact command line is in "
+      "DIR/logs/NAME.cmd) and the commit it was measured at.");
   head.code(ctx.command);
   head.heading("Measured figures");
   head.table({"what", "figure", "from", "command", "commit"}, summary.rows(),
-             "Headline figures; \"from\" names the output file (under DIR) and the fields each number is read from, in order.");
+             "Headline figures; \"from\" names the output file (under DIR) and the fields each number is read from, in "
+             "order.");
   return head.markdown() + body.markdown();
 }
 

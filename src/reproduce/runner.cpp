@@ -22,12 +22,18 @@ namespace motiongen::reproduce {
 
 const char* job_status_name(JobStatus status) {
   switch (status) {
-    case JobStatus::pending: return "pending";
-    case JobStatus::running: return "running";
-    case JobStatus::done: return "done";
-    case JobStatus::reused: return "reused";
-    case JobStatus::failed: return "failed";
-    case JobStatus::skipped: return "skipped";
+    case JobStatus::pending:
+      return "pending";
+    case JobStatus::running:
+      return "running";
+    case JobStatus::done:
+      return "done";
+    case JobStatus::reused:
+      return "reused";
+    case JobStatus::failed:
+      return "failed";
+    case JobStatus::skipped:
+      return "skipped";
   }
   return "?";
 }
@@ -64,8 +70,8 @@ pid_t spawn(const Job& job, const RunSettings& settings, const std::string& log)
   posix_spawn_file_actions_init(&actions);
   const std::string out = job.stdout_file.empty() ? log : job.stdout_file + ".tmp";
   posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | (job.stdout_file.empty() ? O_APPEND : O_TRUNC),
-                                   0644);
+  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(),
+                                   O_WRONLY | O_CREAT | (job.stdout_file.empty() ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, settings.executable.c_str(), &actions, nullptr, argv.data(), environ);
@@ -104,8 +110,10 @@ void run_jobs(std::vector<Job>& jobs, const RunSettings& settings) {
       for (const std::string& name : job.after) {
         const Job* dependency = find(name);
         if (!dependency) throw Error("reproduce: job '" + job.name + "' waits for an unknown job '" + name + "'");
-        if (missing(dependency->status)) blocked = true;
-        else if (!succeeded(dependency->status)) ready = false;
+        if (missing(dependency->status))
+          blocked = true;
+        else if (!succeeded(dependency->status))
+          ready = false;
       }
       if (blocked) {
         job.status = JobStatus::skipped;

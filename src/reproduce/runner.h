@@ -19,13 +19,13 @@ inline bool succeeded(JobStatus status) { return status == JobStatus::done || st
 inline bool missing(JobStatus status) { return status == JobStatus::failed || status == JobStatus::skipped; }
 
 struct Job {
-  std::string name;                       // also the stem of its log and command files
-  std::string title;                      // progress text
-  std::vector<std::string> args;          // arguments after the executable
-  std::string stdout_file;                // "" : stdout goes to the log
-  std::string creates;                    // the file whose presence means done
-  std::vector<std::string> after;         // jobs that must succeed first
-  bool keep_across_builds = false;        // trained models: reused after a rebuild; results: rerun
+  std::string name;                 // also the stem of its log and command files
+  std::string title;                // progress text
+  std::vector<std::string> args;    // arguments after the executable
+  std::string stdout_file;          // "" : stdout goes to the log
+  std::string creates;              // the file whose presence means done
+  std::vector<std::string> after;   // jobs that must succeed first
+  bool keep_across_builds = false;  // trained models: reused after a rebuild; results: rerun
   // keep_across_builds jobs: what else must match the last run for reuse
   // (generator trainings: the version of the default recipe).
   std::string reuse_key;
@@ -35,10 +35,10 @@ struct Job {
 };
 
 struct RunSettings {
-  std::string executable;                 // every job runs `executable args...`
-  std::string dir;                        // logs go to DIR/logs
-  int parallel = 1;                       // jobs side by side
-  bool force = false;                     // rerun everything, reuse nothing
+  std::string executable;  // every job runs `executable args...`
+  std::string dir;         // logs go to DIR/logs
+  int parallel = 1;        // jobs side by side
+  bool force = false;      // rerun everything, reuse nothing
   // The files whose size and time identify the build (a result is reused
   // only while they are unchanged).
   std::vector<std::string> build_files;

@@ -33,12 +33,12 @@ std::vector<std::string> write_time_splits(const Manifest& manifest, const std::
       if (std::none_of(files.begin(), files.end(), [&](const auto& file) { return file.first == dir + "/" + asf_rel; }))
         files.emplace_back(dir + "/" + asf_rel, write_asf(*c.clip.skeleton()));
       const std::pair<std::string, std::pair<int, int>> parts[2] = {{"train", {0, train}},
-                                                                     {"test", {train + gap, frames - train - gap}}};
+                                                                    {"test", {train + gap, frames - train - gap}}};
       for (const auto& [part, range] : parts) {
         const std::string rel = "cmu/" + subject + "/" + take.trial + "-" + part + ".amc";
         files.emplace_back(dir + "/" + rel, write_amc(frame_range(c.clip, range.first, range.second)));
-        tsv += rel + "\tCMU\t" + subject + "\t" + c.row->trial + "-" + part + "\t" + take.style + "\t" + asf_rel + "\t" +
-               std::to_string(range.second) + "\t" + format_g(c.clip.fps()) + "\t62\n";
+        tsv += rel + "\tCMU\t" + subject + "\t" + c.row->trial + "-" + part + "\t" + take.style + "\t" + asf_rel +
+               "\t" + std::to_string(range.second) + "\t" + format_g(c.clip.fps()) + "\t62\n";
       }
       present.push_back(take.trial);
     }

@@ -81,7 +81,8 @@ TEST_F(LocalCmu, ProbesTrialsChecksFilesAndWritesAManifest) {
     }
     return cells.at(10);
   };
-  EXPECT_EQ(sha_of(dir_ + "/MANIFEST.tsv", "35/35_01.amc"), sha_of(test::data_path("MANIFEST.tsv"), "cmu/35/35_01.amc"));
+  EXPECT_EQ(sha_of(dir_ + "/MANIFEST.tsv", "35/35_01.amc"),
+            sha_of(test::data_path("MANIFEST.tsv"), "cmu/35/35_01.amc"));
   // A rerun fetches nothing again.
   const FetchReport again = fetch_cmu(s);
   EXPECT_EQ(again.downloaded, 0);

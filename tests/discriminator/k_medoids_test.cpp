@@ -14,7 +14,9 @@ TEST(KMedoids, RecoversSeparatedGroupsDeterministically) {
   const int n = static_cast<int>(x.size());
   std::vector<double> d(static_cast<std::size_t>(n * n));
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) d[static_cast<std::size_t>(i * n + j)] = std::abs(x[static_cast<std::size_t>(i)] - x[static_cast<std::size_t>(j)]);
+    for (int j = 0; j < n; ++j)
+      d[static_cast<std::size_t>(i * n + j)] =
+          std::abs(x[static_cast<std::size_t>(i)] - x[static_cast<std::size_t>(j)]);
   const Clustering c = k_medoids(d, n, 3);
   ASSERT_EQ(c.medoids.size(), 3u);
   const std::vector<int> expect = {0, 0, 0, 1, 1, 1, 1, 2, 2, 0};  // numbered by medoid position

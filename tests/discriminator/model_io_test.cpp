@@ -82,7 +82,7 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
   j.erase("template_style");
   j.erase("novelty_limit");
   j["settings"].erase("templates_per_style");
-  j["settings"].erase("short_crop");  // files before the setting: whole short clips
+  j["settings"].erase("short_crop");   // files before the setting: whole short clips
   j["settings"].erase("root_motion");  // and rotational features only
   auto write_v1 = [&](double agreement, double distance) {
     j["agreement_threshold"] = agreement;
@@ -100,7 +100,7 @@ TEST_F(RealData, VersionOneModelFilesStillLoad) {
   const Recognition r = recognize(open, training[0].clip);
   EXPECT_EQ(r.votes, recognize(a, training[0].clip).votes);
   EXPECT_TRUE(r.accepted_calibrated);
-  EXPECT_FALSE(recognize(write_v1(2.0, 1e9), training[0].clip).accepted_calibrated);  // more than every vote
+  EXPECT_FALSE(recognize(write_v1(2.0, 1e9), training[0].clip).accepted_calibrated);   // more than every vote
   EXPECT_FALSE(recognize(write_v1(0.0, 1e-9), training[0].clip).accepted_calibrated);  // beyond the distance limit
   const Model b = write_v1(2.0, 1e9);
   EXPECT_DOUBLE_EQ(calibrated_vote_threshold(b, r), 2.0 * static_cast<double>(b.crucial_channels.size()) * r.windows);

@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "discriminator/training_features.h"
 #include "discriminator/test_clips.h"
+#include "discriminator/training_features.h"
 #include "motiongen/mocap/error.h"
 
 namespace motiongen::discriminator {
@@ -26,7 +26,7 @@ TEST(Model, TrainingFeaturesTakeTheFirstClipsRateAndFitTheNormalizer) {
   const auto sk = cmu_skeleton();
   std::mt19937 rng(3);
   std::vector<TrainingClip> input = slow_and_fast(sk, 2, rng);
-  input.push_back({"c0", "s", "unknown", synthetic(sk, 60, 30, rng)});           // not a model style: ignored
+  input.push_back({"c0", "s", "unknown", synthetic(sk, 60, 30, rng)});              // not a model style: ignored
   input.push_back({"d0", "s", "slow", resample(synthetic(sk, 120, 30, rng), 60)});  // another rate: resampled
   Model model;
   model.styles = {"slow", "fast"};

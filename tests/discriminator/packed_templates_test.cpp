@@ -29,7 +29,8 @@ TEST_F(RealData, PackedTemplatesEqualThePairBatch) {
     EXPECT_EQ(g.blocks.size(), (g.sets.size() * model.channels.size() + dtw::kBlockLanes - 1) / dtw::kBlockLanes);
   }
   EXPECT_EQ(packed_sets, static_cast<std::size_t>(model.sets()));
-  EXPECT_GE(model.packed.groups.size(), 2u) << "every template set has one length: the mixed-length path is not exercised";
+  EXPECT_GE(model.packed.groups.size(), 2u)
+      << "every template set has one length: the mixed-length path is not exercised";
   for (const DatasetClip* c : probes) {
     const Recognition one = recognize(model, c->clip, 1), two = recognize(model, c->clip, 2);
     EXPECT_EQ(one.style_distance, two.style_distance) << c->row->path;

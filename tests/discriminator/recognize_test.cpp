@@ -16,9 +16,12 @@ TEST_F(RealData, RecognisesAHeldOutActor) {
   std::vector<TrainingClip> training;
   std::vector<const DatasetClip*> test, unknown;
   for (const DatasetClip& c : *clips_) {
-    if (c.row->style == "grab") unknown.push_back(&c);
-    else if (c.row->subject == "mm") test.push_back(&c);
-    else training.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
+    if (c.row->style == "grab")
+      unknown.push_back(&c);
+    else if (c.row->subject == "mm")
+      test.push_back(&c);
+    else
+      training.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
   }
   ASSERT_FALSE(test.empty());
   ASSERT_FALSE(unknown.empty());
@@ -75,7 +78,8 @@ TEST(Recognizer, EqualsTheFreeFunctionOnAnyThreadAndCountOfCallers) {
   const Recognizer recognizer(unpacked);  // packs once
   ASSERT_FALSE(recognizer.model().packed.empty());
   EXPECT_EQ(recognizer.model().styles, model.styles);
-  const std::vector<Clip> probes = {synthetic(sk, 120, 30, rng), synthetic(sk, 40, 30, rng), synthetic(sk, 75, 90, rng)};
+  const std::vector<Clip> probes = {synthetic(sk, 120, 30, rng), synthetic(sk, 40, 30, rng),
+                                    synthetic(sk, 75, 90, rng)};
   std::vector<Recognition> parallel(probes.size());
   std::vector<std::thread> callers;
   for (std::size_t i = 0; i < probes.size(); ++i)

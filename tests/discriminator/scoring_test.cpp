@@ -22,7 +22,7 @@ TEST(Scoring, VotesCompareSummedPathCostsNotPerCellDistances) {
   const std::vector<std::vector<float>> templates = {std::vector<float>(10, 0.0f), std::vector<float>(30, 0.0f)};
   const std::vector<int> style = {0, 1};
   const SetsView sets(templates, style);
-  const float nearer_long[] = {1.0f, 0.4f};   // path costs 20 and 16
+  const float nearer_long[] = {1.0f, 0.4f};  // path costs 20 and 16
   EXPECT_EQ(voted_set(nearer_long, smp, sets, 1, 0), 1u);
   const float nearer_short[] = {0.4f, 0.3f};  // path costs 8 and 12
   EXPECT_EQ(voted_set(nearer_short, smp, sets, 1, 0), 0u);

@@ -13,7 +13,8 @@ namespace {
 
 std::vector<float> bump(int n, double center, double width, double shift) {
   std::vector<float> v(static_cast<std::size_t>(n));
-  for (int t = 0; t < n; ++t) v[static_cast<std::size_t>(t)] = static_cast<float>(std::exp(-std::pow((t - center - shift) / width, 2)));
+  for (int t = 0; t < n; ++t)
+    v[static_cast<std::size_t>(t)] = static_cast<float>(std::exp(-std::pow((t - center - shift) / width, 2)));
   return v;
 }
 
@@ -31,7 +32,8 @@ TEST(Templates, PaperAndDbaRecoverTheShapeOfTimeShiftedCurves) {
   for (double s : {0.0, 2.0, -3.0, 1.0, -2.0, 3.0}) seqs.push_back(bump(n, 30, 4, s));
   std::vector<float> naive(static_cast<std::size_t>(n), 0);
   for (const auto& s : seqs)
-    for (int t = 0; t < n; ++t) naive[static_cast<std::size_t>(t)] += s[static_cast<std::size_t>(t)] / static_cast<float>(seqs.size());
+    for (int t = 0; t < n; ++t)
+      naive[static_cast<std::size_t>(t)] += s[static_cast<std::size_t>(t)] / static_cast<float>(seqs.size());
   const auto truth = bump(n, 30, 4, 0);
   for (TemplateMethod m : {TemplateMethod::paper, TemplateMethod::dba}) {
     const auto t = build_template(seqs, m, {3, false}, 10);
@@ -93,7 +95,8 @@ TEST(Recognition, TemplateSetsSeparateTwoModesOfOneStyle) {
   Model unpacked = model;
   unpacked.packed = {};
   const Clip probe = synthetic(sk, 45, 30, rng);
-  const Recognition p1 = recognize(model, probe, 1), p2 = recognize(model, probe, 2), p3 = recognize(unpacked, probe, 1);
+  const Recognition p1 = recognize(model, probe, 1), p2 = recognize(model, probe, 2),
+                    p3 = recognize(unpacked, probe, 1);
   EXPECT_EQ(p1.style_distance, p2.style_distance);
   EXPECT_EQ(p1.style_distance, p3.style_distance);
   EXPECT_EQ(p1.votes, p2.votes);

@@ -32,7 +32,8 @@ TEST(Recognition, ShortCyclicClipsAreComparedAtEveryShift) {
   const Model chosen = train(training, {"plain", "harmonic"}, s);
   EXPECT_EQ(whole.diagnostics.short_clips, "whole clips (asked)");
   EXPECT_EQ(chosen.settings.short_crop, 96) << chosen.diagnostics.short_clips;
-  EXPECT_EQ(chosen.diagnostics.short_clips.rfind("crops of 96 frames (auto: ", 0), 0u) << chosen.diagnostics.short_clips;
+  EXPECT_EQ(chosen.diagnostics.short_clips.rfind("crops of 96 frames (auto: ", 0), 0u)
+      << chosen.diagnostics.short_clips;
   EXPECT_EQ(chosen.templates, crops.templates);
   int right_whole = 0, right_crops = 0;
   const int probes = 20;
@@ -54,7 +55,8 @@ TEST(Recognition, ShortCyclicClipsAreComparedAtEveryShift) {
   // No clip shorter than a window: auto trains once, whole clips.
   s.window = 120;
   s.stride = 60;
-  EXPECT_EQ(train(training, {"plain", "harmonic"}, s).diagnostics.short_clips, "no training clip is shorter than a window");
+  EXPECT_EQ(train(training, {"plain", "harmonic"}, s).diagnostics.short_clips,
+            "no training clip is shorter than a window");
 }
 
 }  // namespace

@@ -21,8 +21,8 @@ using test::random_walk;
 //         2 0                  3 1   -> 1
 TEST(Batch, HandComputedPairs) {
   const std::vector<float> a = {0, 1, 2}, b = {0, 2}, c = {1, 2, 3}, d = {1, 2, 4};
-  const std::vector<Pair> pairs = {{a.data(), 3, b.data(), 2}, {c.data(), 3, d.data(), 3}, {b.data(), 2, a.data(), 3},
-                                   {c.data(), 3, c.data(), 3}};
+  const std::vector<Pair> pairs = {
+      {a.data(), 3, b.data(), 2}, {c.data(), 3, d.data(), 3}, {b.data(), 2, a.data(), 3}, {c.data(), 3, c.data(), 3}};
   std::vector<float> out(pairs.size(), -1);
   batch_distances(pairs, {3, false}, out.data());
   EXPECT_FLOAT_EQ(out[0], 1.0f);
@@ -56,7 +56,8 @@ TEST(Batch, ThreadCountDoesNotChangeResults) {
   for (int k = 0; k < 50; ++k) seqs.push_back(random_walk(rng, 20 + k % 4));
   std::vector<Pair> pairs;
   for (std::size_t x = 0; x + 1 < seqs.size(); ++x)
-    pairs.push_back({seqs[x].data(), static_cast<int>(seqs[x].size()), seqs[x + 1].data(), static_cast<int>(seqs[x + 1].size())});
+    pairs.push_back(
+        {seqs[x].data(), static_cast<int>(seqs[x].size()), seqs[x + 1].data(), static_cast<int>(seqs[x + 1].size())});
   std::vector<float> one(pairs.size()), all(pairs.size());
   batch_distances(pairs, {3, false}, one.data(), 1);
   batch_distances(pairs, {3, false}, all.data(), 0);  // <= 0: every core
@@ -71,7 +72,8 @@ TEST(Batch, DistancesEqualSinglePairs) {
   std::vector<Pair> pairs;
   for (std::size_t x = 0; x < seqs.size(); ++x)
     for (std::size_t y = 0; y < seqs.size(); y += 3)
-      pairs.push_back({seqs[x].data(), static_cast<int>(seqs[x].size()), seqs[y].data(), static_cast<int>(seqs[y].size())});
+      pairs.push_back(
+          {seqs[x].data(), static_cast<int>(seqs[x].size()), seqs[y].data(), static_cast<int>(seqs[y].size())});
   for (int threads : {1, 2}) {
     std::vector<float> out(pairs.size(), -1);
     batch_distances(pairs, {3, false}, out.data(), threads);
@@ -111,8 +113,10 @@ TEST(Batch, LaneBlocksEqualPairs) {
       Workspace single;
       for (int k = 0; k < count; ++k)
         for (int l = 0; l < 11; ++l) {
-          const float want = distance(q[static_cast<std::size_t>(l)], r[static_cast<std::size_t>(k * 11 + l)], band, single);
-          ASSERT_NEAR(got[static_cast<std::size_t>(k * kBlockLanes + l)], want, 1e-4 * (1 + want)) << "block " << k << " lane " << l;
+          const float want =
+              distance(q[static_cast<std::size_t>(l)], r[static_cast<std::size_t>(k * 11 + l)], band, single);
+          ASSERT_NEAR(got[static_cast<std::size_t>(k * kBlockLanes + l)], want, 1e-4 * (1 + want))
+              << "block " << k << " lane " << l;
         }
     }
   // Blocks of different lengths in one call, an empty block: errors.
@@ -137,7 +141,9 @@ TEST(Batch, StridedLaneQueriesEqualPairs) {
   for (int k = 0; k < 6 * kBlockLanes; ++k) r.push_back(random_walk(rng, kM));
   std::vector<float> rows(static_cast<std::size_t>(kN) * kWidth);
   for (int t = 0; t < kN; ++t)
-    for (int j = 0; j < kWidth; ++j) rows[static_cast<std::size_t>(t * kWidth + j)] = q[static_cast<std::size_t>(j % kSeqs)][static_cast<std::size_t>(t)];
+    for (int j = 0; j < kWidth; ++j)
+      rows[static_cast<std::size_t>(t * kWidth + j)] =
+          q[static_cast<std::size_t>(j % kSeqs)][static_cast<std::size_t>(t)];
   std::vector<LaneBlock> blocks(6);
   std::vector<const LaneBlock*> bp;
   std::vector<const float*> ap;
@@ -157,8 +163,10 @@ TEST(Batch, StridedLaneQueriesEqualPairs) {
       for (int k = 0; k < count; ++k)
         for (int l = 0; l < kBlockLanes; ++l) {
           const int seq = (k * kBlockLanes + l) % kSeqs;
-          const float want = distance(q[static_cast<std::size_t>(seq)], r[static_cast<std::size_t>(k * kBlockLanes + l)], band, single);
-          ASSERT_NEAR(got[static_cast<std::size_t>(k * kBlockLanes + l)], want, 1e-4 * (1 + want)) << "block " << k << " lane " << l;
+          const float want = distance(q[static_cast<std::size_t>(seq)],
+                                      r[static_cast<std::size_t>(k * kBlockLanes + l)], band, single);
+          ASSERT_NEAR(got[static_cast<std::size_t>(k * kBlockLanes + l)], want, 1e-4 * (1 + want))
+              << "block " << k << " lane " << l;
         }
     }
   // More shapes than the workspace caches: still right after eviction.
@@ -186,7 +194,8 @@ TEST(Batch, LaneBlockPackInterleavesAndRepeatsTheLastLane) {
   EXPECT_FLOAT_EQ(block.data[0 * kBlockLanes + 0], 1.0f);
   EXPECT_FLOAT_EQ(block.data[2 * kBlockLanes + 1], 7.0f);
   EXPECT_FLOAT_EQ(block.data[3 * kBlockLanes + 2], 12.0f);
-  for (int l = 3; l < kBlockLanes; ++l) EXPECT_FLOAT_EQ(block.data[static_cast<std::size_t>(1 * kBlockLanes + l)], 10.0f) << l;
+  for (int l = 3; l < kBlockLanes; ++l)
+    EXPECT_FLOAT_EQ(block.data[static_cast<std::size_t>(1 * kBlockLanes + l)], 10.0f) << l;
   // Packing again reuses the block for a new shape.
   block.pack(seqs, 1, 2);
   EXPECT_EQ(block.lanes, 1);

@@ -16,7 +16,8 @@ inline bool reference_in_band(int i, int j, int n, int m, int radius, bool full)
   return j >= std::ceil(c - radius - 1e-9) && j <= std::floor(c + radius + 1e-9);
 }
 
-inline double reference_dtw(const std::vector<float>& a, const std::vector<float>& b, int radius = 3, bool full = true) {
+inline double reference_dtw(const std::vector<float>& a, const std::vector<float>& b, int radius = 3,
+                            bool full = true) {
   const int n = static_cast<int>(a.size()), m = static_cast<int>(b.size());
   const double inf = std::numeric_limits<double>::infinity();
   // Allowed cells: the band, plus row 0 from column 0, the last row to column
@@ -41,11 +42,13 @@ inline double reference_dtw(const std::vector<float>& a, const std::vector<float
     for (int j = lo; j <= hi; ++j) ok[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = 1;
     prev_hi = hi;
   }
-  std::vector<std::vector<double>> d(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(m), inf));
+  std::vector<std::vector<double>> d(static_cast<std::size_t>(n),
+                                     std::vector<double>(static_cast<std::size_t>(m), inf));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {
       if (!ok[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]) continue;
-      const double cost = std::abs(static_cast<double>(a[static_cast<std::size_t>(i)]) - b[static_cast<std::size_t>(j)]);
+      const double cost =
+          std::abs(static_cast<double>(a[static_cast<std::size_t>(i)]) - b[static_cast<std::size_t>(j)]);
       double best = (i == 0 && j == 0) ? 0.0 : inf;
       if (i > 0) best = std::min(best, d[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(j)]);
       if (j > 0) best = std::min(best, d[static_cast<std::size_t>(i)][static_cast<std::size_t>(j - 1)]);

@@ -40,7 +40,8 @@ TEST(CmuMocap, ReaderKeepsEveryOtherRowAndStartsMatchNumpy) {
   MOTIONGEN_REQUIRE_DATA();
   for (const auto& [action, a] : golden()["actions"].items()) {
     SCOPED_TRACE(action);
-    const ExpmapSequence s = load_expmap_txt(test::data_path("prediction/cmu_mocap/test/" + action + "/" + action + "_1.txt"));
+    const ExpmapSequence s =
+        load_expmap_txt(test::data_path("prediction/cmu_mocap/test/" + action + "/" + action + "_1.txt"));
     EXPECT_EQ(s.values, 117);
     EXPECT_EQ(s.frames, a["n"].get<int>());
     EXPECT_EQ(benchmark_starts(s.frames), a["starts"].get<std::vector<int>>());
@@ -49,15 +50,18 @@ TEST(CmuMocap, ReaderKeepsEveryOtherRowAndStartsMatchNumpy) {
 
 TEST(CmuMocap, ZeroVelocityAgreesWithTheReferenceRunToTwoDecimals) {
   MOTIONGEN_REQUIRE_DATA();
-  const std::map<std::string, std::vector<double>> want = {
-      {"walking", {0.407, 0.602, 0.832, 0.951, 1.085, 1.338}},   {"running", {0.563, 0.995, 1.381, 1.459, 1.573, 1.543}},
-      {"soccer", {0.274, 0.477, 0.922, 1.096, 1.362, 1.839}},    {"basketball", {0.488, 0.821, 1.404, 1.640, 2.048, 2.831}},
-      {"washwindow", {0.340, 0.567, 0.896, 1.093, 1.301, 1.468}}, {"jumping", {0.363, 0.616, 1.484, 1.683, 1.988, 2.027}}};
+  const std::map<std::string, std::vector<double>> want = {{"walking", {0.407, 0.602, 0.832, 0.951, 1.085, 1.338}},
+                                                           {"running", {0.563, 0.995, 1.381, 1.459, 1.573, 1.543}},
+                                                           {"soccer", {0.274, 0.477, 0.922, 1.096, 1.362, 1.839}},
+                                                           {"basketball", {0.488, 0.821, 1.404, 1.640, 2.048, 2.831}},
+                                                           {"washwindow", {0.340, 0.567, 0.896, 1.093, 1.301, 1.468}},
+                                                           {"jumping", {0.363, 0.616, 1.484, 1.683, 1.988, 2.027}}};
   const std::vector<double> want_mean = {0.406, 0.680, 1.153, 1.320, 1.560, 1.841};
   std::vector<double> mean(6, 0.0);
   for (const auto& [action, row] : want) {
     SCOPED_TRACE(action);
-    const ExpmapSequence s = load_expmap_txt(test::data_path("prediction/cmu_mocap/test/" + action + "/" + action + "_1.txt"));
+    const ExpmapSequence s =
+        load_expmap_txt(test::data_path("prediction/cmu_mocap/test/" + action + "/" + action + "_1.txt"));
     const auto err = mean_error(s, benchmark_starts(s.frames), zero_velocity_prediction);
     for (std::size_t k = 0; k < kReportFrames.size(); ++k) {
       const double got = err[static_cast<std::size_t>(kReportFrames[k])];

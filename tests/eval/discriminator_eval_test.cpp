@@ -66,7 +66,8 @@ TEST(OpenSet, RunsAgreeWithTheirDecisionsAndSayWhatUnseenClipsAreTakenFor) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
   EXPECT_EQ(csv.find("\n\"squat\",\"bd\","), csv.find('\n'));
   std::string taken;  // "hop:12;rotate:3", the row's last cell
-  for (const auto& [style, n] : runs[0].taken_for) taken += (taken.empty() ? "" : ";") + style + ":" + std::to_string(n);
+  for (const auto& [style, n] : runs[0].taken_for)
+    taken += (taken.empty() ? "" : ";") + style + ":" + std::to_string(n);
   const std::string first_row = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
   EXPECT_EQ(first_row.substr(first_row.rfind(',') + 1), "\"" + taken + "\"");
   DiscriminatorReport rep;

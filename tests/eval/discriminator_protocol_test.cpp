@@ -37,10 +37,12 @@ TEST(DiscriminatorProtocol, ConfusionCsvEndsWithTheRejectedColumn) {
 
 TEST(DiscriminatorProtocol, CrucialJointsTableMarksTheCrucialOnes) {
   discriminator::Model model = two_style_report().first_model;
-  EXPECT_EQ(crucial_joints_csv(model), "joint,dof,alg2_accuracy,crucial\nlfemur,rx,0.500000,no\nrtibia,rx,1.000000,yes\n");
+  EXPECT_EQ(crucial_joints_csv(model),
+            "joint,dof,alg2_accuracy,crucial\nlfemur,rx,0.500000,no\nrtibia,rx,1.000000,yes\n");
   model.diagnostics.channel_accuracy_oof = {0.25, 0.75};
   EXPECT_EQ(crucial_joints_csv(model),
-            "joint,dof,alg2_accuracy,held_out_accuracy,crucial\nlfemur,rx,0.500000,0.250000,no\nrtibia,rx,1.000000,0.750000,yes\n");
+            "joint,dof,alg2_accuracy,held_out_accuracy,crucial\nlfemur,rx,0.500000,0.250000,no\nrtibia,rx,1.000000,0."
+            "750000,yes\n");
 }
 
 TEST(DiscriminatorProtocol, SummarySaysWhatTheSplitsMeasure) {
@@ -57,10 +59,12 @@ TEST(DiscriminatorProtocol, SummarySaysWhatTheSplitsMeasure) {
 TEST(DiscriminatorProtocol, WritesItsTables) {
   DiscriminatorProtocolResult result;
   result.report = two_style_report();
-  const std::string dir = (std::filesystem::temp_directory_path() / ("motiongen_protocol_test_" + std::to_string(::getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("motiongen_protocol_test_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(dir);
   write_discriminator_protocol(result, dir);  // figures need gnuplot; the tables do not
-  for (const char* file : {"summary.json", "decisions.csv", "per_style.csv", "confusion_paper.csv", "crucial_joints.csv"})
+  for (const char* file :
+       {"summary.json", "decisions.csv", "per_style.csv", "confusion_paper.csv", "crucial_joints.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
   EXPECT_FALSE(std::filesystem::exists(dir + "/open_set.csv"));
   std::ifstream in(dir + "/per_style.csv");

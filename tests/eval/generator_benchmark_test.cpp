@@ -49,9 +49,9 @@ TEST(GeneratorBenchmark, VaryingDimsSkipTheGlobalOnesAndConstants) {
   file.seq.values = 9;
   file.seq.frames = 2;
   file.seq.data.assign(18, 0.0);
-  file.seq.data[0] = 5.0;      // dim 0 (global) varies: ignored
-  file.seq.data[9 + 7] = 0.5;  // dim 7 varies
-  file.seq.data[9 + 8] = 1e-5; // dim 8: within the 1e-4 threshold
+  file.seq.data[0] = 5.0;       // dim 0 (global) varies: ignored
+  file.seq.data[9 + 7] = 0.5;   // dim 7 varies
+  file.seq.data[9 + 8] = 1e-5;  // dim 8: within the 1e-4 threshold
   EXPECT_EQ(varying_dims({file}), std::vector<int>{7});
   SplitFile other = file;
   other.seq.values = 8;
@@ -66,7 +66,8 @@ generator::Model tiny_model(const std::vector<std::string>& names) {
   std::vector<generator::TrainingSeries> series;
   for (int id = 0; id < 3; ++id) {
     std::vector<float> values(100 * names.size());
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>(std::sin(0.1 * static_cast<double>(i) + id));
+    for (std::size_t i = 0; i < values.size(); ++i)
+      values[i] = static_cast<float>(std::sin(0.1 * static_cast<double>(i) + id));
     series.push_back({"s" + std::to_string(id), Clip(nullptr, names, 25.0, values, AngleUnit::radians)});
   }
   return generator::train_series(series, "cmu-mocap", s);

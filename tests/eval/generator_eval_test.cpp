@@ -77,7 +77,9 @@ TEST_F(GeneratorEval, CountsTheClipsEachHorizonAllows) {
     const MethodErrors& e = r.methods[static_cast<std::size_t>(m)];
     EXPECT_EQ(e.name, names[m]);
     // Means over the clips that reach each horizon; none reach 200.
-    EXPECT_NEAR(e.mse[0], (r.clips[0].mse[static_cast<std::size_t>(m)][0] + r.clips[1].mse[static_cast<std::size_t>(m)][0]) / 2, 1e-12);
+    EXPECT_NEAR(e.mse[0],
+                (r.clips[0].mse[static_cast<std::size_t>(m)][0] + r.clips[1].mse[static_cast<std::size_t>(m)][0]) / 2,
+                1e-12);
     EXPECT_NEAR(e.rmse_deg[1], r.clips[1].rmse_deg[static_cast<std::size_t>(m)][1], 1e-12);
     EXPECT_TRUE(std::isnan(e.mse[2]));
     EXPECT_TRUE(std::isnan(e.rmse_deg[2]));
@@ -189,7 +191,8 @@ TEST_F(GeneratorEval, NormalisedScalesLeaveOutWhatTheModelCannotWeigh) {
   EXPECT_EQ(kept + dropped, 59);
   EXPECT_GT(kept, 30);
   // A channel the model does not have.
-  const Clip extra = concat_channels(clip, Clip(nullptr, {"prop.rx"}, clip.fps(), std::vector<float>(static_cast<std::size_t>(clip.frames()), 5.0f)));
+  const Clip extra = concat_channels(
+      clip, Clip(nullptr, {"prop.rx"}, clip.fps(), std::vector<float>(static_cast<std::size_t>(clip.frames()), 5.0f)));
   EXPECT_EQ(normalised_scales(*model_, extra).back(), 0.0);
 }
 

@@ -20,7 +20,8 @@ class Experiments : public ::testing::Test {
     if (!test::have_data()) return;  // every test skips (MOTIONGEN_REQUIRE_DATA)
     const auto sk = load_asf(test::data_path("cmu/35/35.asf"));
     std::vector<generator::TrainingClip> train;
-    for (const char* t : {"35_04", "35_05"}) train.push_back({t, load_amc(test::data_path(std::string("cmu/35/") + t + ".amc"), sk)});
+    for (const char* t : {"35_04", "35_05"})
+      train.push_back({t, load_amc(test::data_path(std::string("cmu/35/") + t + ".amc"), sk)});
     generator::Settings s;
     s.hidden = 8;
     s.layers = 1;
@@ -32,7 +33,8 @@ class Experiments : public ::testing::Test {
     bank_->models.push_back(generator::train(train, "run", s));  // a second style for the bank
     model_ = &bank_->models[0];
     test_ = new std::vector<DatasetClip>;
-    for (const char* t : {"35_01", "35_02"}) test_->push_back({nullptr, load_amc(test::data_path(std::string("cmu/35/") + t + ".amc"), sk)});
+    for (const char* t : {"35_01", "35_02"})
+      test_->push_back({nullptr, load_amc(test::data_path(std::string("cmu/35/") + t + ".amc"), sk)});
   }
   static void TearDownTestSuite() {
     delete bank_;

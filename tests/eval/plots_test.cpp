@@ -26,7 +26,8 @@ void expect_png_if_drawn(bool drawn, const std::string& png) {
 TEST(Plots, ConfusionRowsAreNormalised) {
   const test::TempDir dir;
   const std::string png = dir / "confusion.png";
-  const bool drawn = plot_confusion(png, {"walk", "run"}, {"walk", "run", "unknown"}, {{3, 1, 0}, {0, 0, 0}}, "say \"hi\"");
+  const bool drawn =
+      plot_confusion(png, {"walk", "run"}, {"walk", "run", "unknown"}, {{3, 1, 0}, {0, 0, 0}}, "say \"hi\"");
   // x = predicted column, y = true row, value = count / row total (0 for an empty row).
   EXPECT_EQ(read_file(dir / "confusion.tsv"),
             "0\t0\t0.750\n1\t0\t0.250\n2\t0\t0.000\n\n"
@@ -62,14 +63,16 @@ TEST(Plots, CurvesPadShorterCurvesWithNaN) {
 TEST(Plots, BarsWriteNaNForMissingAndNonFiniteValues) {
   const test::TempDir dir;
   const std::string png = dir / "bars.png";
-  const bool drawn = plot_bars(png, {"walk", "jump"}, {"ours", "paper"}, {{91.5, std::nan("")}, {88.0}}, "accuracy", "%");
+  const bool drawn =
+      plot_bars(png, {"walk", "jump"}, {"ours", "paper"}, {{91.5, std::nan("")}, {88.0}}, "accuracy", "%");
   EXPECT_EQ(read_file(dir / "bars.tsv"),
             "category\tours\tpaper\n"
             "\"walk\"\t91.500000\t88.000000\n"
             "\"jump\"\tNaN\tNaN\n");
   const std::string gp = read_file(dir / "bars.gp");
   const std::string tsv = "\"" + dir / "bars.tsv" + "\"";
-  EXPECT_TRUE(contains(gp, "plot " + tsv + " skip 1 using 2:xtic(1) title \"ours\", " + tsv + " skip 1 using 3 title \"paper\"\n"))
+  EXPECT_TRUE(contains(
+      gp, "plot " + tsv + " skip 1 using 2:xtic(1) title \"ours\", " + tsv + " skip 1 using 3 title \"paper\"\n"))
       << gp;
   expect_png_if_drawn(drawn, png);
 }

@@ -17,7 +17,8 @@ TEST(Report, MarkdownAndHtmlCarryTheSameBlocks) {
   r.code("motiongen reproduce --quick");
   const std::string md = r.markdown();
   EXPECT_NE(md.find("# Title\n"), std::string::npos);
-  EXPECT_NE(md.find("| model | value |\n|---|---:|\n| ours | 0.123 |\n| paper | 0.0225 ± 0.0037 |\n"), std::string::npos);
+  EXPECT_NE(md.find("| model | value |\n|---|---:|\n| ours | 0.123 |\n| paper | 0.0225 ± 0.0037 |\n"),
+            std::string::npos);
   EXPECT_NE(md.find("- one\n- two\n"), std::string::npos);
   EXPECT_NE(md.find("![Fig. 8](figures/x.png)"), std::string::npos);
   EXPECT_NE(md.find("```\nmotiongen reproduce --quick\n```"), std::string::npos);

@@ -64,8 +64,8 @@ TEST_F(RootHeadingData, SplitIsTheRootRotationWithSmallTiltWhereEulerAnglesFlip)
     previous = h[0];
   }
   EXPECT_GT(flipped, clip.frames() / 4);  // the data really has the coupling
-  EXPECT_LT(max_tilt, 30.0);               // an upright walker: small pitch and roll
-  EXPECT_LT(max_step, 10.0);               // the heading is continuous
+  EXPECT_LT(max_tilt, 30.0);              // an upright walker: small pitch and roll
+  EXPECT_LT(max_step, 10.0);              // the heading is continuous
 }
 
 TEST_F(RootHeadingData, ComposeRestoresTheAmcAnglesNearTheGivenOnes) {
@@ -78,7 +78,8 @@ TEST_F(RootHeadingData, ComposeRestoresTheAmcAnglesNearTheGivenOnes) {
     // Start from the previous frame's values: compose must land on this frame's.
     std::vector<float> row(clip.row(f - 1), clip.row(f - 1) + clip.channels());
     split.compose(h, row.data(), clip.angle_unit());
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(row[static_cast<std::size_t>(ch[k])], clip.at(f, ch[k]), 1e-3) << "frame " << f;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(row[static_cast<std::size_t>(ch[k])], clip.at(f, ch[k]), 1e-3) << "frame " << f;
   }
 }
 
@@ -109,7 +110,7 @@ TEST(RotationLog, InvertsAxisAngleUpToAHalfTurn) {
       const Vec3 w = rotation_log(axis_angle(axis, angle));
       const Vec3 want = angle * axis;
       EXPECT_LT(norm(w - want), 1e-6) << "axis " << axis.x << " " << axis.y << " " << axis.z << " angle " << angle
-                                       << ": got " << w.x << " " << w.y << " " << w.z;
+                                      << ": got " << w.x << " " << w.y << " " << w.z;
     }
 }
 
@@ -125,9 +126,10 @@ TEST(RootHeading, ARootWithoutThreeRotationsIsRefused) {
 // A root with a leg hanging 10 units below it, a foot pointing forward and a
 // neck pointing up: the rest pose's lowest point is 10 below the root.
 std::string leg_asf(const char* leg_direction) {
-  return std::string(":version 1.10\n:name leg\n:units\n  length 1\n  angle deg\n:root\n   order TX TY TZ RX RY RZ\n"
-                     "   axis XYZ\n   position 0 0 0\n   orientation 0 0 0\n:bonedata\n"
-                     "  begin\n   id 1\n   name leg\n   direction ") +
+  return std::string(
+             ":version 1.10\n:name leg\n:units\n  length 1\n  angle deg\n:root\n   order TX TY TZ RX RY RZ\n"
+             "   axis XYZ\n   position 0 0 0\n   orientation 0 0 0\n:bonedata\n"
+             "  begin\n   id 1\n   name leg\n   direction ") +
          leg_direction +
          "\n   length 10\n   axis 0 0 0 XYZ\n   dof rx\n  end\n"
          "  begin\n   id 2\n   name foot\n   direction 0 0 1\n   length 3\n   axis 0 0 0 XYZ\n  end\n"

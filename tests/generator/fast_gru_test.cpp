@@ -62,7 +62,8 @@ TEST(GeneratorFastPath, StepEqualsLibtorchForward) {
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     std::vector<float> w(static_cast<std::size_t>(frames * c.features));
     for (float& v : w) v = u(rng);
-    const std::string what = std::to_string(c.layers) + "x" + std::to_string(c.hidden) + (c.paper ? " paper" : " residual");
+    const std::string what =
+        std::to_string(c.layers) + "x" + std::to_string(c.hidden) + (c.paper ? " paper" : " residual");
     m.set_inference(Inference::libtorch);
     const auto want_next = m.next_frame(w, frames);
     const auto want = m.predict_series(w.data(), frames, steps, std::numeric_limits<float>::infinity());
@@ -72,19 +73,23 @@ TEST(GeneratorFastPath, StepEqualsLibtorchForward) {
     const auto got = m.predict_series(w.data(), frames, steps, std::numeric_limits<float>::infinity());
     const auto got_clamped = m.predict_series(w.data(), frames, steps);
     ASSERT_EQ(got_next.size(), want_next.size());
-    for (std::size_t k = 0; k < got_next.size(); ++k) EXPECT_NEAR(got_next[k], want_next[k], 1e-5) << what << " output " << k;
+    for (std::size_t k = 0; k < got_next.size(); ++k)
+      EXPECT_NEAR(got_next[k], want_next[k], 1e-5) << what << " output " << k;
     ASSERT_EQ(got.size(), want.size());
     ASSERT_EQ(got_clamped.size(), want_clamped.size());
     double worst = 0;
     for (std::size_t k = 0; k < got.size(); ++k) {
       const double tol = 1e-5 * std::max(1.0, std::abs(static_cast<double>(want[k])));
       ASSERT_NEAR(got[k], want[k], tol) << what << " step " << k / static_cast<std::size_t>(c.features);
-      ASSERT_NEAR(got_clamped[k], want_clamped[k], 1e-5) << what << " clamped, step " << k / static_cast<std::size_t>(c.features);
+      ASSERT_NEAR(got_clamped[k], want_clamped[k], 1e-5)
+          << what << " clamped, step " << k / static_cast<std::size_t>(c.features);
       worst = std::max(worst, std::abs(static_cast<double>(got[k]) - want[k]));
     }
     char diff[32];
     std::snprintf(diff, sizeof diff, "%.3g", worst);
-    RecordProperty("max_abs_diff_" + std::to_string(c.layers) + "x" + std::to_string(c.hidden) + (c.paper ? "_paper" : "_residual"), diff);
+    RecordProperty("max_abs_diff_" + std::to_string(c.layers) + "x" + std::to_string(c.hidden) +
+                       (c.paper ? "_paper" : "_residual"),
+                   diff);
   }
 }
 

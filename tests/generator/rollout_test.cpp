@@ -62,7 +62,8 @@ TEST_F(TinyWalk, TenThousandFramesStayFiniteInRangeAndLoadAsAmcAndBvh) {
   // The root's pitch and roll (its heading is free) stay in range too.
   ASSERT_EQ(m.settings().root, RootFrame::heading);
   const features::RootHeading split(*seed.skeleton());
-  const std::size_t pitch = static_cast<std::size_t>(std::find(names.begin(), names.end(), "root.pitch") - names.begin());
+  const std::size_t pitch =
+      static_cast<std::size_t>(std::find(names.begin(), names.end(), "root.pitch") - names.begin());
   const std::size_t roll = static_cast<std::size_t>(std::find(names.begin(), names.end(), "root.roll") - names.begin());
   ASSERT_LT(roll, names.size());
   for (int f = 0; f < gen.frames(); f += 7) {
@@ -102,7 +103,8 @@ TEST_F(TinyWalk, FastGenerateEqualsLibtorchGenerate) {
   double worst = 0;
   for (int f = 0; f < ref.frames(); ++f)
     for (int c = 0; c < ref.channels(); ++c) {
-      ASSERT_NEAR(fast.at(f, c), ref.at(f, c), 1e-3) << ref.channel_names()[static_cast<std::size_t>(c)] << " frame " << f;
+      ASSERT_NEAR(fast.at(f, c), ref.at(f, c), 1e-3)
+          << ref.channel_names()[static_cast<std::size_t>(c)] << " frame " << f;
       worst = std::max(worst, std::abs(static_cast<double>(fast.at(f, c)) - ref.at(f, c)));
     }
   char diff[32];
@@ -131,7 +133,9 @@ TEST_F(TinyWalk, HeadingFrameGenerationDoesNotDependOnWhichWayThePerformerFaces)
   const features::RootHeading split(*seed.skeleton());
   for (int f = 0; f < ga.frames(); f += 13) {
     const auto ha = split.split(ga_turned.row(f), ga.angle_unit()), hb = split.split(gb.row(f), gb.angle_unit());
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::remainder(ha[static_cast<std::size_t>(k)] - hb[static_cast<std::size_t>(k)], 360.0), 0, 1e-2) << f;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(std::remainder(ha[static_cast<std::size_t>(k)] - hb[static_cast<std::size_t>(k)], 360.0), 0, 1e-2)
+          << f;
     for (int c = 0; c < ga.channels(); ++c) {
       const std::string& n = ga.channel_names()[static_cast<std::size_t>(c)];
       if (n == "root.rx" || n == "root.ry" || n == "root.rz") continue;

@@ -54,7 +54,8 @@ std::vector<TrainingClip> clips_of(const std::vector<int>& frames) {
   std::vector<TrainingClip> out;
   for (std::size_t i = 0; i < frames.size(); ++i)
     out.push_back({"c" + std::to_string(i),
-                   Clip(nullptr, {"a"}, 120.0, std::vector<float>(static_cast<std::size_t>(frames[i]), 0.0f), AngleUnit::degrees)});
+                   Clip(nullptr, {"a"}, 120.0, std::vector<float>(static_cast<std::size_t>(frames[i]), 0.0f),
+                        AngleUnit::degrees)});
   return out;
 }
 

@@ -10,8 +10,8 @@
 
 #include "motiongen/features/features.h"
 #include "motiongen/generator/generator.h"
-#include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/convert.h"
 #include "support/test_data.h"
 

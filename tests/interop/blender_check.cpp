@@ -30,15 +30,18 @@ int main(int argc, char** argv) {
       failures += ok ? 0 : 1;
     };
     const int joints = ours.skeleton()->bone_count();
-    check(report["bones"].get<int>() == joints,
-          "Blender imported " + std::to_string(report["bones"].get<int>()) + " bones for " + std::to_string(joints) + " joints");
-    check(report["frames"].get<int>() == ours.frames(),
-          "Blender imported " + std::to_string(report["frames"].get<int>()) + " frames of " + std::to_string(ours.frames()));
+    check(report["bones"].get<int>() == joints, "Blender imported " + std::to_string(report["bones"].get<int>()) +
+                                                    " bones for " + std::to_string(joints) + " joints");
+    check(report["frames"].get<int>() == ours.frames(), "Blender imported " +
+                                                            std::to_string(report["frames"].get<int>()) +
+                                                            " frames of " + std::to_string(ours.frames()));
     check(std::abs(report["fps"].get<double>() - ours.fps()) < 1e-6, "Blender scene rate matches the BVH Frame Time");
-    check(theirs.skeleton()->bone_count() == joints, "motiongen reads Blender's BVH with " +
-                                                       std::to_string(theirs.skeleton()->bone_count()) + " joints");
-    check(theirs.frames() == ours.frames(), "motiongen reads Blender's BVH with " + std::to_string(theirs.frames()) + " frames");
-    check(std::abs(theirs.fps() - ours.fps()) < 1e-6, "Blender's Frame Time reads back as " + std::to_string(theirs.fps()) + " fps");
+    check(theirs.skeleton()->bone_count() == joints,
+          "motiongen reads Blender's BVH with " + std::to_string(theirs.skeleton()->bone_count()) + " joints");
+    check(theirs.frames() == ours.frames(),
+          "motiongen reads Blender's BVH with " + std::to_string(theirs.frames()) + " frames");
+    check(std::abs(theirs.fps() - ours.fps()) < 1e-6,
+          "Blender's Frame Time reads back as " + std::to_string(theirs.fps()) + " fps");
     if (failures == 0) {
       const JointPositions a = forward_kinematics(ours);
       const JointPositions b = forward_kinematics(theirs);

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "mocap/test_text.h"
 #include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/error.h"
-#include "mocap/test_text.h"
 
 namespace motiongen {
 namespace {

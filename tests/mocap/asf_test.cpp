@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "motiongen/mocap/error.h"
 #include "mocap/test_text.h"
+#include "motiongen/mocap/error.h"
 
 namespace motiongen {
 namespace {
@@ -18,54 +18,54 @@ using test::Lines;
 using test::with;
 
 const Lines kAsf = {
-    "# test skeleton",            // 1
-    ":version 1.10",              // 2
-    ":name test",                 // 3
-    ":units",                     // 4
-    "  mass 1.0",                 // 5
-    "  length 0.45",              // 6
-    "  angle deg",                // 7
-    ":documentation",             // 8
-    "  three bones",              // 9
-    ":root",                      // 10
-    "   order TX TY TZ RX RY RZ", // 11
-    "   axis XYZ",                // 12
-    "   position 0 0 0",          // 13
-    "   orientation 0 0 0",       // 14
-    ":bonedata",                  // 15
-    "  begin",                    // 16
-    "     id 1",                  // 17
-    "     name hip",              // 18
-    "     direction 1 0 0",       // 19
-    "     length 1.5",            // 20
-    "     axis 0 0 0  XYZ",       // 21
-    "  end",                      // 22
-    "  begin",                    // 23
-    "     id 2",                  // 24
-    "     name femur",            // 25
-    "     direction 0.34202 -0.939693 0", // 26
-    "     length 7.41",           // 27
-    "     axis 0 0 20  XYZ",      // 28
-    "    dof rx ry rz",           // 29
-    "    limits (-160.0 20.0)",   // 30
-    "           (-70.0 70.0)",    // 31
-    "           (-60.0 70.0)",    // 32
-    "  end",                      // 33
-    "  begin",                    // 34
-    "     id 3",                  // 35
-    "     name tibia",            // 36
-    "     direction 0 -1 0",      // 37
-    "     length 7.9",            // 38
-    "     axis 0 0 20 XYZ",       // 39
-    "    dof rx",                 // 40
-    "    limits (-10.0 170.0)",   // 41
-    "  end",                      // 42
-    ":hierarchy",                 // 43
-    "  begin",                    // 44
-    "    root hip",               // 45
-    "    hip femur",              // 46
-    "    femur tibia",            // 47
-    "  end",                      // 48
+    "# test skeleton",                     // 1
+    ":version 1.10",                       // 2
+    ":name test",                          // 3
+    ":units",                              // 4
+    "  mass 1.0",                          // 5
+    "  length 0.45",                       // 6
+    "  angle deg",                         // 7
+    ":documentation",                      // 8
+    "  three bones",                       // 9
+    ":root",                               // 10
+    "   order TX TY TZ RX RY RZ",          // 11
+    "   axis XYZ",                         // 12
+    "   position 0 0 0",                   // 13
+    "   orientation 0 0 0",                // 14
+    ":bonedata",                           // 15
+    "  begin",                             // 16
+    "     id 1",                           // 17
+    "     name hip",                       // 18
+    "     direction 1 0 0",                // 19
+    "     length 1.5",                     // 20
+    "     axis 0 0 0  XYZ",                // 21
+    "  end",                               // 22
+    "  begin",                             // 23
+    "     id 2",                           // 24
+    "     name femur",                     // 25
+    "     direction 0.34202 -0.939693 0",  // 26
+    "     length 7.41",                    // 27
+    "     axis 0 0 20  XYZ",               // 28
+    "    dof rx ry rz",                    // 29
+    "    limits (-160.0 20.0)",            // 30
+    "           (-70.0 70.0)",             // 31
+    "           (-60.0 70.0)",             // 32
+    "  end",                               // 33
+    "  begin",                             // 34
+    "     id 3",                           // 35
+    "     name tibia",                     // 36
+    "     direction 0 -1 0",               // 37
+    "     length 7.9",                     // 38
+    "     axis 0 0 20 XYZ",                // 39
+    "    dof rx",                          // 40
+    "    limits (-10.0 170.0)",            // 41
+    "  end",                               // 42
+    ":hierarchy",                          // 43
+    "  begin",                             // 44
+    "    root hip",                        // 45
+    "    hip femur",                       // 46
+    "    femur tibia",                     // 47
+    "  end",                               // 48
 };
 
 TEST(Asf, ParsesTheBaseSkeleton) {

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "mocap/test_text.h"
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/fk.h"
-#include "mocap/test_text.h"
 
 namespace motiongen {
 namespace {
@@ -17,26 +17,26 @@ using test::Lines;
 using test::with;
 
 const Lines kBvh = {
-    "HIERARCHY",                                                              // 1
-    "ROOT Hips",                                                              // 2
-    "{",                                                                      // 3
-    "\tOFFSET 0 0 0",                                                         // 4
-    "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation", // 5
-    "\tJOINT Chest",                                                          // 6
-    "\t{",                                                                    // 7
-    "\t\tOFFSET 0 5 0",                                                       // 8
-    "\t\tCHANNELS 3 Zrotation Xrotation Yrotation",                           // 9
-    "\t\tEnd Site",                                                           // 10
-    "\t\t{",                                                                  // 11
-    "\t\t\tOFFSET 0 3 0",                                                     // 12
-    "\t\t}",                                                                  // 13
-    "\t}",                                                                    // 14
-    "}",                                                                      // 15
-    "MOTION",                                                                 // 16
-    "Frames: 2",                                                              // 17
-    "Frame Time: 0.0333333",                                                  // 18
-    "0 1 2 3 4 5 6 7 8",                                                      // 19
-    "0 1 2 3 4 5 6 7 9",                                                      // 20
+    "HIERARCHY",                                                                 // 1
+    "ROOT Hips",                                                                 // 2
+    "{",                                                                         // 3
+    "\tOFFSET 0 0 0",                                                            // 4
+    "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",  // 5
+    "\tJOINT Chest",                                                             // 6
+    "\t{",                                                                       // 7
+    "\t\tOFFSET 0 5 0",                                                          // 8
+    "\t\tCHANNELS 3 Zrotation Xrotation Yrotation",                              // 9
+    "\t\tEnd Site",                                                              // 10
+    "\t\t{",                                                                     // 11
+    "\t\t\tOFFSET 0 3 0",                                                        // 12
+    "\t\t}",                                                                     // 13
+    "\t}",                                                                       // 14
+    "}",                                                                         // 15
+    "MOTION",                                                                    // 16
+    "Frames: 2",                                                                 // 17
+    "Frame Time: 0.0333333",                                                     // 18
+    "0 1 2 3 4 5 6 7 8",                                                         // 19
+    "0 1 2 3 4 5 6 7 9",                                                         // 20
 };
 
 TEST(Bvh, ParsesHierarchyChannelsAndMotion) {
@@ -106,7 +106,8 @@ TEST(Bvh, PositionChannelsReplaceTheirOffsetAxes) {
 TEST(Bvh, JointNamesWithSpacesAndBracesOnTheSameLine) {
   const Clip c = parse_bvh(
       "HIERARCHY\nROOT Hips {\n OFFSET 0 0 0 CHANNELS 3 Zrotation Xrotation Yrotation\n JOINT Left Arm {\n"
-      "  OFFSET 1 0 0\n  CHANNELS 1 Zrotation End Site { OFFSET 1 0 0 } } }\nMOTION\nFrames: 1\nFrame Time: 0.5\n1 2 3 90\n");
+      "  OFFSET 1 0 0\n  CHANNELS 1 Zrotation End Site { OFFSET 1 0 0 } } }\nMOTION\nFrames: 1\nFrame Time: 0.5\n1 2 3 "
+      "90\n");
   EXPECT_EQ(c.skeleton()->bone(1).name, "Left Arm");
   EXPECT_EQ(c.channel_names()[3], "Left Arm.rz");
   EXPECT_DOUBLE_EQ(c.fps(), 2.0);
@@ -121,7 +122,8 @@ std::vector<BadInput> bad_bvh() {
       {"missing HIERARCHY", join(with(b, 1, "HIERARCH")), 1, "expected 'HIERARCHY'"},
       {"missing ROOT", join(with(b, 2, "JOINT Hips")), 2, "expected 'ROOT'"},
       {"missing MOTION", join(erased(b, 16, 20)), 15, "no MOTION section"},
-      {"too few values", join(with(b, 20, "0 1 2 3 4 5 6 7")), 20, "frame 2 has 8 values; the hierarchy has 9 channels"},
+      {"too few values", join(with(b, 20, "0 1 2 3 4 5 6 7")), 20,
+       "frame 2 has 8 values; the hierarchy has 9 channels"},
       {"too many values", join(with(b, 19, "0 1 2 3 4 5 6 7 8 9")), 19, "has 10 values"},
       {"fewer rows than Frames", join(with(b, 17, "Frames: 3")), 20, "'Frames: 3' but the file has 2"},
       {"more rows than Frames", join(with(b, 17, "Frames: 1")), 20, "more frame rows"},
@@ -132,9 +134,12 @@ std::vector<BadInput> bad_bvh() {
       {"bad Frame Time", join(with(b, 18, "Frame Time: fast")), 18, "Frame Time must be a positive"},
       {"bad Frames", join(with(b, 17, "Frames: -1")), 17, "non-negative integer"},
       {"missing Frame Time", join(erased(b, 18, 18)), 18, "expected 'Frame Time:'"},
-      {"unknown channel", join(with(b, 9, "\t\tCHANNELS 3 Zrotation Wrotation Yrotation")), 9, "CHANNELS 3 lists 1 channel names"},
-      {"CHANNELS count above names", join(with(b, 9, "\t\tCHANNELS 4 Zrotation Xrotation Yrotation")), 9, "CHANNELS 4 lists 3"},
-      {"CHANNELS count below names", join(with(b, 9, "\t\tCHANNELS 2 Zrotation Xrotation Yrotation")), 9, "lists more channel names"},
+      {"unknown channel", join(with(b, 9, "\t\tCHANNELS 3 Zrotation Wrotation Yrotation")), 9,
+       "CHANNELS 3 lists 1 channel names"},
+      {"CHANNELS count above names", join(with(b, 9, "\t\tCHANNELS 4 Zrotation Xrotation Yrotation")), 9,
+       "CHANNELS 4 lists 3"},
+      {"CHANNELS count below names", join(with(b, 9, "\t\tCHANNELS 2 Zrotation Xrotation Yrotation")), 9,
+       "lists more channel names"},
       {"CHANNELS count too large", join(with(b, 5, "\tCHANNELS 7 Xposition")), 5, "CHANNELS count must be 0 to 6"},
       {"missing OFFSET", join(erased(b, 8, 8)), 6, "has no OFFSET"},
       {"unbalanced braces", join(erased(b, 14, 14)), 15, "unexpected end of the hierarchy"},

@@ -79,7 +79,8 @@ TEST(Container, BadFilesGiveErrorsNamingTheFile) {
   EXPECT_EQ(read_error(dir / "newer.bin"), "test model version 4 is not supported by this motiongen (reads up to 3)");
   std::string zero = good;
   zero[16] = 0;
-  EXPECT_EQ(read_error(dir.write("zero.bin", zero)), "test model version 0 is not supported by this motiongen (reads up to 3)");
+  EXPECT_EQ(read_error(dir.write("zero.bin", zero)),
+            "test model version 0 is not supported by this motiongen (reads up to 3)");
 
   EXPECT_EQ(read_error(dir.write("cut.bin", good.substr(0, good.size() - 2))),
             "test model is truncated or has trailing bytes: payload of 12 bytes expected, 10 found");

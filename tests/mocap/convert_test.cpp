@@ -99,8 +99,10 @@ void expect_same_positions(const JointPositions& asf, const Skeleton& sk, const 
     for (int b = 0; b < sk.bone_count(); ++b) {
       const Bone& bone = sk.bone(b);
       int q = -1;
-      if (b == 0) q = 0;
-      else if (!bone.children.empty()) q = bone.children[0];
+      if (b == 0)
+        q = 0;
+      else if (!bone.children.empty())
+        q = bone.children[0];
       else
         for (int k = 0; k < bvh.points; ++k)
           if (bvh.names[static_cast<std::size_t>(k)] == bone.name + ".end") q = k;
@@ -136,7 +138,8 @@ TEST(Convert, BvhOntoAcclaimScalesTheRootTranslationOnlyWhenLegLengthsDiffer) {
     const std::size_t at = up.find("direction 0 -1 0");
     ASSERT_NE(at, std::string::npos);
     up.replace(at, 16, "direction 0 1 0");
-    const Clip amc = parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 3 10 -20 30\narm 45\nhand 10 70 -30\n", parse_asf(up));
+    const Clip amc =
+        parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 3 10 -20 30\narm 45\nhand 10 70 -30\n", parse_asf(up));
     BvhMapping m;
     const Clip back = bvh_onto_acclaim(acclaim_to_bvh(amc), amc.skeleton(), &m);
     EXPECT_EQ(m.length_scale, 1.0);
@@ -215,10 +218,11 @@ const std::string kSymmetricAsf = kAsfHead + R"(  begin
 
 TEST(Convert, MirrorLeftRightMirrorsEveryPointAcrossTheMiddlePlane) {
   const auto sk = parse_asf(kSymmetricAsf);
-  const Clip clip = parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 3 10 -20 30\nlfemur 15 -40 25\nltibia 35\n"
-                              "rfemur -5 12 8\nrtibia 60\nspine 7 -9\n2\nroot -4 1 2 -3 170 5\nlfemur 80 20 -10\nltibia 5\n"
-                              "rfemur 30 -60 45\nrtibia 10\nspine -20 30\n",
-                              sk);
+  const Clip clip = parse_amc(
+      ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 3 10 -20 30\nlfemur 15 -40 25\nltibia 35\n"
+      "rfemur -5 12 8\nrtibia 60\nspine 7 -9\n2\nroot -4 1 2 -3 170 5\nlfemur 80 20 -10\nltibia 5\n"
+      "rfemur 30 -60 45\nrtibia 10\nspine -20 30\n",
+      sk);
   const Clip mirrored = mirror_left_right(clip);
   const JointPositions a = forward_kinematics(clip), b = forward_kinematics(mirrored);
   const auto partner = [](const std::string& n) {
@@ -239,8 +243,9 @@ TEST(Convert, MirrorLeftRightMirrorsEveryPointAcrossTheMiddlePlane) {
 TEST(Convert, MirrorNeedsASymmetricAcclaimSkeleton) {
   std::string text = kSymmetricAsf;
   text.replace(text.find("axis 10 25 -20"), 14, "axis 10 25 -21");  // rfemur's axes no longer mirror lfemur's
-  const Clip clip = parse_amc(":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\nlfemur 0 0 0\nltibia 0\nrfemur 0 0 0\nrtibia 0\nspine 0 0\n",
-                              parse_asf(text));
+  const Clip clip = parse_amc(
+      ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\nlfemur 0 0 0\nltibia 0\nrfemur 0 0 0\nrtibia 0\nspine 0 0\n",
+      parse_asf(text));
   EXPECT_THROW(mirror_left_right(clip), Error);
   std::string shifted = kSymmetricAsf;
   shifted.replace(shifted.find("position 0 0 0"), 14, "position 1 0 0");  // the root off the mirror plane

@@ -77,7 +77,8 @@ TEST(ForwardKinematics, AcclaimRestPoseChainsTheBoneVectors) {
 }
 
 TEST(ForwardKinematics, PointsAreFrameMajor) {
-  const Clip c = frames_of({{0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {1, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {2, 5, 0, 0, 0, 0, 0, 0, 0, 0}});
+  const Clip c =
+      frames_of({{0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {1, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {2, 5, 0, 0, 0, 0, 0, 0, 0, 0}});
   const JointPositions p = forward_kinematics(c);
   EXPECT_EQ(p.frames, 3);
   ASSERT_EQ(p.xyz.size(), 9u);
@@ -95,15 +96,16 @@ TEST(ForwardKinematics, PointsAreFrameMajor) {
 TEST(ForwardKinematics, RotationsTurnTheChildrenWithTheirParent) {
   // thigh rx 90: Rx(90) takes (0,-1,0) to (0,0,-1), the shin follows; shin
   // rx -90 undoes it for the shin alone.
-  const JointPositions p = forward_kinematics(frames_of({{0, 0, 0, 0, 0, 0, 90, 0, 0, 0}, {0, 0, 0, 0, 0, 0, 90, 0, 0, -90}}));
+  const JointPositions p =
+      forward_kinematics(frames_of({{0, 0, 0, 0, 0, 0, 90, 0, 0, 0}, {0, 0, 0, 0, 0, 0, 90, 0, 0, -90}}));
   expect_point(p, 0, 1, {0, 0, -2});
   expect_point(p, 0, 2, {0, 0, -5});
   expect_point(p, 1, 1, {0, 0, -2});
   expect_point(p, 1, 2, {0, -3, -2});
   // The same angles in radians give the same positions.
   const float quarter = static_cast<float>(kPi / 2);
-  const JointPositions r =
-      forward_kinematics(frames_of({{0, 0, 0, 0, 0, 0, quarter, 0, 0, 0}, {0, 0, 0, 0, 0, 0, quarter, 0, 0, -quarter}}, AngleUnit::radians));
+  const JointPositions r = forward_kinematics(frames_of(
+      {{0, 0, 0, 0, 0, 0, quarter, 0, 0, 0}, {0, 0, 0, 0, 0, 0, quarter, 0, 0, -quarter}}, AngleUnit::radians));
   for (int f = 0; f < 2; ++f)
     for (int k = 0; k < 3; ++k) EXPECT_LT(norm(r.at(f, k) - p.at(f, k)), 1e-6);
 }
@@ -145,13 +147,14 @@ TEST(ForwardKinematics, ErrorsForWrongLayoutsAndNoLegs) {
   }
   EXPECT_THROW(forward_kinematics(Clip(nullptr, {"a.rx"}, 120, {0})), Error);
   // Bones pointing up: nothing below the root.
-  const auto up = parse_asf(replaced(replaced(test::small_asf(), "direction 0 -1 0", "direction 0 1 0"), "direction 0 -1 0",
-                                     "direction 1 0 0"));
+  const auto up = parse_asf(replaced(replaced(test::small_asf(), "direction 0 -1 0", "direction 0 1 0"),
+                                     "direction 0 -1 0", "direction 1 0 0"));
   try {
     rest_leg_length(*up);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(e.reason(), "no point of the skeleton's rest pose lies below its root: no leg length to scale root motion by");
+    EXPECT_EQ(e.reason(),
+              "no point of the skeleton's rest pose lies below its root: no leg length to scale root motion by");
   }
 }
 

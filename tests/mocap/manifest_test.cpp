@@ -66,7 +66,8 @@ TEST(Manifest, MalformedManifestsNameFileAndLine) {
       {"no path column", "file\tframes\nx.amc\t3\n", 1, "manifest header has no 'path' column"},
       {"row without path", "path\tframes\nx.amc\t3\n\t4\n", 3, "row without a path"},
       {"frames not an integer", "path\tframes\nx.amc\t3\ny.amc\t3.5\n", 3, "frames '3.5' is not an integer"},
-      {"values not an integer", "path\tvalues_per_frame\n\nx.amc\tmany\n", 3, "values_per_frame 'many' is not an integer"},
+      {"values not an integer", "path\tvalues_per_frame\n\nx.amc\tmany\n", 3,
+       "values_per_frame 'many' is not an integer"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

@@ -71,8 +71,8 @@ TEST(MotionFile, NoAsfFoundListsWhatWasTried) {
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.file(), amc);
-    EXPECT_EQ(e.reason(), "no skeleton (ASF) found for this AMC; pass --asf PATH (looked for " + (dir / "a_b_c.asf") + ", " +
-                              (dir / "a.asf") + ", " + (dir / "a_b.asf") + ")");
+    EXPECT_EQ(e.reason(), "no skeleton (ASF) found for this AMC; pass --asf PATH (looked for " + (dir / "a_b_c.asf") +
+                              ", " + (dir / "a.asf") + ", " + (dir / "a_b.asf") + ")");
   }
 }
 
@@ -140,7 +140,8 @@ TEST(MotionFile, ErrorsNameTheFileAtFault) {
   EXPECT_EQ(amc.file(), dir / "s1_01.amc");
   EXPECT_EQ(amc.line(), 9) << amc.what();
   // A bad ASF: the ASF and its line.
-  dir.write("s2.asf", std::string(test::small_asf()).replace(std::string(test::small_asf()).find("dof rx\n"), 7, "dof rq\n"));
+  dir.write("s2.asf",
+            std::string(test::small_asf()).replace(std::string(test::small_asf()).find("dof rx\n"), 7, "dof rq\n"));
   const Error asf = error_of(dir.write("s2_01.amc", test::small_amc(1)));
   EXPECT_EQ(asf.file(), dir / "s2.asf");
   EXPECT_EQ(asf.line(), 27) << asf.what();

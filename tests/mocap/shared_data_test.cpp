@@ -160,7 +160,8 @@ TEST(SharedData, BvhOntoTheAsfGivesTheAmcPositionsBack) {
     // Single-DOF bones come back as the same angle.
     const int c = sk->find_channel("ltibia.rx");
     double angle = 0;
-    for (int f = 0; f < amc.frames(); ++f) angle = std::max(angle, std::abs(static_cast<double>(amc.at(f, c)) - back.at(f, c)));
+    for (int f = 0; f < amc.frames(); ++f)
+      angle = std::max(angle, std::abs(static_cast<double>(amc.at(f, c)) - back.at(f, c)));
     EXPECT_LT(angle, 1e-2);
   }
 }

@@ -73,8 +73,8 @@ TEST(Skeleton, AcclaimBonesAreSortedParentsFirstWithTheirChannels) {
   EXPECT_EQ(sk->bone(3).parent, 1);
   EXPECT_EQ(sk->bone(1).children, (std::vector<int>{2, 3}));
   EXPECT_EQ(sk->channel_count(), 9);
-  EXPECT_EQ(sk->channel_names(),
-            (std::vector<std::string>{"root.tx", "root.ty", "root.tz", "root.rx", "root.ry", "root.rz", "a.rx", "a.ry", "c.rz"}));
+  EXPECT_EQ(sk->channel_names(), (std::vector<std::string>{"root.tx", "root.ty", "root.tz", "root.rx", "root.ry",
+                                                           "root.rz", "a.rx", "a.ry", "c.rz"}));
   EXPECT_EQ(sk->bone(1).first_channel, 6);
   EXPECT_EQ(sk->bone(2).first_channel, 8);  // no DOF: where the next bone's would start
   EXPECT_EQ(sk->bone(3).first_channel, 8);
@@ -172,18 +172,23 @@ TEST(Skeleton, InvalidRawSkeletonsNameTheLine) {
   add("duplicate name", 40, "duplicate bone name 'a'", [](RawSkeleton& r) { r.bones[2].name = "a"; });
   add("unnamed bone", 40, "bone without a name", [](RawSkeleton& r) { r.bones[2].name.clear(); });
   add("own parent", 51, "bone 'a' is its own parent", [](RawSkeleton& r) { r.hierarchy[1].children = {"a"}; });
-  add("root as child", 51, "the root cannot be a child ('a root')", [](RawSkeleton& r) { r.hierarchy[1].children = {"root"}; });
+  add("root as child", 51, "the root cannot be a child ('a root')",
+      [](RawSkeleton& r) { r.hierarchy[1].children = {"root"}; });
   add("unknown parent", 51, "unknown bone 'z' in :hierarchy", [](RawSkeleton& r) { r.hierarchy[1].parent = "z"; });
-  add("two parents", 52, "bone 'b' has two parents in :hierarchy",
-      [](RawSkeleton& r) { r.hierarchy.push_back({"c", {"b"}, 52}); });
+  add("two parents", 52, "bone 'b' has two parents in :hierarchy", [](RawSkeleton& r) {
+    r.hierarchy.push_back({"c", {"b"}, 52});
+  });
   add("cycle", 52, "parent cycle involving bone 'a'", [](RawSkeleton& r) {
     r.hierarchy[0].children = {};
     r.hierarchy.push_back({"b", {"a"}, 52});
   });
-  add("detached", 40, "bone 'b' is not connected to the root in :hierarchy", [](RawSkeleton& r) { r.hierarchy[1].children = {"c"}; });
-  add("axis order", 30, "bone 'a': axis order 'XYX' is not a permutation of XYZ", [](RawSkeleton& r) { r.bones[1].axis_order = "XYX"; });
+  add("detached", 40, "bone 'b' is not connected to the root in :hierarchy",
+      [](RawSkeleton& r) { r.hierarchy[1].children = {"c"}; });
+  add("axis order", 30, "bone 'a': axis order 'XYX' is not a permutation of XYZ",
+      [](RawSkeleton& r) { r.bones[1].axis_order = "XYX"; });
   add("negative length", 20, "bone 'c': negative length", [](RawSkeleton& r) { r.bones[0].length = -1; });
-  add("zero direction", 20, "bone 'c': zero direction with non-zero length", [](RawSkeleton& r) { r.bones[0].direction = Vec3{}; });
+  add("zero direction", 20, "bone 'c': zero direction with non-zero length",
+      [](RawSkeleton& r) { r.bones[0].direction = Vec3{}; });
   add("unknown DOF", 31, "bone 'a': unknown DOF 'rw'", [](RawSkeleton& r) { r.bones[1].dofs[1] = "rw"; });
   add("DOF twice", 31, "bone 'a': DOF 'rx' listed twice", [](RawSkeleton& r) { r.bones[1].dofs[1] = "rx"; });
   add("limit count", 30, "bone 'a': 1 limits for 2 DOF", [](RawSkeleton& r) { r.bones[1].limits.pop_back(); });

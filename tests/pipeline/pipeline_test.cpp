@@ -110,7 +110,8 @@ TEST_F(TinyPipeline, StyleMissingFromTheBankIsAnError) {
     run_pipeline(settings("run"));
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no generator of style 'run' in the bank (it has: walk)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no generator of style 'run' in the bank (it has: walk)"), std::string::npos)
+        << e.what();
   }
 }
 

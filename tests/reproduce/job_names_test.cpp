@@ -11,7 +11,8 @@ namespace {
 TEST(JobNames, Composed) {
   EXPECT_EQ(discriminator_eval(eval::Dataset::cmu, DiscriminatorVariant::paper), "disc-cmu-paper");
   EXPECT_EQ(discriminator_eval(eval::Dataset::hdm05, DiscriminatorVariant::ours), "disc-hdm05-default");
-  EXPECT_EQ(discriminator_eval(eval::Dataset::hdm05, DiscriminatorVariant::expmap_dba_w300), "disc-hdm05-expmap-dba-w300");
+  EXPECT_EQ(discriminator_eval(eval::Dataset::hdm05, DiscriminatorVariant::expmap_dba_w300),
+            "disc-hdm05-expmap-dba-w300");
   EXPECT_EQ(grid_model(2, 240), "grid-2x240");
   EXPECT_EQ(table1_eval(2, 240, false), "table1-2x240-train");
   EXPECT_EQ(table1_eval(1, 4, true), "table1-1x4-test");

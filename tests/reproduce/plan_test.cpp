@@ -47,7 +47,8 @@ TEST(Plan, NamesAreUniqueAndDependenciesComeFirst) {
     const Plan plan = plan_of(mode);
     std::set<std::string> seen;
     for (const Experiment& e : plan.experiments) {
-      for (const std::string& after : e.job.after) EXPECT_TRUE(seen.count(after)) << e.job.name << " waits for " << after;
+      for (const std::string& after : e.job.after)
+        EXPECT_TRUE(seen.count(after)) << e.job.name << " waits for " << after;
       EXPECT_TRUE(seen.insert(e.job.name).second) << e.job.name;
       EXPECT_FALSE(e.measures.empty()) << e.job.name;
       EXPECT_FALSE(e.job.creates.empty()) << e.job.name;
@@ -61,7 +62,8 @@ TEST(Plan, QuickLeavesOutTheLongAblations) {
   const Plan quick = plan_of(ReproduceMode::quick);
   EXPECT_FALSE(find(quick, job_names::ablation_model(job_names::WalkAblation::world_root)));
   EXPECT_TRUE(find(quick, job_names::ablation_model(job_names::WalkAblation::no_rollout)));
-  for (const auto ablation : job_names::slow_walk_ablations()) EXPECT_FALSE(find(quick, job_names::ablation_eval(ablation)));
+  for (const auto ablation : job_names::slow_walk_ablations())
+    EXPECT_FALSE(find(quick, job_names::ablation_eval(ablation)));
   const Plan tiny = plan_of(ReproduceMode::tiny);
   EXPECT_TRUE(find(tiny, job_names::ablation_model(job_names::WalkAblation::world_root)));
   EXPECT_TRUE(find(tiny, job_names::ablation_eval(job_names::SlowWalkAblation::no_tempo)));
@@ -71,10 +73,30 @@ TEST(Plan, CommandLines) {
   const Plan plan = plan_of(ReproduceMode::tiny);
   const Experiment* walk = find(plan, job_names::kGenWalkResidual);
   ASSERT_TRUE(walk);
-  const std::vector<std::string> want = {"generator", "train", "--manifest", "/data/MANIFEST.tsv", "--style", "walk", "--trials",
-                                         "35_04,35_05,35_06,35_07,35_08,35_09,35_10,35_11", "-o", "/out/bank/walk.gen", "--arch",
-                                         "residual", "--seed", "3", "--threads", "1", "--max-minutes", "0.01", "--epochs", "1",
-                                         "--layers", "2", "--hidden", "8"};
+  const std::vector<std::string> want = {"generator",
+                                         "train",
+                                         "--manifest",
+                                         "/data/MANIFEST.tsv",
+                                         "--style",
+                                         "walk",
+                                         "--trials",
+                                         "35_04,35_05,35_06,35_07,35_08,35_09,35_10,35_11",
+                                         "-o",
+                                         "/out/bank/walk.gen",
+                                         "--arch",
+                                         "residual",
+                                         "--seed",
+                                         "3",
+                                         "--threads",
+                                         "1",
+                                         "--max-minutes",
+                                         "0.01",
+                                         "--epochs",
+                                         "1",
+                                         "--layers",
+                                         "2",
+                                         "--hidden",
+                                         "8"};
   EXPECT_EQ(walk->job.args, want);
   EXPECT_TRUE(walk->job.keep_across_builds);
   EXPECT_EQ(walk->job.reuse_key, "generator recipe " + std::to_string(generator::kRecipeVersion) + "\n");
@@ -88,7 +110,8 @@ TEST(Plan, CommandLines) {
   ASSERT_TRUE(goal);
   EXPECT_EQ(goal->job.stdout_file, "/out/results/goal-walk-residual.json");
   EXPECT_EQ(goal->job.after, std::vector<std::string>{job_names::kGenWalkResidual});
-  const Experiment* disc = find(plan, job_names::discriminator_eval(eval::Dataset::cmu, job_names::DiscriminatorVariant::paper));
+  const Experiment* disc =
+      find(plan, job_names::discriminator_eval(eval::Dataset::cmu, job_names::DiscriminatorVariant::paper));
   ASSERT_TRUE(disc);
   EXPECT_EQ(disc->job.creates, "/out/disc-cmu-paper/summary.json");
   const Experiment* bench = find(plan, job_names::kBenchmarkCmuMocap);
@@ -105,7 +128,8 @@ TEST(Plan, MissingTrialsAreNotedAndTheirJobsLeftOut) {
   const Plan plan = plan_of(ReproduceMode::tiny, in);
   ASSERT_GE(plan.notes.size(), 4u);
   EXPECT_EQ(plan.notes[0], "held-out walks: 1 of its trials are not in the manifest (35_01,35_02,35_03,02_01,02_02)");
-  EXPECT_EQ(plan.notes[1], "run training set: 7 of its trials are not in the manifest (09_01,09_02,09_03,09_04,09_05,09_06,09_07)");
+  EXPECT_EQ(plan.notes[1],
+            "run training set: 7 of its trials are not in the manifest (09_01,09_02,09_03,09_04,09_05,09_06,09_07)");
   EXPECT_EQ(plan.notes[2], "Table 4: only 1 of the 5 long takes are in the manifest");
   EXPECT_EQ(plan.notes.back(), "CMU-Mocap benchmark: no prediction/cmu_mocap folder beside the manifest");
   EXPECT_FALSE(find(plan, job_names::kGenRunResidual));

@@ -28,14 +28,16 @@ class ReportFixture : public ::testing::Test {
     const std::string rollout = R"({"model": {"rmse_deg": [4.6049, 4.75], "mse": [0.05301, 0.067]}, )";
     const std::string baseline = R"({"rmse_deg": [5.0, 6.0], "mse": [0.06, 0.08]})";
     add(job_names::kGoalWalkResidual, "results/goal-walk-residual.json",
-        rollout + R"("zero_velocity": )" + baseline + R"(, "constant_velocity": )" + baseline + R"(, "seed_mean": )" + baseline +
-            R"(, "nearest_neighbour": )" + baseline + R"(, "horizons": [50, 100], "clips_used": [5, 4]})",
+        rollout + R"("zero_velocity": )" + baseline + R"(, "constant_velocity": )" + baseline + R"(, "seed_mean": )" +
+            baseline + R"(, "nearest_neighbour": )" + baseline + R"(, "horizons": [50, 100], "clips_used": [5, 4]})",
         {"eval", "generator", ctx_.dir + "/bank/walk.gen", "--style", "walk"});
     add(job_names::kTable5RunResidual, "results/table5-run-residual.json",
         R"({"mse": {"mean": 0.01234, "sd": 0.00201}, "rmse_deg": {"mean": 3.214, "sd": 0.5}, "per_clip": []})",
         {"eval", "reconstruction", ctx_.dir + "/bank/run.gen", "--style", "run"});
-    add(job_names::kTable5WalkResidual, "results/table5-walk-residual.json", "", {"eval", "reconstruction"}, JobStatus::failed);
-    add(job_names::discriminator_eval(eval::Dataset::cmu, job_names::DiscriminatorVariant::paper), "disc-cmu-paper/summary.json",
+    add(job_names::kTable5WalkResidual, "results/table5-walk-residual.json", "", {"eval", "reconstruction"},
+        JobStatus::failed);
+    add(job_names::discriminator_eval(eval::Dataset::cmu, job_names::DiscriminatorVariant::paper),
+        "disc-cmu-paper/summary.json",
         R"({"discriminator_paper": {"accuracy": {"mean": 0.6, "sd": 0.1}},
             "discriminator_calibrated": {"accuracy": {"mean": 0.9134, "sd": 0.0771}, "false_reject": 0.047, "unknown_reject": 0.91},
             "discriminator_closed_set": {"accuracy": {"mean": 0.953, "sd": 0.07}},
@@ -45,8 +47,8 @@ class ReportFixture : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  void add(const std::string& name, const std::string& output, const std::string& content, std::vector<std::string> args,
-           JobStatus status = JobStatus::done) {
+  void add(const std::string& name, const std::string& output, const std::string& content,
+           std::vector<std::string> args, JobStatus status = JobStatus::done) {
     Job job;
     job.name = name;
     job.args = std::move(args);

@@ -13,8 +13,9 @@ TEST_F(Report, TablesCarryTheJobsNumbers) {
   const std::string md = read("report.md");
   EXPECT_NE(md.find("| model | 4.60 / 0.0530 | 4.75 / 0.0670 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| ours, residual | - | 0.0123 ± 0.0020 | - | 3.21 ± 0.50 |"), std::string::npos);
-  EXPECT_NE(md.find("| CMU, the paper's: Euler + Alg. 1, one template (random splits by trial) | 60.0 ± 10.0 | 91.3 ± 7.7 |"),
-            std::string::npos);
+  EXPECT_NE(
+      md.find("| CMU, the paper's: Euler + Alg. 1, one template (random splits by trial) | 60.0 ± 10.0 | 91.3 ± 7.7 |"),
+      std::string::npos);
   EXPECT_NE(md.find("| ours, CMU | root, lfemur |"), std::string::npos);
   EXPECT_NE(md.find("Mode: tiny; seed 1;"), std::string::npos);
   EXPECT_NE(md.find("- job table5-walk-residual failed (see logs/table5-walk-residual.log)"), std::string::npos);

@@ -77,8 +77,8 @@ TEST_F(RunnerTest, RunsDependenciesFirst) {
 }
 
 TEST_F(RunnerTest, AFailingJobSkipsItsDependants) {
-  std::vector<Job> jobs = {sh("a", "exit 3"), sh("b", "echo b > b.txt", "b.txt", {"a"}), sh("c", "echo c > c.txt", "c.txt", {"b"}),
-                           sh("d", "echo d > d.txt", "d.txt")};
+  std::vector<Job> jobs = {sh("a", "exit 3"), sh("b", "echo b > b.txt", "b.txt", {"a"}),
+                           sh("c", "echo c > c.txt", "c.txt", {"b"}), sh("d", "echo d > d.txt", "d.txt")};
   run_jobs(jobs, settings_);
   EXPECT_EQ(jobs[0].status, JobStatus::failed);
   EXPECT_EQ(jobs[1].status, JobStatus::skipped);
@@ -120,7 +120,8 @@ TEST_F(RunnerTest, ReusesNothingWhenForced) {
 
 TEST_F(RunnerTest, ANewBuildRerunsResultsButKeepsModels) {
   auto plan = [&](const std::string& key) {
-    std::vector<Job> jobs = {sh("model", "echo m > model.txt", "model.txt"), sh("result", "echo r > result.txt", "result.txt", {"model"})};
+    std::vector<Job> jobs = {sh("model", "echo m > model.txt", "model.txt"),
+                             sh("result", "echo r > result.txt", "result.txt", {"model"})};
     jobs[0].keep_across_builds = true;
     jobs[0].reuse_key = key;
     return jobs;

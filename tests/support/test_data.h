@@ -21,9 +21,9 @@ std::vector<const ManifestRow*> rows_with_extension(const std::string& ext);
 
 // First statement of every test that reads the shared data: without it the
 // test is reported as skipped, with the reason, instead of failing.
-#define MOTIONGEN_REQUIRE_DATA()                                                                     \
-  do {                                                                                               \
-    if (!::motiongen::test::have_data())                                                             \
+#define MOTIONGEN_REQUIRE_DATA()                                                                          \
+  do {                                                                                                    \
+    if (!::motiongen::test::have_data())                                                                  \
       GTEST_SKIP() << "needs the shared mocap data (no MANIFEST.tsv in " << ::motiongen::test::data_dir() \
-                   << "; set MOTIONGEN_DATA_DIR)";                                                   \
+                   << "; set MOTIONGEN_DATA_DIR)";                                                        \
   } while (false)

@@ -18,15 +18,15 @@ struct FetchSettings {
   // trials are fetched (added to `trials`) and labelled with its styles (it
   // serves as the index). The repository's data/cmu-default.tsv is one.
   std::string list;
-  int probe_limit = 99;               // highest trial number probed
-  void validate() const;              // throws Error
+  int probe_limit = 99;   // highest trial number probed
+  void validate() const;  // throws Error
 };
 
 struct FetchReport {
   int downloaded = 0;
-  int already_present = 0;                 // valid files from an earlier run, not fetched again
-  std::vector<std::string> missing;        // remote paths that were not there (or failed)
-  std::string manifest;                    // path of the MANIFEST.tsv written
+  int already_present = 0;           // valid files from an earlier run, not fetched again
+  std::vector<std::string> missing;  // remote paths that were not there (or failed)
+  std::string manifest;              // path of the MANIFEST.tsv written
   int manifest_rows = 0;
 };
 

@@ -31,16 +31,16 @@ struct Model {
   Settings settings;
   double fps = 120;
   std::vector<std::string> styles;
-  std::vector<std::string> channels;      // feature channel names
+  std::vector<std::string> channels;  // feature channel names
   features::Normalizer normalizer;
   std::vector<std::vector<float>> templates;  // [set * channels + channel], each its own length
-  std::vector<int> template_style;        // style of each template set
+  std::vector<int> template_style;            // style of each template set
   std::vector<std::string> crucial_joints;
   std::vector<int> crucial_channels;
-  double novelty_limit = 0;               // calibrated: largest accepted novelty score (finite, > 0)
-  bool legacy_rule = false;               // a version-1 file: agreement + per-style distance limits
-  double agreement_threshold = 0;         // version-1 files only: fraction of crucial DOF votes
-  std::vector<double> distance_limit;     // version-1 files only: per style
+  double novelty_limit = 0;            // calibrated: largest accepted novelty score (finite, > 0)
+  bool legacy_rule = false;            // a version-1 file: agreement + per-style distance limits
+  double agreement_threshold = 0;      // version-1 files only: fraction of crucial DOF votes
+  std::vector<double> distance_limit;  // version-1 files only: per style
   TrainingDiagnostics diagnostics;
   // The crucial channels' templates interleaved for the DTW kernel; not
   // saved: pack_templates() rebuilds it (train() and load() call it).

@@ -20,12 +20,12 @@ struct Model;
 // row serve every block as a strided query.
 struct PackedTemplates {
   struct Group {
-    int length = 0;                 // frames of every template in the group
-    std::vector<int> sets;          // template sets, in pair order
+    int length = 0;         // frames of every template in the group
+    std::vector<int> sets;  // template sets, in pair order
     std::vector<dtw::LaneBlock> blocks;
   };
-  int sets = 0;                     // the model's set count when packed
-  int channels = 0;                 // crucial channels when packed
+  int sets = 0;      // the model's set count when packed
+  int channels = 0;  // crucial channels when packed
   // packing_fingerprint() of the model when packed: recognize() repacks when
   // the model's crucial channels or templates changed since.
   std::uint64_t fingerprint = 0;

@@ -17,17 +17,17 @@ struct WindowVotes {
 };
 
 struct Recognition {
-  std::vector<int> votes;        // per style, summed over windows
-  int best = -1;                 // style with the most votes
+  std::vector<int> votes;  // per style, summed over windows
+  int best = -1;           // style with the most votes
   int windows = 0;
-  double paper_threshold = 0;    // (9/5) h x windows
+  double paper_threshold = 0;  // (9/5) h x windows
   bool accepted_paper = false;
-  double agreement = 0;          // votes[best] / (crucial DOF x windows)
-  double distance = 0;           // mean per-cell DTW distance to the best style's crucial templates
-  int nearest = -1;              // style of the smallest mean crucial-DOF distance (calibrated rule)
+  double agreement = 0;  // votes[best] / (crucial DOF x windows)
+  double distance = 0;   // mean per-cell DTW distance to the best style's crucial templates
+  int nearest = -1;      // style of the smallest mean crucial-DOF distance (calibrated rule)
   double nearest_distance = 0;
-  double nearest_agreement = 0;  // share of crucial-DOF votes for `nearest`
-  double novelty = 0;            // nearest_distance / nearest_agreement (calibrated rule)
+  double nearest_agreement = 0;        // share of crucial-DOF votes for `nearest`
+  double novelty = 0;                  // nearest_distance / nearest_agreement (calibrated rule)
   std::vector<double> style_distance;  // per style: mean per-cell distance of its nearest template set
   bool accepted_calibrated = false;
   std::vector<WindowVotes> window_votes;

@@ -22,13 +22,13 @@ std::string rule_name(Rule r);
 int parse_short_crop(const std::string& text, const std::string& what = "short crop");
 
 struct Settings {
-  int window = 240;             // frames per sample, at the clip's own rate (120 fps: 2 s; the paper's 1 s: 120)
-  int stride = 120;             // frames between window starts
-  int band_radius = 3;          // Sakoe-Chiba radius (the paper's |t - q| <= 3)
+  int window = 240;     // frames per sample, at the clip's own rate (120 fps: 2 s; the paper's 1 s: 120)
+  int stride = 120;     // frames between window starts
+  int band_radius = 3;  // Sakoe-Chiba radius (the paper's |t - q| <= 3)
   bool full_band = false;
   TemplateMethod method = TemplateMethod::paper;
   features::Kind features = features::Kind::euler;
-  bool center = false;          // subtract each clip's mean pose per channel before normalising
+  bool center = false;  // subtract each clip's mean pose per channel before normalising
   // Append features::root_motion (the root's horizontal speed and vertical
   // velocity in leg lengths per second) to the rotational features: two more
   // channels of a joint "root_motion", normalised and ranked by Alg. 2 like
@@ -68,10 +68,10 @@ struct Settings {
   static constexpr int kAutoShortCropFrames = 96;
   int short_crop = kAutoShortCrop;
   int short_crop_stride = 8;
-  int calibration_folds = 5;    // out-of-fold data for the calibrated rule (folds by clip)
+  int calibration_folds = 5;  // out-of-fold data for the calibrated rule (folds by clip)
   double target_false_reject = 0.05;
-  int threads = 0;              // <= 0: all cores
-  void validate() const;        // throws Error
+  int threads = 0;        // <= 0: all cores
+  void validate() const;  // throws Error
   dtw::Band band() const { return {band_radius, full_band}; }
 };
 

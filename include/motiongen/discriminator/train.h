@@ -12,10 +12,10 @@
 namespace motiongen::discriminator {
 
 struct TrainingClip {
-  std::string id;       // trial id; folds never split one
+  std::string id;  // trial id; folds never split one
   std::string subject;
   std::string style;
-  Clip clip;            // AMC clip (full skeleton layout)
+  Clip clip;  // AMC clip (full skeleton layout)
 };
 
 using Progress = std::function<void(const std::string&)>;

@@ -30,7 +30,7 @@ void band_windows(int n, int m, const Band& band, std::vector<int>& lo, std::vec
 struct Workspace {
   std::vector<int> lo, hi;
   std::vector<float> prev, cur;
-  std::vector<float> matrix;      // banded accumulated costs, for paths
+  std::vector<float> matrix;  // banded accumulated costs, for paths
   std::vector<int> row_offset;
 };
 
@@ -41,8 +41,8 @@ inline float distance(const std::vector<float>& a, const std::vector<float>& b, 
 }
 
 // Distance and the warping path (pairs (i, j) from (0,0) to (n-1, m-1)).
-float distance_with_path(const float* a, int n, int as, const float* b, int m, int bs, const Band& band,
-                         Workspace& ws, std::vector<std::pair<int, int>>& path);
+float distance_with_path(const float* a, int n, int as, const float* b, int m, int bs, const Band& band, Workspace& ws,
+                         std::vector<std::pair<int, int>>& path);
 
 // Many pairs at once. Pair p compares a[p] (length n[p]) with b[p] (length
 // m[p]), both contiguous. Pairs with equal lengths run 16 at a time in SIMD
@@ -60,9 +60,9 @@ void batch_distances(const std::vector<Pair>& pairs, const Band& band, float* ou
 // one length.
 constexpr int kBlockLanes = 16;
 struct LaneBlock {
-  int length = 0;            // values per lane
-  int lanes = 0;             // lanes holding a sequence (the others repeat the last one)
-  std::vector<float> data;   // length * kBlockLanes
+  int length = 0;           // values per lane
+  int lanes = 0;            // lanes holding a sequence (the others repeat the last one)
+  std::vector<float> data;  // length * kBlockLanes
   // Fills the block with `count` (1..kBlockLanes) sequences of `length`
   // values; reuses its storage. Throws Error for an empty input.
   void pack(const float* const* seqs, int count, int length);

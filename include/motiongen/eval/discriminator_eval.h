@@ -13,15 +13,15 @@
 namespace motiongen::eval {
 
 struct Split {
-  std::string name;                 // "seed 3", "hold out actor bd"
-  std::vector<int> train, test;     // indices into the known clips
+  std::string name;              // "seed 3", "hold out actor bd"
+  std::vector<int> train, test;  // indices into the known clips
 };
 
 struct MethodScore {
   std::string name;
-  std::vector<double> accuracy;     // per split: correct and accepted / test clips
-  std::vector<double> false_reject; // per split: known test clips rejected
-  std::vector<double> unknown_reject;  // per split: unknown clips rejected (open set)
+  std::vector<double> accuracy;             // per split: correct and accepted / test clips
+  std::vector<double> false_reject;         // per split: known test clips rejected
+  std::vector<double> unknown_reject;       // per split: unknown clips rejected (open set)
   std::vector<std::vector<int>> confusion;  // [true][predicted], last column "rejected"
 };
 
@@ -65,7 +65,7 @@ struct DiscriminatorReport {
   std::vector<MethodScore> methods;
   std::vector<std::string> crucial_joints;  // of the first split's model
   std::string crucial_rule;
-  discriminator::Model first_model;         // the first split's model (templates, Alg. 2 table)
+  discriminator::Model first_model;  // the first split's model (templates, Alg. 2 table)
   std::vector<OpenSetRun> open_set;  // leave-one-style-out runs (HDM05)
   std::vector<Decision> decisions;   // every test and unknown clip of every split
   double seconds = 0;
@@ -74,13 +74,15 @@ struct DiscriminatorReport {
 // For each style in turn: train on the other styles without `subjects[k]`
 // (k cycles), test that subject's known clips and every clip of the left-out style.
 // Decisions are appended to `decisions` when it is given.
-std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
+std::vector<OpenSetRun> leave_one_style_out(const std::vector<DatasetClip>& known,
+                                            const std::vector<std::string>& styles,
                                             const std::vector<std::string>& subjects,
                                             const discriminator::Settings& settings, const Log& log,
                                             std::vector<Decision>* decisions = nullptr);
 
 // Known clips (styles of the model) and unknown clips (styles not in it).
-DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known, const std::vector<DatasetClip>& unknown,
+DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known,
+                                           const std::vector<DatasetClip>& unknown,
                                            const std::vector<std::string>& styles, const std::vector<Split>& splits,
                                            const discriminator::Settings& settings, const Log& log);
 
@@ -88,7 +90,8 @@ DiscriminatorReport evaluate_discriminator(const std::vector<DatasetClip>& known
 std::vector<Split> random_splits(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles,
                                  int repeats, unsigned seed, double train_fraction = 0.7);
 // One split per subject: that subject's clips are the test side.
-std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known, const std::vector<std::string>& subjects);
+std::vector<Split> leave_one_subject_out(const std::vector<DatasetClip>& known,
+                                         const std::vector<std::string>& subjects);
 
 std::string report_json(const DiscriminatorReport& r);
 std::string decisions_csv(const std::vector<Decision>& d);

@@ -14,8 +14,8 @@ namespace motiongen::eval {
 
 struct DiscriminatorProtocolSettings {
   Dataset dataset = Dataset::cmu;
-  int repeats = kCmuRandomSplits;   // CMU: random splits by trial
-  unsigned seed = 1;                // ... and their seed
+  int repeats = kCmuRandomSplits;  // CMU: random splits by trial
+  unsigned seed = 1;               // ... and their seed
   discriminator::Settings discriminator;
 };
 
@@ -29,8 +29,8 @@ struct DiscriminatorProtocolResult {
 };
 
 // Reads the database's clips from the manifest and runs its protocol.
-DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest, const DiscriminatorProtocolSettings& settings,
-                                                       const Log& log);
+DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest,
+                                                       const DiscriminatorProtocolSettings& settings, const Log& log);
 
 // Per-style accuracy of each method (per_style.csv).
 std::string per_style_csv(const DiscriminatorReport& report);

@@ -28,7 +28,8 @@ constexpr double kVelocityGain = 4.0, kVelocityClamp = 0.5;
 BenchmarkModelSettings benchmark_model_settings(generator::Preset preset);
 
 // frames x channels model features of `frames` rows of `values` numbers.
-std::vector<float> benchmark_features(const double* rows, int frames, int values, const std::vector<BenchmarkChannel>& channels);
+std::vector<float> benchmark_features(const double* rows, int frames, int values,
+                                      const std::vector<BenchmarkChannel>& channels);
 
 // The dims from 6 on whose range over the files exceeds 1e-4 (the metric's
 // own threshold, on std). Throws Error when the files disagree on the values
@@ -52,11 +53,13 @@ BenchmarkSeries load_benchmark_series(const std::string& data, const BenchmarkMo
 
 // Trains on the series; settings.generator's checkpoint is written as it goes.
 generator::Model train_benchmark_model(const BenchmarkSeries& series, const BenchmarkModelSettings& settings,
-                                       generator::TrainReport* report = nullptr, const generator::Progress& progress = {});
+                                       generator::TrainReport* report = nullptr,
+                                       const generator::Progress& progress = {});
 
 // The model as the benchmark's predictor (50 observed rows -> 25), its
 // predictions clamped to the training range widened by `clamp_margin`
 // (normalised units; infinity: no clamping).
-Predictor benchmark_predictor(const generator::Model& model, const std::vector<BenchmarkChannel>& channels, float clamp_margin);
+Predictor benchmark_predictor(const generator::Model& model, const std::vector<BenchmarkChannel>& channels,
+                              float clamp_margin);
 
 }  // namespace motiongen::eval

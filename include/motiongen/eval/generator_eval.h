@@ -13,28 +13,28 @@ namespace motiongen::eval {
 struct GeneratorEvalSettings {
   int seed_frames = 240;
   std::vector<int> horizons = {100, 200, 400};
-  int match_frames = 60;   // nearest neighbour: frames of the seed's end it matches
+  int match_frames = 60;  // nearest neighbour: frames of the seed's end it matches
 };
 
 struct MethodErrors {
   std::string name;
-  std::vector<double> mse;       // per horizon: mean over clips of the mean over frames 1..h
+  std::vector<double> mse;  // per horizon: mean over clips of the mean over frames 1..h
   std::vector<double> rmse_deg;
 };
 
 struct ClipErrors {
   std::string clip;
-  std::vector<int> horizons;                 // horizons this clip allows
-  std::vector<std::vector<double>> mse;      // [method][horizon]
+  std::vector<int> horizons;             // horizons this clip allows
+  std::vector<std::vector<double>> mse;  // [method][horizon]
   std::vector<std::vector<double>> rmse_deg;
 };
 
 struct GeneratorReport {
   std::string style;
   std::vector<int> horizons;
-  std::vector<int> clips_used;               // per horizon
-  std::vector<MethodErrors> methods;         // model, zero_velocity, constant_velocity, seed_mean, nearest_neighbour
-  std::vector<std::string> database;         // trials the nearest-neighbour baseline searched (set by the caller)
+  std::vector<int> clips_used;        // per horizon
+  std::vector<MethodErrors> methods;  // model, zero_velocity, constant_velocity, seed_mean, nearest_neighbour
+  std::vector<std::string> database;  // trials the nearest-neighbour baseline searched (set by the caller)
   std::vector<ClipErrors> clips;
 };
 
@@ -46,7 +46,8 @@ struct GeneratorReport {
 struct GeneratorEvalClips {
   std::vector<DatasetClip> test, database;
 };
-GeneratorEvalClips split_generator_eval_clips(const std::vector<DatasetClip>& clips, const std::vector<std::string>& trials,
+GeneratorEvalClips split_generator_eval_clips(const std::vector<DatasetClip>& clips,
+                                              const std::vector<std::string>& trials,
                                               const std::vector<std::string>& database_trials);
 
 // `test` clips are evaluated; `database` clips (of the same style) feed the

@@ -15,19 +15,19 @@ namespace motiongen::eval {
 // ---- reconstruction: every frame from the true frames up to `ahead` before it
 
 struct ReconstructionSettings {
-  int context = 60;          // true frames before the first predicted one
-  int stride = 1;            // predict every `stride`-th frame
-  int ahead = 4;             // frames ahead of the true past (4 at 120 fps = 1/30 s, one model step of the residual recipe)
-  std::string curve_channel; // e.g. "rradius.rx": keep predicted/actual curves
+  int context = 60;  // true frames before the first predicted one
+  int stride = 1;    // predict every `stride`-th frame
+  int ahead = 4;     // frames ahead of the true past (4 at 120 fps = 1/30 s, one model step of the residual recipe)
+  std::string curve_channel;  // e.g. "rradius.rx": keep predicted/actual curves
   void validate() const;
 };
 
 struct ClipReconstruction {
   std::string clip;
-  int frames = 0;            // predicted frames
-  double mse = 0;            // normalised (model's training ranges)
-  double rmse_deg = 0;       // over rotational channels, mean over frames
-  double ss_res = 0, ss_tot = 0;  // normalised, for R^2
+  int frames = 0;                        // predicted frames
+  double mse = 0;                        // normalised (model's training ranges)
+  double rmse_deg = 0;                   // over rotational channels, mean over frames
+  double ss_res = 0, ss_tot = 0;         // normalised, for R^2
   std::vector<float> predicted, actual;  // curve_channel, per predicted frame
 };
 
@@ -35,7 +35,7 @@ struct ReconstructionReport {
   std::string style;
   std::vector<ClipReconstruction> clips;
   double mse_mean = 0, mse_sd = 0, rmse_mean = 0, rmse_sd = 0;
-  double r2 = 0;             // 1 - sum ss_res / sum ss_tot, pooled over clips
+  double r2 = 0;  // 1 - sum ss_res / sum ss_tot, pooled over clips
 };
 
 ReconstructionReport reconstruct(const generator::Model& model, const std::vector<DatasetClip>& clips,
@@ -51,8 +51,8 @@ struct RepairExperimentSettings {
   int context = 60;                           // true frames kept before a gap
   unsigned seed = 1;
   // Bones the cases draw from (those of the skeleton that have DOF).
-  std::vector<std::string> bones = {"lfemur", "rfemur", "ltibia", "rtibia", "lhumerus", "rhumerus",
-                                    "lradius", "rradius", "lowerback", "upperback", "head", "lfoot", "rfoot"};
+  std::vector<std::string> bones = {"lfemur",  "rfemur",    "ltibia",    "rtibia", "lhumerus", "rhumerus", "lradius",
+                                    "rradius", "lowerback", "upperback", "head",   "lfoot",    "rfoot"};
   void validate() const;
 };
 
@@ -86,15 +86,15 @@ struct TransitionSettings {
 
 struct TransitionCase {
   std::string seed_clip;
-  std::vector<double> seam_peaks;   // one per seam (seed -> style 1, style 1 -> style 2, ...)
-  double naive_peak = 0;            // seed followed directly by a real clip of the last style
+  std::vector<double> seam_peaks;  // one per seam (seed -> style 1, style 1 -> style 2, ...)
+  double naive_peak = 0;           // seed followed directly by a real clip of the last style
 };
 
 struct TransitionReport {
   std::vector<std::string> styles;
-  double real_p99 = 0;              // 99th percentile of pose speed within real clips of the styles
+  double real_p99 = 0;  // 99th percentile of pose speed within real clips of the styles
   std::vector<TransitionCase> cases;
-  double seams_within = 0;          // fraction of seams with peak <= real_p99
+  double seams_within = 0;  // fraction of seams with peak <= real_p99
   double naive_within = 0;
 };
 

@@ -17,7 +17,8 @@ bool plot_curves(const std::string& png, const std::vector<std::string>& labels,
                  const std::vector<std::vector<float>>& curves, const std::string& title, const std::string& ylabel);
 
 // Grouped bars: values[series][category].
-bool plot_bars(const std::string& png, const std::vector<std::string>& categories, const std::vector<std::string>& series,
-               const std::vector<std::vector<double>>& values, const std::string& title, const std::string& ylabel);
+bool plot_bars(const std::string& png, const std::vector<std::string>& categories,
+               const std::vector<std::string>& series, const std::vector<std::vector<double>>& values,
+               const std::string& title, const std::string& ylabel);
 
 }  // namespace motiongen::eval

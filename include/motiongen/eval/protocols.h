@@ -14,18 +14,18 @@ namespace motiongen::eval {
 // The two databases the discriminator is evaluated on.
 enum class Dataset { cmu, hdm05 };
 
-const char* dataset_name(Dataset d);                   // "cmu", "hdm05"
-Dataset dataset_from_name(const std::string& name);    // throws std::invalid_argument
-const std::vector<std::string>& dataset_names();       // {"cmu", "hdm05"}
-std::string manifest_dataset(Dataset d);               // the MANIFEST.tsv dataset column: "CMU", "HDM05"
+const char* dataset_name(Dataset d);                 // "cmu", "hdm05"
+Dataset dataset_from_name(const std::string& name);  // throws std::invalid_argument
+const std::vector<std::string>& dataset_names();     // {"cmu", "hdm05"}
+std::string manifest_dataset(Dataset d);             // the MANIFEST.tsv dataset column: "CMU", "HDM05"
 
 // The known styles of each database (the rest of its clips are unknown ones).
-const std::vector<std::string>& cmu_styles();          // walk, slow walk, run, run/jog, jump, forward jump
-const std::vector<std::string>& hdm05_styles();        // deposit ... throw (10 classes)
+const std::vector<std::string>& cmu_styles();    // walk, slow walk, run, run/jog, jump, forward jump
+const std::vector<std::string>& hdm05_styles();  // deposit ... throw (10 classes)
 const std::vector<std::string>& known_styles(Dataset d);
 
 // HDM05's four actors (leave-one-actor-out and the open-set runs).
-const std::vector<std::string>& hdm05_actors();        // bd, bk, dg, mm
+const std::vector<std::string>& hdm05_actors();  // bd, bk, dg, mm
 
 // CMU: random 70/30 splits by trial (how many by default), plus
 // leave-one-subject-out on the styles with at least this many subjects.
@@ -45,10 +45,10 @@ constexpr const char* kTemplateFigureBone = "rhumerus";
 struct TrialSplit {
   std::vector<std::string> train, test;
 };
-const TrialSplit& walk_trials();         // subject 35's walks; test adds subject 02's
-const TrialSplit& run_trials();          // subject 09's runs
+const TrialSplit& walk_trials();                          // subject 35's walks; test adds subject 02's
+const TrialSplit& run_trials();                           // subject 09's runs
 const std::vector<std::string>& slow_walk_test_trials();  // slow walks of subjects not trained on
-const std::vector<std::string>& leap_trials();             // run -> leap (Fig. 9)
+const std::vector<std::string>& leap_trials();            // run -> leap (Fig. 9)
 
 // Long takes split in time for Table 4: the first part trains, the last tests.
 struct TimeSplitTake {

@@ -54,8 +54,8 @@ Clip root_motion(const Clip& clip);
 struct Normalizer {
   std::vector<float> min, max;
   void fit(const std::vector<const Clip*>& clips);
-  void apply(Clip& clip) const;    // in place; constant channels map to 0.5
-  void invert(Clip& clip) const;   // back to feature units
+  void apply(Clip& clip) const;   // in place; constant channels map to 0.5
+  void invert(Clip& clip) const;  // back to feature units
 };
 
 // The root's world rotation split into heading (about the vertical: Y is up
@@ -79,9 +79,9 @@ class RootHeading {
 
  private:
   Convention convention_;
-  Mat3 c_, c_inv_;               // Acclaim root orientation C (identity for BVH)
-  std::array<int, 3> channel_{}; // the root's rotation channels, in DOF order
-  std::array<int, 3> axis_{};    // their axes
+  Mat3 c_, c_inv_;                // Acclaim root orientation C (identity for BVH)
+  std::array<int, 3> channel_{};  // the root's rotation channels, in DOF order
+  std::array<int, 3> axis_{};     // their axes
 };
 
 }  // namespace motiongen::features

@@ -66,20 +66,20 @@ struct Settings {
   int layers = 2;
   int hidden = 240;
   double dropout = 0.5;
-  int window = 60;            // input frames at the clip's rate (paper: 240)
-  int rate_step = 4;          // model runs at clip fps / rate_step (paper: 1)
-  int rollout = kAutoRollout; // model frames of rollout loss (paper: 1)
+  int window = 60;             // input frames at the clip's rate (paper: 240)
+  int rate_step = 4;           // model runs at clip fps / rate_step (paper: 1)
+  int rollout = kAutoRollout;  // model frames of rollout loss (paper: 1)
   bool relative_to_seed_mean = true;
-  bool relu_output = false;   // paper: true
-  double clip_grad = 1.0;     // <= 0: off
+  bool relu_output = false;  // paper: true
+  double clip_grad = 1.0;    // <= 0: off
   int epochs = 30;
   int batch = 32;
   double lr = 1e-3;
   double weight_decay = 1e-5;
   unsigned seed = 1;
   int threads = 2;
-  double max_minutes = 0;     // <= 0: no time budget
-  int window_stride = 2;      // model frames between training windows
+  double max_minutes = 0;  // <= 0: no time budget
+  int window_stride = 2;   // model frames between training windows
   // Normalisation: false, min-max per channel to [0, 1]; true, each channel
   // shifted by its minimum and all divided by one span (the largest range), so
   // the loss weighs every channel in its own units (the benchmark's metric).
@@ -104,16 +104,16 @@ struct Settings {
   // use instead of the last step's weights; 0: off (the raw weights). The
   // decay warms up as (1 + t) / (10 + t) over the first steps t.
   double ema = 0;
-  std::string checkpoint;     // written (atomically) after every epoch; "" for none
-  void validate() const;      // throws Error
-  static Settings paper();    // the paper's architecture and settings
+  std::string checkpoint;            // written (atomically) after every epoch; "" for none
+  void validate() const;             // throws Error
+  static Settings paper();           // the paper's architecture and settings
   static Settings preset(Preset p);  // paper: paper(); residual: Settings{}
   int model_window() const { return std::max(1, window / rate_step); }
 };
 
 struct TrainingClip {
-  std::string id;       // trial id; the validation split never splits one
-  Clip clip;            // AMC clip, full skeleton layout
+  std::string id;  // trial id; the validation split never splits one
+  Clip clip;       // AMC clip, full skeleton layout
 };
 
 // The longest rollout that kAutoRollout resolves to (model steps).
@@ -126,14 +126,15 @@ constexpr int kMaxAutoRollout = 50;
 // rate, less the model window) give a training window; at least 1.
 int resolve_rollout(const Settings& settings, const std::vector<TrainingClip>& clips);  // throws Error
 
-// Process-wide (glibc mallopt): keeps training's large activation buffers in the heap. Call once, before training, in a process that does little else.
+// Process-wide (glibc mallopt): keeps training's large activation buffers in the heap. Call once, before training, in a
+// process that does little else.
 void keep_training_buffers_resident();
 
 // A generic feature series (frames x F at the model's rate, any channel
 // names; no skeleton needed), e.g. the benchmark's expmap rows.
 struct TrainingSeries {
-  std::string id;       // file or trial: the validation split never splits one id
-  Clip features;        // all series share one channel layout and rate
+  std::string id;  // file or trial: the validation split never splits one id
+  Clip features;   // all series share one channel layout and rate
 };
 
 // How a model runs at batch 1 when it generates (generate, predict_series,

@@ -17,7 +17,7 @@ namespace motiongen {
 
 struct ClipView {
   const float* data = nullptr;
-  int start = 0;     // first frame, in the clip it views
+  int start = 0;  // first frame, in the clip it views
   int frames = 0;
   int channels = 0;
   float fps = 0;

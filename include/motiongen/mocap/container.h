@@ -10,9 +10,9 @@
 namespace motiongen {
 
 struct ContainerKind {
-  const char* magic;       // exactly 16 bytes with its terminator padding
-  std::uint32_t version;   // newest version this build reads and writes
-  const char* what;        // "discriminator model", for messages
+  const char* magic;      // exactly 16 bytes with its terminator padding
+  std::uint32_t version;  // newest version this build reads and writes
+  const char* what;       // "discriminator model", for messages
 };
 
 void write_container(const std::string& path, const ContainerKind& kind, const std::string& payload);

@@ -11,11 +11,11 @@
 namespace motiongen {
 
 struct DatasetFilter {
-  std::vector<std::string> styles;            // empty: every style
-  std::vector<std::string> subjects;          // empty: every subject
+  std::vector<std::string> styles;    // empty: every style
+  std::vector<std::string> subjects;  // empty: every subject
   std::vector<std::string> exclude_subjects;
-  std::vector<std::string> trials;            // empty: every trial; else trial ids as trial_id() gives them
-  std::string dataset;                        // "" or e.g. "CMU", "HDM05" (case-insensitive)
+  std::vector<std::string> trials;  // empty: every trial; else trial ids as trial_id() gives them
+  std::string dataset;              // "" or e.g. "CMU", "HDM05" (case-insensitive)
 };
 
 struct DatasetClip {

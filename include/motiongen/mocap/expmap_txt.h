@@ -14,7 +14,9 @@ struct ExpmapSequence {
   int frames = 0;
   int values = 0;            // per frame (117 for the benchmark)
   std::vector<double> data;  // frames x values, row-major
-  const double* row(int f) const { return data.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(values); }
+  const double* row(int f) const {
+    return data.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(values);
+  }
 };
 
 // Rows 0, keep, 2*keep, ... (keep = 2: the reference subsampling). Errors name

@@ -23,7 +23,7 @@ struct JointPositions {
   std::vector<int> bone_of_point;  // skeleton bone index of each point
   int frames = 0;
   int points = 0;
-  std::vector<Vec3> xyz;           // frames * points
+  std::vector<Vec3> xyz;  // frames * points
   const Vec3& at(int frame, int point) const {
     return xyz[static_cast<std::size_t>(frame) * static_cast<std::size_t>(points) + static_cast<std::size_t>(point)];
   }

@@ -9,14 +9,14 @@
 namespace motiongen {
 
 struct ManifestRow {
-  std::string path;      // relative to the manifest's folder
+  std::string path;  // relative to the manifest's folder
   std::string dataset;
   std::string subject;
   std::string trial;
   std::string style;
   std::string skeleton;  // ASF to read an AMC with, relative to the manifest's folder
   std::optional<long long> frames;
-  std::optional<double> fps;   // unset where the column holds a note, not a number
+  std::optional<double> fps;  // unset where the column holds a note, not a number
   std::optional<int> values_per_frame;
 };
 

@@ -34,14 +34,12 @@ struct Mat3 {
 inline Mat3 operator*(const Mat3& a, const Mat3& b) {
   Mat3 r;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      r.m[i][j] = a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j] + a.m[i][2] * b.m[2][j];
+    for (int j = 0; j < 3; ++j) r.m[i][j] = a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j] + a.m[i][2] * b.m[2][j];
   return r;
 }
 
 inline Vec3 operator*(const Mat3& a, Vec3 v) {
-  return {a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z,
-          a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
+  return {a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z, a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
           a.m[2][0] * v.x + a.m[2][1] * v.y + a.m[2][2] * v.z};
 }
 
@@ -82,7 +80,6 @@ inline void rotate_about_axis(Mat3& r, int axis, double radians) {
 // Axes must be a permutation of {0,1,2}. Of the two solutions, returns the one
 // closest to `near` (after adding multiples of 360 to each angle), so a
 // sequence of frames decomposes without jumps.
-std::array<double, 3> euler_from_matrix(const Mat3& r, std::array<int, 3> axes,
-                                        std::array<double, 3> near);
+std::array<double, 3> euler_from_matrix(const Mat3& r, std::array<int, 3> axes, std::array<double, 3> near);
 
 }  // namespace motiongen

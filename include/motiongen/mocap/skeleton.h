@@ -32,16 +32,23 @@ enum class AngleUnit { degrees, radians };
 // or the Acclaim bone-length change `l`.
 enum class Dof { rx, ry, rz, tx, ty, tz, l };
 
-std::string_view dof_name(Dof d);  // "rx", ..., "l"
+std::string_view dof_name(Dof d);                      // "rx", ..., "l"
 std::optional<Dof> dof_from_name(std::string_view s);  // case-insensitive
 inline bool is_rotation(Dof d) { return d == Dof::rx || d == Dof::ry || d == Dof::rz; }
 inline bool is_translation(Dof d) { return d == Dof::tx || d == Dof::ty || d == Dof::tz; }
 inline int dof_axis(Dof d) {  // 0,1,2 for x,y,z; -1 for l
   switch (d) {
-    case Dof::rx: case Dof::tx: return 0;
-    case Dof::ry: case Dof::ty: return 1;
-    case Dof::rz: case Dof::tz: return 2;
-    case Dof::l: return -1;
+    case Dof::rx:
+    case Dof::tx:
+      return 0;
+    case Dof::ry:
+    case Dof::ty:
+      return 1;
+    case Dof::rz:
+    case Dof::tz:
+      return 2;
+    case Dof::l:
+      return -1;
   }
   return -1;
 }
@@ -52,25 +59,25 @@ struct Limit {
 
 struct Bone {
   std::string name;
-  int parent = -1;               // index into Skeleton::bones(); -1 for the root
-  Vec3 direction;                // unit vector (zero for zero-length bones)
-  double length = 0;             // in the skeleton's length unit
-  Vec3 offset;                   // direction * length (BVH OFFSET)
-  Vec3 axis_degrees;             // Acclaim `axis` angles (root: `orientation`)
-  std::string axis_order = "XYZ";// Acclaim axis order, first letter applied first
-  Mat3 axis_matrix;              // C
-  Mat3 axis_matrix_inv;          // C^-1
-  std::vector<Dof> dofs;         // in file order
-  std::vector<Limit> limits;     // empty, or one per DOF
-  std::optional<Vec3> end_site;  // BVH `End Site` offset
-  int first_channel = 0;         // index of dofs[0] in a clip of this skeleton
-  int id = 0;                    // ASF `id` (0 where absent)
-  std::vector<int> children;     // indices, in file order
+  int parent = -1;                 // index into Skeleton::bones(); -1 for the root
+  Vec3 direction;                  // unit vector (zero for zero-length bones)
+  double length = 0;               // in the skeleton's length unit
+  Vec3 offset;                     // direction * length (BVH OFFSET)
+  Vec3 axis_degrees;               // Acclaim `axis` angles (root: `orientation`)
+  std::string axis_order = "XYZ";  // Acclaim axis order, first letter applied first
+  Mat3 axis_matrix;                // C
+  Mat3 axis_matrix_inv;            // C^-1
+  std::vector<Dof> dofs;           // in file order
+  std::vector<Limit> limits;       // empty, or one per DOF
+  std::optional<Vec3> end_site;    // BVH `End Site` offset
+  int first_channel = 0;           // index of dofs[0] in a clip of this skeleton
+  int id = 0;                      // ASF `id` (0 where absent)
+  std::vector<int> children;       // indices, in file order
 };
 
 struct Units {
   double mass = 1.0;
-  double length = 1.0;           // ASF `length` scale as written (e.g. 0.45)
+  double length = 1.0;  // ASF `length` scale as written (e.g. 0.45)
   AngleUnit angle = AngleUnit::degrees;
 };
 
@@ -117,7 +124,7 @@ class Skeleton {
 // source line of each item for error messages.
 struct RawBone {
   std::string name;
-  int line = 0;                   // where the bone's definition starts
+  int line = 0;  // where the bone's definition starts
   int id = 0;
   std::optional<Vec3> direction;  // Acclaim
   std::optional<double> length;   // Acclaim
@@ -129,7 +136,7 @@ struct RawBone {
   std::vector<Limit> limits;
   int limits_line = 0;
   std::optional<Vec3> end_site;
-  std::string parent;             // BVH: known at parse time; Acclaim: from :hierarchy
+  std::string parent;  // BVH: known at parse time; Acclaim: from :hierarchy
 };
 
 struct RawHierarchyEntry {
@@ -144,10 +151,10 @@ struct RawSkeleton {
   std::string version;
   std::string documentation;
   Units units;
-  RawBone root;                   // name "root" for Acclaim
-  std::vector<RawBone> bones;     // excluding the root, in file order
+  RawBone root;                              // name "root" for Acclaim
+  std::vector<RawBone> bones;                // excluding the root, in file order
   std::vector<RawHierarchyEntry> hierarchy;  // Acclaim only
-  int hierarchy_line = 0;         // 0: no :hierarchy section
+  int hierarchy_line = 0;                    // 0: no :hierarchy section
   bool has_root = false;
   int root_line = 0;
 };

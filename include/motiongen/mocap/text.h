@@ -14,8 +14,7 @@ constexpr std::size_t kMaxLineBytes = 1 << 16;
 
 class LineReader {
  public:
-  explicit LineReader(std::string_view data, std::size_t max_line = kMaxLineBytes)
-      : data_(data), max_line_(max_line) {}
+  explicit LineReader(std::string_view data, std::size_t max_line = kMaxLineBytes) : data_(data), max_line_(max_line) {}
 
   // Next line without its line ending; false at the end of the data.
   // Throws Error (with the line number) on a NUL byte or an overlong line.

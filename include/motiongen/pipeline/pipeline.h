@@ -22,21 +22,21 @@ struct PipelineSettings {
   // the database; else always continue in this style.
   std::string style;
   discriminator::Rule rule = discriminator::Rule::calibrated;  // which rule accepts and names the style
-  int threads = 1;            // recognition threads
-  void validate() const;      // throws Error
+  int threads = 1;                                             // recognition threads
+  void validate() const;                                       // throws Error
 };
 
 struct PipelineResult {
-  std::string file;                        // PipelineSettings::clip
-  std::vector<std::string> styles;         // the discriminator's styles
+  std::string file;                 // PipelineSettings::clip
+  std::vector<std::string> styles;  // the discriminator's styles
   discriminator::Recognition recognition;
   discriminator::Rule rule = discriminator::Rule::calibrated;
-  bool accepted = false;                   // the rule accepted the clip as one of `styles`
-  std::string nearest_style;               // the style the rule names (accepted or not)
-  std::string forced_style;                // PipelineSettings::style
-  std::string style_generated;             // "" : nothing generated
-  Clip input;                              // the clip as read
-  Clip output;                             // the clip followed by the new frames (empty when nothing was generated)
+  bool accepted = false;        // the rule accepted the clip as one of `styles`
+  std::string nearest_style;    // the style the rule names (accepted or not)
+  std::string forced_style;     // PipelineSettings::style
+  std::string style_generated;  // "" : nothing generated
+  Clip input;                   // the clip as read
+  Clip output;                  // the clip followed by the new frames (empty when nothing was generated)
   int frames_generated() const { return style_generated.empty() ? 0 : output.frames() - input.frames(); }
 };
 

@@ -12,8 +12,10 @@
 
 int main() {
   const char* text =
-      "HIERARCHY\nROOT hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-      " JOINT knee\n {\n  OFFSET 0 -2 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 -2 0\n  }\n }\n}\n"
+      "HIERARCHY\nROOT hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+      "Yrotation\n"
+      " JOINT knee\n {\n  OFFSET 0 -2 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 -2 "
+      "0\n  }\n }\n}\n"
       "MOTION\nFrames: 2\nFrame Time: 0.5\n0 4 0 0 0 0 0 0 0\n0 4 0 0 0 0 90 0 0\n";
   try {
     const motiongen::Clip clip = motiongen::parse_bvh(text);
@@ -32,7 +34,8 @@ int main() {
     }
     motiongen::discriminator::Settings settings;
     settings.validate();
-    std::printf("consumer: %d frames, %d points, foot at (%g, %g), dtw %g\n", clip.frames(), pos.points, foot.x, foot.y, d);
+    std::printf("consumer: %d frames, %d points, foot at (%g, %g), dtw %g\n", clip.frames(), pos.points, foot.x, foot.y,
+                d);
   } catch (const motiongen::Error& e) {
     std::fprintf(stderr, "consumer: %s\n", e.what());
     return 1;
