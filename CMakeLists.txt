@@ -25,7 +25,29 @@ option(MOTIONGEN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 # Where the shared real data lives (tests, benchmarks and evaluations read it).
 set(MOTIONGEN_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/mocap" CACHE PATH "Folder with MANIFEST.tsv and the mocap files")
 
-set(MOTIONGEN_WARNINGS -Wall -Wextra)
+# Warnings on our own code; MOTIONGEN_WERROR (on in scripts/test.sh) makes them errors.
+option(MOTIONGEN_WERROR "Treat warnings in motiongen's own code as errors" OFF)
+set(MOTIONGEN_WARNINGS -Wall -Wextra -Wshadow)
+if(MOTIONGEN_WERROR)
+  list(APPEND MOTIONGEN_WARNINGS -Werror)
+endif()
+
+# Sanitizer builds (scripts/sanitize.sh): "address" is ASan + UBSan, every
+# finding fatal; "thread" is TSan and needs clang, whose OpenMP runtime
+# (libomp, with its Archer tool) TSan understands -- GCC's libgomp it does not.
+set(MOTIONGEN_SANITIZE "" CACHE STRING "Sanitizers to build with: address (ASan + UBSan) or thread (TSan)")
+if(MOTIONGEN_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+elseif(MOTIONGEN_SANITIZE STREQUAL "thread")
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MOTIONGEN_SANITIZE=thread needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=thread)
+elseif(NOT MOTIONGEN_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "MOTIONGEN_SANITIZE must be address, thread or empty, not '${MOTIONGEN_SANITIZE}'")
+endif()
 set(MOTIONGEN_INCLUDE_DIR ${PROJECT_SOURCE_DIR}/include)
 set(MOTIONGEN_PRIVATE_DIR ${PROJECT_SOURCE_DIR}/src)
 
@@ -44,10 +66,6 @@ endfunction()
 
 find_package(ZLIB REQUIRED)
 add_subdirectory(src/mocap)
-if(MOTIONGEN_FUZZ)
-  add_subdirectory(fuzz)
-  return()
-endif()
 
 find_package(OpenMP REQUIRED)
 add_subdirectory(src/dtw)
@@ -57,10 +75,17 @@ add_subdirectory(src/features)
 add_subdirectory(src/discriminator)
 set(motiongen_installed motiongen_mocap motiongen_dtw motiongen_features motiongen_discriminator)
 
+# The fuzz build: the floors above and the generator's torch-free model file.
+if(MOTIONGEN_FUZZ)
+  add_subdirectory(src/generator)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 if(MOTIONGEN_WITH_GENERATOR)
   find_package(Torch REQUIRED)
   add_subdirectory(src/generator)
-  list(APPEND motiongen_installed motiongen_generator)
+  list(APPEND motiongen_installed motiongen_generator_file motiongen_generator)
 endif()
 if(MOTIONGEN_WITH_DATA)
   add_subdirectory(src/data)
@@ -69,9 +94,12 @@ if(MOTIONGEN_WITH_EVAL)
   add_subdirectory(src/eval)
 endif()
 
-set(motiongen_everything MOTIONGEN_WITH_GENERATOR AND MOTIONGEN_WITH_EVAL AND MOTIONGEN_WITH_DATA)
-if(${motiongen_everything})
-  add_subdirectory(src/pipeline)   # the multi-task pipeline (recognise -> generate)
+# The CLI needs eval and data; without the generator it is built without its
+# torch commands (they then say so), as the torch-free sanitizer builds use it.
+if(MOTIONGEN_WITH_EVAL AND MOTIONGEN_WITH_DATA)
+  if(MOTIONGEN_WITH_GENERATOR)
+    add_subdirectory(src/pipeline)   # the multi-task pipeline (recognise -> generate)
+  endif()
   add_subdirectory(src/reproduce)  # the reproduction: plan, job runner, report
   if(MOTIONGEN_BUILD_CLI)
     add_subdirectory(src/cli)
@@ -80,7 +108,7 @@ if(${motiongen_everything})
     enable_testing()
     add_subdirectory(tests)
   endif()
-  if(MOTIONGEN_BUILD_BENCH)
+  if(MOTIONGEN_BUILD_BENCH AND MOTIONGEN_WITH_GENERATOR)
     add_subdirectory(bench)
   endif()
 endif()

@@ -1,12 +1,16 @@
 // Discriminator model files: the container of mocap/container.h holding a
 // CBOR document (settings, styles, normalisation, templates, crucial DOF,
 // thresholds).
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "mocap/cbor.h"
 #include "motiongen/discriminator/model_io.h"
 #include "motiongen/mocap/container.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "motiongen/mocap/text.h"
 
 namespace motiongen::discriminator {
 
@@ -39,27 +43,34 @@ json settings_json(const Settings& s) {
           {"target_false_reject", s.target_false_reject}};
 }
 
+int setting_int(const json& j, const char* key) {
+  return json_int<int>(j.at(key), std::string("setting '") + key + "'");
+}
+int setting_int_or(const json& j, const char* key, int fallback) {
+  return json_int_or(j, key, fallback, std::string("setting '") + key + "'");
+}
+
 Settings settings_from(const json& j) {
   Settings s;
-  s.window = j.at("window").get<int>();
-  s.stride = j.at("stride").get<int>();
-  s.band_radius = j.at("band_radius").get<int>();
+  s.window = setting_int(j, "window");
+  s.stride = setting_int(j, "stride");
+  s.band_radius = setting_int(j, "band_radius");
   s.full_band = j.at("full_band").get<bool>();
   s.method = j.at("template").get<std::string>() == "dba" ? TemplateMethod::dba : TemplateMethod::paper;
   s.features = features::kind_from_name(j.at("features").get<std::string>());
   s.crucial_threshold = j.at("crucial_threshold").get<double>();
-  s.min_crucial_joints = j.at("min_crucial_joints").get<int>();
-  s.dba_iterations = j.at("dba_iterations").get<int>();
-  s.templates_per_style = j.value("templates_per_style", 1);
+  s.min_crucial_joints = setting_int(j, "min_crucial_joints");
+  s.dba_iterations = setting_int(j, "dba_iterations");
+  s.templates_per_style = setting_int_or(j, "templates_per_style", 1);
   s.center = j.value("center", false);
   s.root_motion = j.value("root_motion", false);
-  s.max_clustered_windows = j.value("max_clustered_windows", 600);  // what files before the setting used
-  s.short_crop = j.value("short_crop", 0);                          // files before the setting: whole short clips
-  s.short_crop_stride = j.value("short_crop_stride", 8);            // what files before the setting used
+  s.max_clustered_windows = setting_int_or(j, "max_clustered_windows", 600);  // what files before the setting used
+  s.short_crop = setting_int_or(j, "short_crop", 0);                // files before the setting: whole short clips
+  s.short_crop_stride = setting_int_or(j, "short_crop_stride", 8);  // what files before the setting used
   const std::string by = j.value("crucial_by", std::string("training"));
-  if (by != "training" && by != "out-of-fold") throw Error("unknown crucial_by '" + by + "'");
+  if (by != "training" && by != "out-of-fold") throw Error("unknown crucial_by " + text::quote(by));
   s.crucial_by = by == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;
-  s.calibration_folds = j.at("calibration_folds").get<int>();
+  s.calibration_folds = setting_int(j, "calibration_folds");
   s.target_false_reject = j.at("target_false_reject").get<double>();
   s.validate();
   return s;
@@ -68,6 +79,8 @@ Settings settings_from(const json& j) {
 }  // namespace
 
 void save(const Model& m, const std::string& path) {
+  // The version-1 rule (agreement, per-style distance limits) has no place in the current format.
+  if (m.legacy_rule) throw Error("a version-1 discriminator model cannot be saved again: train a new one", path);
   json j;
   j["settings"] = settings_json(m.settings);
   j["fps"] = m.fps;
@@ -94,12 +107,14 @@ void save(const Model& m, const std::string& path) {
   write_container(path, kKind, std::string(cbor.begin(), cbor.end()));
 }
 
-Model load(const std::string& path) {
+Model load(const std::string& path) { return load_from_bytes(read_file(path), path); }
+
+Model load_from_bytes(const std::string& bytes, const std::string& path) {
   std::uint32_t version = 0;
-  const std::string payload = read_container(path, kKind, &version);
+  const std::string payload = parse_container(bytes, path, kKind, &version);
   Model m;
   try {
-    const json j = json::from_cbor(payload);
+    const json j = cbor_document(payload);
     m.settings = settings_from(j.at("settings"));
     m.fps = j.at("fps").get<double>();
     m.styles = j.at("styles").get<std::vector<std::string>>();
@@ -108,7 +123,7 @@ Model load(const std::string& path) {
     m.normalizer.max = j.at("norm_max").get<std::vector<float>>();
     m.templates = j.at("templates").get<std::vector<std::vector<float>>>();
     if (version >= 2) {
-      m.template_style = j.at("template_style").get<std::vector<int>>();
+      m.template_style = json_ints<int>(j.at("template_style"), "template_style");
     } else {
       for (std::size_t st = 0; st < m.styles.size(); ++st) m.template_style.push_back(static_cast<int>(st));
     }
@@ -116,7 +131,7 @@ Model load(const std::string& path) {
     if (j.contains("channel_accuracy_oof"))
       m.diagnostics.channel_accuracy_oof = j.at("channel_accuracy_oof").get<std::vector<double>>();
     m.crucial_joints = j.at("crucial_joints").get<std::vector<std::string>>();
-    m.crucial_channels = j.at("crucial_channels").get<std::vector<int>>();
+    m.crucial_channels = json_ints<int>(j.at("crucial_channels"), "crucial_channels");
     m.diagnostics.crucial_rule = j.at("crucial_rule").get<std::string>();
     if (version >= 2) {
       m.novelty_limit = j.at("novelty_limit").get<double>();
@@ -126,14 +141,16 @@ Model load(const std::string& path) {
       m.distance_limit = j.at("distance_limit").get<std::vector<double>>();
     }
     m.diagnostics.calibration = j.at("calibration").get<std::string>();
-    m.diagnostics.oof_clips = j.value("oof_clips", 0);
-    m.diagnostics.oof_correct = j.value("oof_correct", 0);
+    m.diagnostics.oof_clips = json_int_or(j, "oof_clips", 0, "oof_clips");
+    m.diagnostics.oof_correct = json_int_or(j, "oof_correct", 0, "oof_correct");
     m.diagnostics.oof_ratio = j.value("oof_ratio", 0.0);
     m.diagnostics.short_clips = j.value("short_clips", std::string("whole clips"));
-    m.diagnostics.training_clips = j.at("training_clips").get<int>();
-    m.diagnostics.training_windows = j.at("training_windows").get<int>();
+    m.diagnostics.training_clips = json_int<int>(j.at("training_clips"), "training_clips");
+    m.diagnostics.training_windows = json_int<int>(j.at("training_windows"), "training_windows");
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("corrupt discriminator model: ") + e.what(), path);
+  } catch (const Error& e) {  // settings and integers: "corrupt discriminator model: window must be ..."
+    throw Error("corrupt discriminator model: " + e.reason(), path);
   }
   const std::size_t style_count = m.styles.size(), channel_count = m.channels.size();
   const TrainingDiagnostics& diagnostics = m.diagnostics;
@@ -145,10 +162,21 @@ Model load(const std::string& path) {
       (diagnostics.channel_accuracy_oof.empty() || diagnostics.channel_accuracy_oof.size() == channel_count) &&
       (version >= 2 ? std::isfinite(m.novelty_limit) && m.novelty_limit > 0 : m.distance_limit.size() == style_count);
   for (int c : m.crucial_channels) ok = ok && c >= 0 && static_cast<std::size_t>(c) < channel_count;
-  for (int st : m.template_style) ok = ok && st >= 0 && static_cast<std::size_t>(st) < style_count;
-  for (std::size_t st = 0; st < style_count; ++st) ok = ok && m.first_set(static_cast<int>(st)) >= 0;
+  std::vector<bool> has_set(style_count, false);  // every style has a template set
+  for (int st : m.template_style) {
+    ok = ok && st >= 0 && static_cast<std::size_t>(st) < style_count;
+    if (ok) has_set[static_cast<std::size_t>(st)] = true;
+  }
+  for (bool h : has_set) ok = ok && h;
   for (const auto& t : m.templates) ok = ok && !t.empty();
   if (!ok) throw Error("inconsistent discriminator model (sizes do not agree)", path);
+  const auto finite = [](const std::vector<float>& v) {
+    return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+  };
+  if (!(std::isfinite(m.fps) && m.fps > 0)) throw Error("corrupt discriminator model: frame rate not positive", path);
+  bool finite_numbers = finite(m.normalizer.min) && finite(m.normalizer.max);
+  for (const auto& t : m.templates) finite_numbers = finite_numbers && finite(t);
+  if (!finite_numbers) throw Error("corrupt discriminator model: a range or template value not finite", path);
   pack_templates(m);
   return m;
 }

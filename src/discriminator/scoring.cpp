@@ -10,7 +10,9 @@ namespace motiongen::discriminator {
 void sample_distances(const Sample& smp, const SetsView& ts, int channels, const std::vector<int>& which,
                       const dtw::Band& band, int threads, PairScratch& scratch, std::vector<float>& out) {
   const std::size_t set_count = ts.style.size();
-  auto& [pairs, owner, d] = scratch;
+  auto& pairs = scratch.pairs;  // references, not a structured binding: the lambda below captures them
+  auto& owner = scratch.owner;
+  auto& d = scratch.d;
   pairs.clear();
   owner.clear();
   for (std::size_t k = 0; k < which.size(); ++k)

@@ -112,11 +112,16 @@ __attribute__((target("avx512f"))) void run_blocks_avx512(const float* const* A,
   run_blocks_impl<K, 16>(A, as, B, n, m, wlo, whi, prev, cur, out);
 }
 
+// clang (14) cannot clone function templates: there the kernel is built for
+// the baseline ISA only (correct, slower; the fuzz and sanitizer builds).
+#if defined(__clang__)
+#define MOTIONGEN_AVX2_CLONES
+#else
+#define MOTIONGEN_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
 template <int K>
-__attribute__((target_clones("avx2", "default"))) void run_blocks_avx2(const float* const* A, std::ptrdiff_t as,
-                                                                       const float* const* B, int n, int m,
-                                                                       const int* wlo, const int* whi, float* prev,
-                                                                       float* cur, float* out) {
+MOTIONGEN_AVX2_CLONES void run_blocks_avx2(const float* const* A, std::ptrdiff_t as, const float* const* B, int n,
+                                           int m, const int* wlo, const int* whi, float* prev, float* cur, float* out) {
   run_blocks_impl<K, 8>(A, as, B, n, m, wlo, whi, prev, cur, out);
 }
 

@@ -11,13 +11,6 @@
 
 namespace motiongen::generator {
 
-std::string root_frame_name(RootFrame r) { return r == RootFrame::world ? "world" : "heading"; }
-RootFrame root_frame_from_name(const std::string& s) {
-  if (s == "world") return RootFrame::world;
-  if (s == "heading") return RootFrame::heading;
-  throw Error("unknown root frame '" + s + "' (world or heading)");
-}
-
 Clip subsample(const Clip& clip, int step, int phase) {
   std::vector<float> d;
   int n = 0;

@@ -1,20 +1,13 @@
-// A Model's accessors, its file (save, load) and a model from given tensors.
+// A Model's accessors, its file (save, load: the Net from generator/model_file.h)
+// and a model from given tensors.
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "generator/model_file.h"
 #include "generator/model_impl.h"
-#include "motiongen/mocap/container.h"
 #include "motiongen/mocap/error.h"
 
 namespace motiongen::generator {
-
-namespace {
-
-const ContainerKind kKind{"MOTIONGEN-GEN\n\0\0", 1, "generator model"};
-
-}  // namespace
 
 Model::Model() : impl_(std::make_unique<Impl>()) {}
 Model::~Model() = default;
@@ -48,116 +41,50 @@ Inference Model::inference() const { return impl_->inference; }
 
 void Model::save(const std::string& path) const {
   const Impl& m = *impl_;
-  const Settings& s = m.settings;
-  nlohmann::json j;
-  j["settings"] = {{"arch", arch_name(s.arch)},
-                   {"layers", s.layers},
-                   {"hidden", s.hidden},
-                   {"dropout", s.dropout},
-                   {"window", s.window},
-                   {"rate_step", s.rate_step},
-                   {"rollout", s.rollout},
-                   {"relative_to_seed_mean", s.relative_to_seed_mean},
-                   {"relu_output", s.relu_output},
-                   {"clip_grad", s.clip_grad},
-                   {"epochs", s.epochs},
-                   {"batch", s.batch},
-                   {"lr", s.lr},
-                   {"weight_decay", s.weight_decay},
-                   {"seed", s.seed},
-                   {"window_stride", s.window_stride},
-                   {"uniform_scale", s.uniform_scale},
-                   {"zero_init_output", s.zero_init_output},
-                   {"root", root_frame_name(s.root)},
-                   {"tempo", s.tempo},
-                   {"mirror", s.mirror},
-                   {"heading_seconds", s.heading_seconds},
-                   {"ema", s.ema}};
-  j["style"] = m.style;
-  j["fps"] = m.fps;
-  j["features"] = m.names;
-  j["norm_min"] = m.norm.min;
-  j["norm_max"] = m.norm.max;
-  if (!m.reference_names.empty())
-    j["reference_ranges"] = {{"names", m.reference_names}, {"min", m.reference_min}, {"max", m.reference_max}};
-  nlohmann::json params = nlohmann::json::array();
+  ModelFile f;
+  f.settings = m.settings;
+  f.style = m.style;
+  f.fps = m.fps;
+  f.feature_names = m.names;
+  f.norm_min = m.norm.min;
+  f.norm_max = m.norm.max;
+  f.reference_names = m.reference_names;
+  f.reference_min = m.reference_min;
+  f.reference_max = m.reference_max;
   for (const auto& p : m.net->named_parameters()) {
     const torch::Tensor t = p.value().detach().contiguous();
-    params.push_back({{"name", p.key()},
-                      {"shape", t.sizes().vec()},
-                      {"data", std::vector<float>(t.data_ptr<float>(), t.data_ptr<float>() + t.numel())}});
+    f.tensors.push_back(
+        {p.key(), t.sizes().vec(), std::vector<float>(t.data_ptr<float>(), t.data_ptr<float>() + t.numel())});
   }
-  j["parameters"] = params;
-  const auto cbor = nlohmann::json::to_cbor(j);
-  write_container(path, kKind, std::string(cbor.begin(), cbor.end()));
+  write_model_file(path, f);
 }
 
+// The file is validated (tensor names and shapes included) before the Net is built.
 Model Model::load(const std::string& path) {
-  const std::string payload = read_container(path, kKind);
+  ModelFile f = read_model_file(path);
   Model model;
   Impl& m = *model.impl();
-  try {
-    const nlohmann::json j = nlohmann::json::from_cbor(payload);
-    const auto& js = j.at("settings");
-    Settings& s = m.settings;
-    s.arch = arch_from_name(js.at("arch").get<std::string>());
-    s.layers = js.at("layers").get<int>();
-    s.hidden = js.at("hidden").get<int>();
-    s.dropout = js.at("dropout").get<double>();
-    s.window = js.at("window").get<int>();
-    s.rate_step = js.at("rate_step").get<int>();
-    s.rollout = js.at("rollout").get<int>();
-    s.relative_to_seed_mean = js.at("relative_to_seed_mean").get<bool>();
-    s.relu_output = js.at("relu_output").get<bool>();
-    s.clip_grad = js.at("clip_grad").get<double>();
-    s.epochs = js.at("epochs").get<int>();
-    s.batch = js.at("batch").get<int>();
-    s.lr = js.at("lr").get<double>();
-    s.weight_decay = js.at("weight_decay").get<double>();
-    s.seed = js.at("seed").get<unsigned>();
-    s.window_stride = js.at("window_stride").get<int>();
-    s.uniform_scale = js.value("uniform_scale", false);  // absent in older files
-    s.zero_init_output = js.value("zero_init_output", false);
-    s.root = root_frame_from_name(js.value("root", std::string("world")));
-    s.tempo = js.value("tempo", std::vector<double>{1.0});
-    s.mirror = js.value("mirror", false);
-    s.heading_seconds = js.value("heading_seconds", 1.0);
-    s.ema = js.value("ema", 0.0);
-    s.validate();
-    m.style = j.at("style").get<std::string>();
-    m.fps = j.at("fps").get<double>();
-    m.names = j.at("features").get<std::vector<std::string>>();
-    m.norm.min = j.at("norm_min").get<std::vector<float>>();
-    m.norm.max = j.at("norm_max").get<std::vector<float>>();
-    if (m.norm.min.size() != m.names.size() || m.norm.max.size() != m.names.size())
-      throw Error("generator model's normalisation does not match its features", path);
-    if (j.contains("reference_ranges")) {
-      const auto& r = j.at("reference_ranges");
-      m.reference_names = r.at("names").get<std::vector<std::string>>();
-      m.reference_min = r.at("min").get<std::vector<float>>();
-      m.reference_max = r.at("max").get<std::vector<float>>();
-      if (m.reference_min.size() != m.reference_names.size() || m.reference_max.size() != m.reference_names.size())
-        throw Error("generator model's reference ranges do not match their names", path);
-    }
-    m.net = Net(static_cast<int>(m.names.size()), s);
-    auto named = m.net->named_parameters();
-    const auto& params = j.at("parameters");
-    if (params.size() != named.size())
-      throw Error(
-          "generator model has " + std::to_string(params.size()) + " tensors, expected " + std::to_string(named.size()),
-          path);
-    torch::NoGradGuard ng;
-    for (const auto& p : params) {
-      const std::string name = p.at("name").get<std::string>();
-      torch::Tensor* t = named.find(name);
-      if (!t) throw Error("generator model has an unknown tensor '" + name + "'", path);
-      const auto data = p.at("data").get<std::vector<float>>();
-      if (static_cast<long>(data.size()) != t->numel())
-        throw Error("generator model tensor '" + name + "' has the wrong size", path);
-      t->copy_(torch::from_blob(const_cast<float*>(data.data()), t->sizes(), torch::kFloat));
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("corrupt generator model: ") + e.what(), path);
+  m.settings = f.settings;
+  m.style = std::move(f.style);
+  m.fps = f.fps;
+  m.names = std::move(f.feature_names);
+  m.norm.min = std::move(f.norm_min);
+  m.norm.max = std::move(f.norm_max);
+  m.reference_names = std::move(f.reference_names);
+  m.reference_min = std::move(f.reference_min);
+  m.reference_max = std::move(f.reference_max);
+  m.net = Net(static_cast<int>(m.names.size()), m.settings);
+  auto named = m.net->named_parameters();
+  if (f.tensors.size() != named.size())
+    throw Error("generator model has " + std::to_string(f.tensors.size()) + " tensors, expected " +
+                    std::to_string(named.size()),
+                path);
+  torch::NoGradGuard ng;
+  for (const ModelTensor& t : f.tensors) {
+    torch::Tensor* p = named.find(t.name);
+    if (!p || p->sizes().vec() != t.shape)
+      throw Error("generator model tensor '" + t.name + "' does not fit the network", path);
+    p->copy_(torch::from_blob(const_cast<float*>(t.data.data()), p->sizes(), torch::kFloat));
   }
   m.freeze();
   return model;

@@ -1,4 +1,5 @@
-// Settings: validation and the named recipes (presets).
+// Settings: validation, the names of their choices and the named recipes
+// (presets).
 #include "motiongen/generator/generator.h"
 #include "motiongen/mocap/error.h"
 
@@ -11,6 +12,13 @@ Arch arch_from_name(const std::string& s) {
   throw Error("unknown architecture '" + s + "' (paper or residual)");
 }
 
+std::string root_frame_name(RootFrame r) { return r == RootFrame::world ? "world" : "heading"; }
+RootFrame root_frame_from_name(const std::string& s) {
+  if (s == "world") return RootFrame::world;
+  if (s == "heading") return RootFrame::heading;
+  throw Error("unknown root frame '" + s + "' (world or heading)");
+}
+
 std::string preset_name(Preset p) { return p == Preset::paper ? "paper" : "residual"; }
 Preset preset_from_name(const std::string& s) {
   if (s == "paper") return Preset::paper;
@@ -20,6 +28,9 @@ Preset preset_from_name(const std::string& s) {
 
 void Settings::validate() const {
   if (layers < 1 || hidden < 1) throw Error("layers and hidden units must be positive");
+  if (layers > kMaxLayers || hidden > kMaxHidden || window > kMaxWindow)
+    throw Error("at most " + std::to_string(kMaxLayers) + " layers, " + std::to_string(kMaxHidden) +
+                " hidden units and a window of " + std::to_string(kMaxWindow) + " frames");
   if (!(dropout >= 0 && dropout < 1)) throw Error("dropout must be in [0, 1)");
   if (window < 1 || rate_step < 1 || (rollout < 1 && rollout != kAutoRollout))
     throw Error("window, rate step and rollout must be positive");
@@ -30,6 +41,8 @@ void Settings::validate() const {
   if (!(heading_seconds > 0 && heading_seconds <= 60)) throw Error("heading time constant must be in (0, 60] seconds");
   if (!(ema >= 0 && ema < 1)) throw Error("weight-average decay must be in [0, 1)");
   if (tempo.empty()) throw Error("at least one training tempo is needed (1 = as recorded)");
+  if (tempo.size() > static_cast<std::size_t>(kMaxTempos))
+    throw Error("at most " + std::to_string(kMaxTempos) + " training tempos");
   for (double t : tempo)
     if (!(t >= 0.25 && t <= 4)) throw Error("training tempo must be in [0.25, 4]");
   for (std::size_t i = 0; i < tempo.size(); ++i)

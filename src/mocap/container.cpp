@@ -48,7 +48,11 @@ void write_container(const std::string& path, const ContainerKind& kind, const s
 }
 
 std::string read_container(const std::string& path, const ContainerKind& kind, std::uint32_t* version) {
-  const std::string data = read_file(path);
+  return parse_container(read_file(path), path, kind, version);
+}
+
+std::string parse_container(const std::string& data, const std::string& path, const ContainerKind& kind,
+                            std::uint32_t* version) {
   if (data.size() < kMagic || std::memcmp(data.data(), kind.magic, kMagic) != 0)
     throw Error(std::string("not a motiongen ") + kind.what + " (wrong magic number)", path);
   if (data.size() < kHeader) throw Error(std::string("truncated ") + kind.what + " header", path);

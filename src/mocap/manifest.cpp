@@ -1,5 +1,6 @@
 #include "motiongen/mocap/manifest.h"
 
+#include <climits>
 #include <filesystem>
 #include <unordered_map>
 
@@ -31,8 +32,9 @@ const ManifestRow* Manifest::find(const std::string& relative_path) const {
   return nullptr;
 }
 
-Manifest load_manifest(const std::string& path) {
-  const std::string data = read_file(path);
+Manifest load_manifest(const std::string& path) { return parse_manifest(read_file(path), path); }
+
+Manifest parse_manifest(const std::string& data, const std::string& path) {
   Manifest m;
   m.root = std::filesystem::path(path).parent_path().string();
   if (m.root.empty()) m.root = ".";
@@ -70,7 +72,8 @@ Manifest load_manifest(const std::string& path) {
       // fps may be a note ("unknown (loaders subsample x2)" for text files).
       if (const std::string s = get("fps"); !s.empty() && text::parse_number(s, d) == text::NumberStatus::ok) r.fps = d;
       if (const std::string s = get("values_per_frame"); !s.empty()) {
-        if (!text::parse_int(s, n)) fail(ln, "values_per_frame " + text::quote(s) + " is not an integer");
+        if (!text::parse_int(s, n) || n < INT_MIN || n > INT_MAX)
+          fail(ln, "values_per_frame " + text::quote(s) + " is not an integer");
         r.values_per_frame = static_cast<int>(n);
       }
       m.rows.push_back(std::move(r));

@@ -60,57 +60,45 @@ TEST_F(RealData, ModelFileRoundTripAndCorruption) {
   newer[16] = 9;
   expect_error(newer, "version 9 is not supported");
   expect_error("", "wrong magic");
-}
-
-TEST_F(RealData, VersionOneModelFilesStillLoad) {
-  MOTIONGEN_REQUIRE_DATA();
-  // A file written before template sets (container version 1: one template
-  // per style, agreement and per-style distance limits) loads and recognises
-  // with its own rule.
-  const std::vector<TrainingClip> training = actor("bd");
-  Settings s;
-  s.calibration_folds = 2;
-  s.templates_per_style = 1;  // version 1 had one template per style
-  s.short_crop = 0;           // and whole short clips
-  const Model a = discriminator::train(training, {"squat", "hop", "rotate", "grab"}, s);
-  const std::string path = ::testing::TempDir() + "/model_v2_to_v1.disc";
-  save(a, path);
-  const ContainerKind v1{"MOTIONGEN-DISC\n\0", 1, "discriminator model"};
-  const ContainerKind v2{"MOTIONGEN-DISC\n\0", 2, "discriminator model"};
-  const std::string payload = read_container(path, v2);
-  nlohmann::json j = nlohmann::json::from_cbor(payload);
-  j.erase("template_style");
-  j.erase("novelty_limit");
-  j["settings"].erase("templates_per_style");
-  j["settings"].erase("short_crop");   // files before the setting: whole short clips
-  j["settings"].erase("root_motion");  // and rotational features only
-  auto write_v1 = [&](double agreement, double distance) {
-    j["agreement_threshold"] = agreement;
-    j["distance_limit"] = std::vector<double>(a.styles.size(), distance);
-    const std::vector<std::uint8_t> cbor = nlohmann::json::to_cbor(j);
-    write_container(path, v1, std::string(cbor.begin(), cbor.end()));
-    return load(path);
-  };
-  // Both of the old limits decide: neither binds -> accepted; either binds -> rejected.
-  const Model open = write_v1(0.0, 1e9);
-  EXPECT_TRUE(open.legacy_rule);
-  EXPECT_EQ(open.settings.short_crop, 0);
-  EXPECT_FALSE(open.settings.root_motion);
-  EXPECT_EQ(open.template_style, (std::vector<int>{0, 1, 2, 3}));
-  const Recognition r = recognize(open, training[0].clip);
-  EXPECT_EQ(r.votes, recognize(a, training[0].clip).votes);
-  EXPECT_TRUE(r.accepted_calibrated);
-  EXPECT_FALSE(recognize(write_v1(2.0, 1e9), training[0].clip).accepted_calibrated);   // more than every vote
-  EXPECT_FALSE(recognize(write_v1(0.0, 1e-9), training[0].clip).accepted_calibrated);  // beyond the distance limit
-  const Model b = write_v1(2.0, 1e9);
-  EXPECT_DOUBLE_EQ(calibrated_vote_threshold(b, r), 2.0 * static_cast<double>(b.crucial_channels.size()) * r.windows);
   // A version-2 file with a novelty limit that is not finite and positive is refused.
-  save(a, path);
+  // (Version-1 files: tests/discriminator/model_fixtures_test.cpp, on a file the old code wrote.)
+  const ContainerKind v2{"MOTIONGEN-DISC\n\0", 2, "discriminator model"};
   nlohmann::json j2 = nlohmann::json::from_cbor(read_container(path, v2));
   j2["novelty_limit"] = 0.0;
   const std::vector<std::uint8_t> bad = nlohmann::json::to_cbor(j2);
   write_container(path, v2, std::string(bad.begin(), bad.end()));
   EXPECT_THROW(load(path), Error);
+}
+
+const std::string kSource = MOTIONGEN_SOURCE_DIR;
+
+// Fuzzing inputs: a template value that is not finite, a float window.
+TEST(ModelFile, HostileFilesAreErrorsNamingTheFile) {
+  for (const char* name : {"nan_template.disc", "float_window.disc"}) {
+    const std::string path = kSource + "/tests/fixtures/fuzz/discriminator_model/" + name;
+    try {
+      load(path);
+      ADD_FAILURE() << name << " loaded";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.file(), path) << e.what();
+    }
+  }
+}
+
+TEST(ModelFile, DeeplyNestedFileIsAnErrorNotAStackOverflow) {
+  const std::string path = ::testing::TempDir() + "/deep.disc";
+  write_container(path, {"MOTIONGEN-DISC\n\0", 2, "discriminator model"}, std::string(1000000, '\x81') + '\0');
+  EXPECT_THROW(load(path), Error);
+}
+
+TEST(ModelFile, VersionOneModelIsNotSavedAgain) {
+  const Model m = load(kSource + "/fuzz/corpus/discriminator_model/disc_v1.disc");
+  ASSERT_TRUE(m.legacy_rule);
+  const std::string path = ::testing::TempDir() + "/again.disc";
+  EXPECT_THROW(save(m, path), Error);
+  const Model v2 = load(kSource + "/fuzz/corpus/discriminator_model/disc_v2_sets.disc");
+  save(v2, path);
+  EXPECT_EQ(load(path).templates, v2.templates);
 }
 
 }  // namespace

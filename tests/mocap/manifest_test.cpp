@@ -68,6 +68,8 @@ TEST(Manifest, MalformedManifestsNameFileAndLine) {
       {"frames not an integer", "path\tframes\nx.amc\t3\ny.amc\t3.5\n", 3, "frames '3.5' is not an integer"},
       {"values not an integer", "path\tvalues_per_frame\n\nx.amc\tmany\n", 3,
        "values_per_frame 'many' is not an integer"},
+      {"values beyond an int", "path\tvalues_per_frame\nx.amc\t4294967358\n", 2,
+       "values_per_frame '4294967358' is not an integer"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

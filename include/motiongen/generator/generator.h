@@ -109,6 +109,12 @@ struct Settings {
   static Settings paper();           // the paper's architecture and settings
   static Settings preset(Preset p);  // paper: paper(); residual: Settings{}
   int model_window() const { return std::max(1, window / rate_step); }
+  // Upper bounds validate() enforces, far above any useful model, so that
+  // settings read from a file cannot ask for an absurd network.
+  static constexpr int kMaxLayers = 16;
+  static constexpr int kMaxHidden = 4096;
+  static constexpr int kMaxWindow = 1 << 16;  // frames at the clip's rate
+  static constexpr int kMaxTempos = 64;
 };
 
 struct TrainingClip {
@@ -155,7 +161,8 @@ struct TrainReport {
   int train_windows = 0, val_windows = 0;
   std::vector<std::string> val_clips;
   bool stopped_by_budget = false;
-  int rollout = 0;  // the rollout trained with (kAutoRollout resolved)
+  int rollout = 0;        // the rollout trained with (kAutoRollout resolved)
+  int resumed_epoch = 0;  // epochs the checkpoint resumed from held (0: not resumed)
 };
 
 class Model {

@@ -18,5 +18,8 @@ struct ContainerKind {
 void write_container(const std::string& path, const ContainerKind& kind, const std::string& payload);
 // Returns the payload; *version receives the file's version (<= kind.version).
 std::string read_container(const std::string& path, const ContainerKind& kind, std::uint32_t* version = nullptr);
+// The same on a file's bytes already in memory; path names it in errors.
+std::string parse_container(const std::string& data, const std::string& path, const ContainerKind& kind,
+                            std::uint32_t* version = nullptr);
 
 }  // namespace motiongen

@@ -28,5 +28,8 @@ struct Manifest {
 
 // Throws Error with file and line for a malformed manifest.
 Manifest load_manifest(const std::string& path);
+// The same on a manifest's text already in memory; path names it in errors
+// and gives the root.
+Manifest parse_manifest(const std::string& text, const std::string& path);
 
 }  // namespace motiongen
