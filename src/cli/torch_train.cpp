@@ -89,6 +89,7 @@ int run_generator_train(const TrainArgs& a) {
       generator::root_frame_name(s.root).c_str(), nlohmann::json(s.tempo).dump().c_str(),
       s.mirror ? ", mirrored copies" : "");
   const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
+  if (!a.resume.empty()) std::printf("resumed from epoch %d (%s)\n", rep.resumed_epoch, a.resume.c_str());
   std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
               best.train_loss, best.val_loss, rep.stopped_by_budget ? " (stopped by --max-minutes)" : "");
   std::printf("wrote %s (checkpoint of the last epoch: %s)\n", a.out.c_str(), s.checkpoint.c_str());

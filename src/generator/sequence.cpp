@@ -6,6 +6,7 @@
 
 #include "motiongen/generator/generator.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
 
 namespace motiongen::generator {
 
@@ -27,7 +28,7 @@ Bank load_bank(const std::string& dir) {
   if (!fs::is_directory(dir, ec)) throw Error("not a folder of generator models", dir);
   std::vector<std::string> paths;
   for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.is_regular_file()) paths.push_back(e.path().string());
+    if (e.is_regular_file() && !is_temporary_file(e.path().string())) paths.push_back(e.path().string());
   std::sort(paths.begin(), paths.end());
   Bank bank;
   for (const std::string& p : paths) {

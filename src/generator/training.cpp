@@ -333,6 +333,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   state.order.resize(tw.starts.size());
   std::iota(state.order.begin(), state.order.end(), 0);
   if (!resume.empty()) read_checkpoint(resume, state, m.net, opt);
+  const int resumed_epoch = state.epoch;
   bool stopped_by_budget = false;
   for (int epoch = state.epoch + 1; epoch <= s.epochs; ++epoch) {
     EpochReport er;
@@ -361,6 +362,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
     rep.val_clips = split.val_ids;
     rep.stopped_by_budget = stopped_by_budget;
     rep.rollout = s.rollout;
+    rep.resumed_epoch = resumed_epoch;
     *report = rep;
   }
   return model;

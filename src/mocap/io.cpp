@@ -1,7 +1,9 @@
 #include "motiongen/mocap/io.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -26,13 +28,31 @@ std::string read_file(const std::string& path) {
   return data;
 }
 
+namespace {
+
+constexpr const char* kTemporaryMark = ".tmp-motiongen-";
+
+// Makes the renames into `dir` durable (a crash after the call keeps them); best effort.
+void sync_folder(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+bool is_temporary_file(const std::string& path) {
+  return std::filesystem::path(path).filename().string().find(kTemporaryMark) != std::string::npos;
+}
+
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::string> temps;
   auto cleanup = [&] {
     for (const std::string& t : temps) std::remove(t.c_str());
   };
   for (const auto& [path, content] : files) {
-    const std::string tmp = path + ".tmp-motiongen-" + std::to_string(::getpid());
+    const std::string tmp = path + kTemporaryMark + std::to_string(::getpid());
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) {
       const std::string why = std::strerror(errno);
@@ -55,6 +75,12 @@ void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& 
       throw Error("cannot rename into place: " + why, files[i].first);
     }
   }
+  std::vector<std::filesystem::path> dirs;
+  for (const auto& file : files) {
+    const std::filesystem::path dir = std::filesystem::path(file.first).parent_path();
+    if (std::find(dirs.begin(), dirs.end(), dir) == dirs.end()) dirs.push_back(dir);
+  }
+  for (const auto& dir : dirs) sync_folder(dir);
 }
 
 std::string extension_of(const std::string& path) {

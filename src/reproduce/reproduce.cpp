@@ -10,6 +10,7 @@
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/manifest.h"
 #include "reproduce/format.h"
+#include "reproduce/lock.h"
 #include "reproduce/plan.h"
 #include "reproduce/report.h"
 #include "reproduce/runner.h"
@@ -76,6 +77,7 @@ ReproduceOutcome reproduce(const ReproduceSettings& settings) {
   const ReproduceConfig& c = ctx.config;
   const Layout layout(fs::absolute(settings.out).lexically_normal().string());
   ctx.dir = layout.dir;
+  const FolderLock lock(layout.dir);  // before anything is written: a second run into DIR refuses
   ctx.manifest = fs::absolute(settings.manifest).lexically_normal().string();
   ctx.seed = settings.seed;
   ctx.command = settings.command;

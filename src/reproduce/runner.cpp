@@ -60,6 +60,16 @@ struct Running {
   std::chrono::steady_clock::time_point start;
 };
 
+// Flushes a file's data, or a folder's entries (renames), to the disk; best effort.
+void sync_path(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+// The child stays in the run's process group (killing the group ends the
+// jobs too) and inherits the folder lock's descriptor (reproduce/lock.h).
 pid_t spawn(const Job& job, const RunSettings& settings, const std::string& log) {
   std::vector<std::string> argv_strings = {settings.executable};
   argv_strings.insert(argv_strings.end(), job.args.begin(), job.args.end());
@@ -139,6 +149,10 @@ void run_jobs(std::vector<Job>& jobs, const RunSettings& settings) {
         }
       }
       if (!job.creates.empty()) fs::remove(job.creates, ec);  // never reuse a half-trusted output
+      // The record vouches for the output of the run that wrote it: gone before
+      // that output is replaced, so a run killed here leaves nothing reusable.
+      fs::remove(cmd_file, ec);
+      sync_path(logs);
       std::fprintf(stderr, "         start    %s\n", job.title.c_str());
       const pid_t pid = spawn(job, settings, logs + "/" + job.name + ".log");
       running.push_back({pid, i, std::chrono::steady_clock::now()});
@@ -161,10 +175,15 @@ void run_jobs(std::vector<Job>& jobs, const RunSettings& settings) {
     const bool exited_ok = WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 0;
     std::error_code ec;
     const std::string cmd_file = cmd_file_of(job);
-    if (exited_ok && !job.stdout_file.empty()) fs::rename(job.stdout_file + ".tmp", job.stdout_file, ec);
+    if (exited_ok && !job.stdout_file.empty()) {
+      sync_path(job.stdout_file + ".tmp");
+      fs::rename(job.stdout_file + ".tmp", job.stdout_file, ec);
+      sync_path(fs::path(job.stdout_file).parent_path().string());
+    }
     if (exited_ok && !ec && (job.creates.empty() || fs::exists(job.creates))) {
       job.status = JobStatus::done;
-      fs::rename(cmd_file + ".pending", cmd_file, ec);
+      fs::rename(cmd_file + ".pending", cmd_file, ec);  // after the output is on disk
+      sync_path(logs);
     } else {
       job.status = JobStatus::failed;
       if (!job.stdout_file.empty()) fs::remove(job.stdout_file + ".tmp", ec);

@@ -49,7 +49,8 @@ struct RunSettings {
 // and stderr into DIR/logs/NAME.log. A job waiting for a failed or skipped job
 // is skipped. A job whose `creates` file exists and whose command line (plus,
 // for keep_across_builds, its reuse_key, else the build) is the one recorded in
-// DIR/logs/NAME.cmd by its last successful run is reused unless `force`.
+// DIR/logs/NAME.cmd by its last successful run is reused unless `force`; the
+// record is removed when the job starts and written only once it succeeded.
 // Progress goes to stderr. Throws Error for an unknown dependency, a cycle or
 // a child that cannot be started.
 void run_jobs(std::vector<Job>& jobs, const RunSettings& settings);

@@ -137,6 +137,11 @@ cli_gen_test(repair_bad_frames 2 - "^motiongen: error: --frames takes A-B" -- ${
 # reproduce on the tiny config: report, figures, same numbers as the eval commands, reuse on re-run.
 add_test(NAME cli.reproduce_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reproduce_work)
 set_tests_properties(cli.reproduce_tiny PROPERTIES LABELS "cli" TIMEOUT 600)
+# SIGKILL at random moments: no partial output at a final name, resume and reuse after it; one run per folder.
+foreach(crash generator reproduce reproduce_lock)
+  add_test(NAME cli.crash_${crash} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crash_${crash}.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/crash_${crash}_work)
+  set_tests_properties(cli.crash_${crash} PROPERTIES LABELS "cli" TIMEOUT 180)
+endforeach()
 add_test(NAME cli.data_fetch_cmu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fetch_work)
 set_tests_properties(cli.data_fetch_cmu PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME cli.data_fetch_cmu_default

@@ -4,6 +4,7 @@
 
 #include "generator/tiny_walk_fixture.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
 #include "support/test_data.h"
 
 namespace motiongen::generator {
@@ -42,6 +43,24 @@ TEST_F(TinyWalk, ResumeFromACheckpointGivesTheUninterruptedResult) {
       without.ema = 0;
       EXPECT_THROW(train(*clips_, "walk", without, nullptr, {}, first.checkpoint), Error);
     }
+  }
+}
+
+// A checkpoint cut short (a copy, a full disk) is refused, never resumed from.
+TEST_F(TinyWalk, ACheckpointCutShortIsRefused) {
+  MOTIONGEN_REQUIRE_DATA();
+  Settings s = tiny();
+  s.checkpoint = ::testing::TempDir() + "/walk-cut.ckpt";
+  train(*clips_, "walk", s);
+  const std::string bytes = read_file(s.checkpoint);
+  const std::string cut = ::testing::TempDir() + "/walk-cut-short.ckpt";
+  for (const std::size_t size :
+       {std::size_t{0}, std::size_t{10}, std::size_t{40}, bytes.size() / 2, bytes.size() - 1}) {
+    write_file_atomic(cut, bytes.substr(0, size));
+    Settings more = s;
+    more.epochs = 3;
+    more.checkpoint.clear();
+    EXPECT_THROW(train(*clips_, "walk", more, nullptr, {}, cut), Error) << size << " bytes";
   }
 }
 

@@ -12,6 +12,27 @@
 namespace motiongen::generator {
 namespace {
 
+// A writer killed before its rename leaves TARGET.tmp-motiongen-PID, cut
+// short or whole: neither is a second model of the bank.
+TEST_F(TinyWalk, BankSkipsTheTemporariesOfKilledWrites) {
+  MOTIONGEN_REQUIRE_DATA();
+  const Model m = train(*clips_, "walk", tiny());
+  namespace fs = std::filesystem;
+  const std::string dir = ::testing::TempDir() + "/bank-leftovers";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  m.save(dir + "/walk.gen");
+  const std::string bytes = read_file(dir + "/walk.gen");
+  write_file_atomic(dir + "/walk.gen.tmp-motiongen-99999", bytes.substr(0, bytes.size() / 2));
+  write_file_atomic(dir + "/run.gen.tmp-motiongen-99998", bytes);
+  const Bank bank = load_bank(dir);
+  ASSERT_EQ(bank.models.size(), 1u);
+  EXPECT_EQ(bank.files[0], dir + "/walk.gen");
+  fs::remove(dir + "/walk.gen");
+  EXPECT_THROW(load_bank(dir), Error);  // no model in the folder
+  fs::remove_all(dir);
+}
+
 TEST_F(TinyWalk, BankSequenceAndRepair) {
   MOTIONGEN_REQUIRE_DATA();
   const Model m = train(*clips_, "walk", tiny());

@@ -59,6 +59,15 @@ TEST(Io, WriteFilesAtomicTouchesNothingWhenOneFileCannotBeWritten) {
   EXPECT_EQ(dir.listing(), (std::vector<std::string>{"a.txt"}));  // a.txt's temporary removed
 }
 
+// What a writer killed before its rename leaves beside the target: scans skip it.
+TEST(Io, TemporaryFilesOfAtomicWritesAreRecognised) {
+  EXPECT_TRUE(is_temporary_file("bank/walk.gen.tmp-motiongen-123"));
+  EXPECT_TRUE(is_temporary_file("walk.gen.ckpt.tmp-motiongen-7"));
+  EXPECT_FALSE(is_temporary_file("bank/walk.gen"));
+  EXPECT_FALSE(is_temporary_file("bank/walk.tmp.gen"));
+  EXPECT_FALSE(is_temporary_file("out.tmp-motiongen-1/walk.gen"));  // the name, not the folder
+}
+
 TEST(Io, ExtensionIsLowerCaseWithoutTheDot) {
   EXPECT_EQ(extension_of("a/b/01_01.AMC"), "amc");
   EXPECT_EQ(extension_of("walk.bvh"), "bvh");

@@ -2,6 +2,10 @@
 // reruns and all-or-nothing stdout files.
 #include "reproduce/runner.h"
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -155,6 +159,63 @@ TEST_F(RunnerTest, StdoutFileIsWrittenWholeOrNotAtAll) {
   EXPECT_FALSE(fs::exists(path("ok.json.tmp")));
   EXPECT_TRUE(fs::exists(path("logs/ok.cmd")));
   EXPECT_FALSE(fs::exists(path("logs/ok.cmd.pending")));
+}
+
+// run_jobs in a child process (its own process group), SIGKILLed with its
+// jobs once `started` exists: the runner killed in the middle of a job.
+void run_and_kill(std::vector<Job> jobs, const RunSettings& settings, const std::string& started) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::setpgid(0, 0);
+    try {
+      run_jobs(jobs, settings);
+    } catch (...) {
+      ::_exit(1);
+    }
+    ::_exit(0);
+  }
+  ::setpgid(child, child);
+  for (int i = 0; i < 1000 && !fs::exists(started); ++i) ::usleep(10000);
+  ASSERT_TRUE(fs::exists(started));
+  ::kill(-child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+}
+
+TEST_F(RunnerTest, AJobKilledMidwayIsNotReused) {
+  // Its output appears before the job is done (like a folder of files); with
+  // the file `slow` present it is killed in between.
+  const auto job = [&] {
+    return sh("a", "echo part > a.txt; if [ -f slow ]; then touch started; sleep 30; fi; echo rest >> a.txt", "a.txt");
+  };
+  std::vector<Job> first = {job()};
+  run_jobs(first, settings_);
+  ASSERT_TRUE(fs::exists(path("logs/a.cmd")));
+  std::ofstream(path("slow")) << "";
+  RunSettings forced = settings_;
+  forced.force = true;
+  run_and_kill({job()}, forced, path("started"));
+  EXPECT_EQ(read(path("a.txt")), "part\n");
+  EXPECT_FALSE(fs::exists(path("logs/a.cmd"))) << "the record of the earlier run vouches for nothing now";
+  fs::remove(path("slow"));
+  std::vector<Job> again = {job()};
+  run_jobs(again, settings_);
+  EXPECT_EQ(again[0].status, JobStatus::done);
+  EXPECT_EQ(read(path("a.txt")), "part\nrest\n");
+}
+
+TEST_F(RunnerTest, AStdoutJobKilledMidwayLeavesNoResult) {
+  Job job = sh("r", "echo '{\"a\":'; touch started; sleep 30; echo '1}'");
+  job.stdout_file = job.creates = path("r.json");
+  run_and_kill({job}, settings_, path("started"));
+  EXPECT_FALSE(fs::exists(path("r.json")));
+  EXPECT_FALSE(fs::exists(path("logs/r.cmd")));
+  Job quick = sh("r", "echo '{\"a\":1}'");
+  quick.stdout_file = quick.creates = path("r.json");
+  std::vector<Job> again = {quick};
+  run_jobs(again, settings_);
+  EXPECT_EQ(again[0].status, JobStatus::done);
+  EXPECT_EQ(read(path("r.json")), "{\"a\":1}\n");
 }
 
 TEST_F(RunnerTest, StderrGoesToTheLog) {

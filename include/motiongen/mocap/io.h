@@ -14,6 +14,9 @@ std::string read_file(const std::string& path);
 // flushes, then renames them all into place. If anything fails before the
 // renames, no target is touched and the temporaries are removed.
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files);
+// Whether `path` is one of those temporaries (TARGET.tmp-motiongen-PID), left
+// behind only by a killed process: folder scans skip them.
+bool is_temporary_file(const std::string& path);
 inline void write_file_atomic(const std::string& path, const std::string& content) {
   write_files_atomic({{path, content}});
 }
