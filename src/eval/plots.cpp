@@ -1,5 +1,7 @@
 #include "motiongen/eval/plots.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,9 +23,22 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-bool run_gnuplot(const std::string& script_path) {
-  const std::string cmd = "gnuplot " + quoted(script_path) + " 2>/dev/null";
-  return std::system(cmd.c_str()) == 0;
+// Runs `script` (saved beside the figure, naming `png`) with its output sent
+// to a temporary file renamed onto `png` once gnuplot succeeded: a killed run
+// leaves no half-drawn figure at the final name.
+bool run_gnuplot(const std::string& script, const std::string& png) {
+  const std::string tmp = png + ".tmp-motiongen-" + std::to_string(::getpid());
+  std::string to_tmp = script;
+  const std::string line = "set output " + quoted(png);
+  const std::size_t at = to_tmp.find(line);
+  if (at == std::string::npos) return false;
+  to_tmp.replace(at, line.size(), "set output " + quoted(tmp));
+  std::FILE* pipe = ::popen("gnuplot 2>/dev/null", "w");
+  if (!pipe) return false;
+  const bool written = std::fwrite(to_tmp.data(), 1, to_tmp.size(), pipe) == to_tmp.size();
+  const bool ok = ::pclose(pipe) == 0 && written && std::rename(tmp.c_str(), png.c_str()) == 0;
+  if (!ok) std::remove(tmp.c_str());
+  return ok;
 }
 
 }  // namespace
@@ -55,7 +70,7 @@ bool plot_confusion(const std::string& png, const std::vector<std::string>& rows
       "plot " +
       quoted(base + ".tsv") + " using 1:2:3 with image, '' using 1:2:(sprintf('%.2f',$3)) with labels font 'sans,9'\n";
   write_file_atomic(base + ".gp", script);
-  return run_gnuplot(base + ".gp");
+  return run_gnuplot(script, png);
 }
 
 bool plot_curves(const std::string& png, const std::vector<std::string>& labels,
@@ -80,7 +95,7 @@ bool plot_curves(const std::string& png, const std::vector<std::string>& labels,
                              "\nset title " + quoted(title) + "\nset xlabel 'frame (120 fps)'\nset ylabel " +
                              quoted(ylabel) + "\nset key top right\nset grid\n" + plot + "\n";
   write_file_atomic(base + ".gp", script);
-  return run_gnuplot(base + ".gp");
+  return run_gnuplot(script, png);
 }
 
 bool plot_bars(const std::string& png, const std::vector<std::string>& categories,
@@ -109,7 +124,7 @@ bool plot_bars(const std::string& png, const std::vector<std::string>& categorie
       "set datafile separator '\\t'\nset yrange [0:105]\nset key outside bottom center horizontal\nset grid ytics\n" +
       plot + "\n";
   write_file_atomic(base + ".gp", script);
-  return run_gnuplot(base + ".gp");
+  return run_gnuplot(script, png);
 }
 
 }  // namespace motiongen::eval

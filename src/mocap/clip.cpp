@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "motiongen/mocap/error.h"
 
@@ -172,7 +173,10 @@ Clip resample(const Clip& clip, double fps) {
   unwrap_angles(src);
   const int n = src.frames();
   const int channels = src.channels();
-  const int m = n == 0 ? 0 : static_cast<int>(std::floor((n - 1) * fps / src.fps() + 1e-9)) + 1;
+  const double last = n == 0 ? 0.0 : std::floor((n - 1) * fps / src.fps() + 1e-9);
+  if (!(last < static_cast<double>(std::numeric_limits<int>::max() / std::max(1, channels))))
+    throw Error("resampling " + std::to_string(n) + " frames to " + std::to_string(fps) + " fps gives too many frames");
+  const int m = n == 0 ? 0 : static_cast<int>(last) + 1;
   std::vector<float> data(static_cast<std::size_t>(m) * static_cast<std::size_t>(channels));
   for (int k = 0; k < m; ++k) {
     const double s = k * src.fps() / fps;

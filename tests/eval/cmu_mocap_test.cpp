@@ -28,7 +28,8 @@ TEST(CmuMocap, LegacyRandomStateMatchesNumpy) {
 }
 
 TEST(CmuMocap, ExpmapToEulerMatchesTheReferenceCode) {
-  for (const auto& c : golden()["euler"]) {
+  const nlohmann::json g = golden();  // outlives the loop (a temporary's element would not)
+  for (const auto& c : g.at("euler")) {
     const auto r = c["expmap"].get<std::vector<double>>();
     const auto want = c["euler"].get<std::vector<double>>();
     const auto got = expmap_to_euler(r.data());
@@ -38,7 +39,8 @@ TEST(CmuMocap, ExpmapToEulerMatchesTheReferenceCode) {
 
 TEST(CmuMocap, ReaderKeepsEveryOtherRowAndStartsMatchNumpy) {
   MOTIONGEN_REQUIRE_DATA();
-  for (const auto& [action, a] : golden()["actions"].items()) {
+  const nlohmann::json g = golden();
+  for (const auto& [action, a] : g.at("actions").items()) {
     SCOPED_TRACE(action);
     const ExpmapSequence s =
         load_expmap_txt(test::data_path("prediction/cmu_mocap/test/" + action + "/" + action + "_1.txt"));

@@ -80,6 +80,12 @@ TEST(Clip, ResampleKeepsTimeSpanAndInterpolates) {
   EXPECT_FLOAT_EQ(u.at(1, 0), 0.5f);
 }
 
+TEST(Clip, ResampleToAnAbsurdRateIsAnErrorNotAnOverflow) {
+  const Clip c = ramp({"a.tx"}, 121, 120, 1);
+  EXPECT_THROW(resample(c, 1e300), Error);
+  EXPECT_THROW(resample(c, 1e10), Error);  // 1e10 frames: past an int
+}
+
 TEST(Clip, ResampleInterpolatesAnglesAcrossTheWrap) {
   Clip c(nullptr, {"a.ry"}, 2, {179, -179});
   const Clip d = resample(c, 4);
