@@ -8,8 +8,10 @@ packages=(
   # libraries
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   libcpp-httplib-dev libssl-dev libtbb-dev libsvm-dev libtorch-dev libopenblas0-openmp
-  # fuzzing (libFuzzer, sanitizers)
+  # fuzzing (libFuzzer), sanitizers (TSan with libomp)
   clang libclang-rt-14-dev libomp-14-dev
+  # formatting rule (scripts/format.sh)
+  clang-format-14
   # interop test client, plots, browser test, reference values
   blender gnuplot-nox chromium python3-numpy python3-torch
   # viewer assets (three.js from npm)

@@ -27,6 +27,10 @@ std::string module_path() {
 }  // namespace
 
 int run_torch_command(const std::string& name, const nlohmann::json& args) {
+#if !MOTIONGEN_WITH_GENERATOR
+  throw Error(
+      "this motiongen was built without the generator (MOTIONGEN_WITH_GENERATOR=OFF), which this command needs");
+#endif
   const std::string path = module_path();
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw Error(std::string("cannot load the generator module: ") + ::dlerror(), path);
