@@ -3,7 +3,6 @@
 // how) load with today's reader and recognise the query clips as the old code
 // did, recorded from its `recognize --json`.
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <cmath>
 #include <fstream>
@@ -15,6 +14,7 @@
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/io.h"
 #include "motiongen/mocap/motion_file.h"
+#include "support/model_files.h"
 
 namespace motiongen::discriminator {
 namespace {
@@ -151,11 +151,7 @@ TEST(ModelFixtures, NewerVersionIsRefusedNamingTheFile) {
   // reads (CRC recomputed, so only the version is wrong).
   std::string bytes = read_file(models("disc_v2_57e4a95.disc"));
   ASSERT_GT(bytes.size(), 32u);
-  const std::uint32_t newer = 3;
-  for (int i = 0; i < 4; ++i) bytes[16 + static_cast<std::size_t>(i)] = static_cast<char>((newer >> (8 * i)) & 0xff);
-  const uLong c = crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data() + 32),
-                        static_cast<uInt>(bytes.size() - 32));
-  for (int i = 0; i < 4; ++i) bytes[28 + static_cast<std::size_t>(i)] = static_cast<char>((c >> (8 * i)) & 0xff);
+  bytes = test::with_container_version(bytes, 3);
   test::TempDir dir;
   const std::string path = dir.write("future.disc", bytes);
   try {

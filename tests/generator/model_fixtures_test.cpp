@@ -4,7 +4,6 @@
 // `generate` output for the AMC models, predict_series for the CMU-Mocap
 // benchmark model.
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <cmath>
 #include <fstream>
@@ -16,6 +15,7 @@
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/io.h"
 #include "motiongen/mocap/motion_file.h"
+#include "support/model_files.h"
 
 namespace motiongen::generator {
 namespace {
@@ -135,11 +135,7 @@ TEST(ModelFixtures, NewerVersionIsRefusedNamingTheFile) {
   // reads (CRC recomputed, so only the version is wrong).
   std::string bytes = read_file(models("gen_v1_57e4a95.gen"));
   ASSERT_GT(bytes.size(), 32u);
-  const std::uint32_t newer = 2;
-  for (int i = 0; i < 4; ++i) bytes[16 + static_cast<std::size_t>(i)] = static_cast<char>((newer >> (8 * i)) & 0xff);
-  const uLong c = crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data() + 32),
-                        static_cast<uInt>(bytes.size() - 32));
-  for (int i = 0; i < 4; ++i) bytes[28 + static_cast<std::size_t>(i)] = static_cast<char>((c >> (8 * i)) & 0xff);
+  bytes = test::with_container_version(bytes, 2);
   test::TempDir dir;
   const std::string path = dir.write("future.gen", bytes);
   try {
