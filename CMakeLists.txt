@@ -66,6 +66,7 @@ endfunction()
 
 find_package(ZLIB REQUIRED)
 add_subdirectory(src/mocap)
+add_subdirectory(src/retarget)
 
 find_package(OpenMP REQUIRED)
 add_subdirectory(src/dtw)
@@ -73,7 +74,7 @@ add_subdirectory(src/dtw)
 find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(src/features)
 add_subdirectory(src/discriminator)
-set(motiongen_installed motiongen_mocap motiongen_dtw motiongen_features motiongen_discriminator)
+set(motiongen_installed motiongen_mocap motiongen_retarget motiongen_dtw motiongen_features motiongen_discriminator)
 
 # The fuzz build: the floors above and the generator's torch-free model file.
 if(MOTIONGEN_FUZZ)

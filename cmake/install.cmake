@@ -12,7 +12,7 @@ endforeach()
 install(TARGETS ${motiongen_installed} EXPORT motiongenTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-set(motiongen_header_dirs mocap dtw features discriminator)
+set(motiongen_header_dirs mocap retarget dtw features discriminator)
 if(TARGET motiongen_generator)
   list(APPEND motiongen_header_dirs generator)
 endif()

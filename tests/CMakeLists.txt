@@ -36,6 +36,7 @@ function(motiongen_tests name)
 endfunction()
 
 motiongen_tests(mocap LIBS motiongen_mocap)
+motiongen_tests(retarget LIBS motiongen_retarget)
 motiongen_tests(features LIBS motiongen_features)
 motiongen_tests(dtw LIBS motiongen_dtw)
 # The lane kernel's AVX2 path (taken on CPUs without AVX-512), forced here.
