@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/discriminator_options.h"
+#include "cli/rig_args.h"
 #include "motiongen/discriminator/discriminator.h"
 #include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/convert.h"
@@ -76,6 +77,7 @@ int run_train(const TrainArgs& a) {
 }
 
 struct RecognizeArgs {
+  ClipArgs clip;
   std::string model, manifest, asf, rule = "calibrated";
   std::vector<std::string> files;
   bool json = false;
@@ -99,23 +101,21 @@ int run_recognize(const RecognizeArgs& a) {
       if (const ManifestRow* row = manifest->find(rel); row && !row->skeleton.empty())
         opt.asf = manifest->root + "/" + row->skeleton;
     }
-    Clip clip = load_motion(file, opt);
-    if (clip.skeleton()->convention() == Convention::bvh) {
-      // A BVH with the CMU skeleton maps onto an ASF by joint name.
-      if (a.asf.empty())
-        throw Error("a BVH needs --asf PATH: the ASF skeleton (e.g. a CMU ASF) whose bone names its joints carry",
-                    file);
-      try {
-        BvhMapping mapping;
-        clip = bvh_onto_acclaim(clip, load_asf(a.asf), &mapping);
-        if (!mapping.note.empty() && model.settings.root_motion)  // only root motion reads the translation
-          std::fprintf(stderr, "motiongen: warning: %s: %s\n", file.c_str(), mapping.note.c_str());
-      } catch (const Error& e) {
-        if (!e.file().empty()) throw;
-        throw Error(e.reason() + " (this BVH does not have the skeleton the model was trained on)", file);
-      }
-    }
-    const discriminator::Recognition r = discriminator::recognize(model, clip, a.threads);
+    apply_input_fps(a.clip, &opt);
+    // A BVH (or an ASF with other bone names) is retargeted onto the model's
+    // skeleton (--asf overrides the one the model holds).
+    const Clip loaded = load_motion(file, opt);
+    std::shared_ptr<const Skeleton> target = model.skeleton;
+    if (!a.asf.empty() && !retarget::has_model_channels(loaded, *load_asf(a.asf))) target = load_asf(a.asf);
+    const retarget::RigClip input = retarget::for_model(loaded, file, target, rig_options(a.clip));
+    for (const std::string& note : input.notes)
+      std::fprintf(stderr, "motiongen: note: %s: %s\n", file.c_str(), note.c_str());
+    const std::vector<std::string> unmapped = input.unmapped_bones();
+    const discriminator::Model seen =
+        unmapped.empty() ? discriminator::Model() : discriminator::without_bones(model, unmapped);
+    const discriminator::Model& use = unmapped.empty() ? model : seen;
+    const Clip& clip = input.model;
+    const discriminator::Recognition r = discriminator::recognize(use, clip, a.threads);
     const bool accepted = r.accepted(rule);
     const std::string best = model.styles[static_cast<std::size_t>(r.style(rule))];
     if (a.json) {
@@ -152,12 +152,21 @@ int run_recognize(const RecognizeArgs& a) {
         wins.push_back({{"start", w.start}, {"style", model.styles[static_cast<std::size_t>(w.style)]}, {"votes", wv}});
       }
       j["windows"] = wins;
+      j["rig"] = input.retargeter ? nlohmann::json(input.map_name()) : nlohmann::json(nullptr);
+      j["unmapped_bones"] = unmapped;
+      j["frames_read"] = input.frames_read;
+      j["frames_dropped"] = input.frames_dropped;
       std::cout << j.dump() << "\n";
     } else {
       std::printf("%s: %s (%s rule; nearest %s with %d of %d votes, %d window%s)\n", file.c_str(),
                   accepted ? best.c_str() : "not in the database", discriminator::rule_name(rule).c_str(), best.c_str(),
                   r.votes[static_cast<std::size_t>(r.style(rule))],
-                  static_cast<int>(model.crucial_channels.size()) * r.windows, r.windows, r.windows == 1 ? "" : "s");
+                  static_cast<int>(use.crucial_channels.size()) * r.windows, r.windows, r.windows == 1 ? "" : "s");
+      if (!unmapped.empty()) {
+        std::string list;
+        for (const std::string& b : unmapped) list += (list.empty() ? "" : " ") + b;
+        std::printf("  rig %s: not seen (left out of the vote): %s\n", input.map_name().c_str(), list.c_str());
+      }
     }
   }
   return 0;
@@ -278,11 +287,14 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   registry.commands.emplace_back(show, [sh] { return run_show(*sh); });
 
   auto r = std::make_shared<RecognizeArgs>();
-  CLI::App* rec = app.add_subcommand("recognize", "Recognise the style of AMC clips (or say: not in the database)");
+  CLI::App* rec = app.add_subcommand(
+      "recognize", "Recognise the style of clips, AMC or any mapped rig (or say: not in the database)");
   rec->add_option("MODEL", r->model, "discriminator model")->required();
   rec->add_option("FILE", r->files, "clips")->required();
   rec->add_option("--manifest", r->manifest, "resolve skeletons of files listed in this manifest");
-  rec->add_option("--asf", r->asf, "skeleton for the AMC files");
+  rec->add_option("--asf", r->asf,
+                  "skeleton for the AMC files; for a BVH rig, the ASF to retarget onto (default: the model's)");
+  add_clip_options(rec, &r->clip);
   rec->add_option("--rule", r->rule, "paper or calibrated (default: " + r->rule + ")")
       ->check(CLI::IsMember({"paper", "calibrated"}));
   rec->add_flag("--json", r->json, "one JSON object per line per file");

@@ -10,6 +10,7 @@
 #include "motiongen/mocap/amc.h"
 #include "motiongen/mocap/io.h"
 #include "motiongen/mocap/motion_file.h"
+#include "motiongen/retarget/rig_map.h"
 
 namespace motiongen::cli {
 
@@ -48,6 +49,9 @@ int run_info(const InfoArgs& a) {
     }
   }
   const int rotational = static_cast<int>(rotational_channel_names(sk).size());
+  // The built-in skeleton map the joint names fit (null: none; an ASF's own bone names are "asf").
+  std::string why;
+  const std::optional<retarget::RigMap> rig = retarget::detect_map(sk, &why);
   if (a.json) {
     nlohmann::json j;
     j["file"] = a.file;
@@ -62,6 +66,12 @@ int run_info(const InfoArgs& a) {
     j["bones"] = sk.bone_count();
     j["angle_unit"] = clip.angle_unit() == AngleUnit::degrees ? "deg" : "rad";
     j["length_unit"] = sk.units().length;
+    j["rig"] = rig ? nlohmann::json(rig->name) : nlohmann::json(nullptr);
+    if (rig) {
+      nlohmann::json m = nlohmann::json::object();
+      for (const retarget::MapEntry& e : rig->entries) m[e.bone] = e.joint;
+      j["rig_map"] = m;
+    }
     nlohmann::json bones = nlohmann::json::array();
     for (const Bone& b : sk.bones()) {
       nlohmann::json dofs = nlohmann::json::array();
@@ -93,6 +103,10 @@ int run_info(const InfoArgs& a) {
               asf_used.c_str());
   std::printf("skeleton:   %s, %d bones (root included), %d channels (%d rotational DOF)\n",
               sk.name().empty() ? "(unnamed)" : sk.name().c_str(), sk.bone_count(), channels, rotational);
+  if (rig)
+    std::printf("rig:        %s (%zu model bones mapped)\n", rig->name.c_str(), rig->entries.size());
+  else
+    std::printf("rig:        no built-in map fits (%s): pass --map FILE to commands that read it\n", why.c_str());
   std::printf("units:      length %g, angles in %s\n", sk.units().length,
               clip.angle_unit() == AngleUnit::degrees ? "degrees" : "radians");
   std::printf("frames:     %d\n", clip.frames());

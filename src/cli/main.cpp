@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   motiongen::cli::Registry registry;
   motiongen::cli::add_info(app, registry);
   motiongen::cli::add_convert(app, registry);
+  motiongen::cli::add_retarget(app, registry);
   motiongen::cli::add_discriminator(app, registry);
   motiongen::cli::add_eval(app, registry);
   motiongen::cli::add_generator(app, registry);

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <map>
 
+#include "discriminator/crucial_joints.h"
 #include "discriminator/training_features.h"
 #include "motiongen/discriminator/model.h"
 #include "motiongen/mocap/error.h"
@@ -11,6 +12,25 @@ namespace motiongen::discriminator {
 int Model::first_set(int style) const {
   const auto it = std::find(template_style.begin(), template_style.end(), style);
   return it == template_style.end() ? -1 : static_cast<int>(it - template_style.begin());
+}
+
+Model without_bones(const Model& model, const std::vector<std::string>& hidden) {
+  const auto is_hidden = [&](const std::string& joint) {
+    return std::find(hidden.begin(), hidden.end(), joint) != hidden.end();
+  };
+  Model m = model;
+  m.crucial_channels.clear();
+  for (int c : model.crucial_channels)
+    if (!is_hidden(joint_of(model.channels[static_cast<std::size_t>(c)]))) m.crucial_channels.push_back(c);
+  m.crucial_joints.erase(std::remove_if(m.crucial_joints.begin(), m.crucial_joints.end(), is_hidden),
+                         m.crucial_joints.end());
+  if (m.crucial_channels.empty()) {
+    std::string list;
+    for (const std::string& j : model.crucial_joints) list += (list.empty() ? "" : ", ") + j;
+    throw Error("the clip shows none of the model's crucial joints (" + list + ")");
+  }
+  if (m.crucial_channels.size() != model.crucial_channels.size()) pack_templates(m);
+  return m;
 }
 
 Clip feature_clip(const Clip& clip, const Settings& settings) {

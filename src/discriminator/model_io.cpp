@@ -7,6 +7,7 @@
 
 #include "mocap/cbor.h"
 #include "motiongen/discriminator/model_io.h"
+#include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/container.h"
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/io.h"
@@ -103,6 +104,7 @@ void save(const Model& m, const std::string& path) {
   j["short_clips"] = m.diagnostics.short_clips;
   j["training_clips"] = m.diagnostics.training_clips;
   j["training_windows"] = m.diagnostics.training_windows;
+  if (m.skeleton) j["skeleton_asf"] = write_asf(*m.skeleton);
   const std::vector<std::uint8_t> cbor = json::to_cbor(j);
   write_container(path, kKind, std::string(cbor.begin(), cbor.end()));
 }
@@ -147,6 +149,7 @@ Model load_from_bytes(const std::string& bytes, const std::string& path) {
     m.diagnostics.short_clips = j.value("short_clips", std::string("whole clips"));
     m.diagnostics.training_clips = json_int<int>(j.at("training_clips"), "training_clips");
     m.diagnostics.training_windows = json_int<int>(j.at("training_windows"), "training_windows");
+    if (j.contains("skeleton_asf")) m.skeleton = parse_asf(j.at("skeleton_asf").get<std::string>());
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("corrupt discriminator model: ") + e.what(), path);
   } catch (const Error& e) {  // settings and integers: "corrupt discriminator model: window must be ..."

@@ -153,12 +153,21 @@ Model train_choosing_short_crop(const std::vector<TrainingClip>& input, const st
 Model train(const std::vector<TrainingClip>& input, const std::vector<std::string>& styles, const Settings& settings,
             const Progress& progress) {
   settings.validate();
-  if (settings.short_crop == Settings::kAutoShortCrop)
-    return train_choosing_short_crop(input, styles, settings, progress);
-  Model model = train_one(input, styles, settings, progress);
-  model.diagnostics.short_clips = settings.short_crop > 0
-                                      ? "crops of " + std::to_string(settings.short_crop) + " frames (asked)"
-                                      : "whole clips (asked)";
+  Model model;
+  if (settings.short_crop == Settings::kAutoShortCrop) {
+    model = train_choosing_short_crop(input, styles, settings, progress);
+  } else {
+    model = train_one(input, styles, settings, progress);
+    model.diagnostics.short_clips = settings.short_crop > 0
+                                        ? "crops of " + std::to_string(settings.short_crop) + " frames (asked)"
+                                        : "whole clips (asked)";
+  }
+  for (const TrainingClip& tc : input)  // the skeleton other rigs are retargeted onto
+    if (std::find(styles.begin(), styles.end(), tc.style) != styles.end() && tc.clip.skeleton() &&
+        tc.clip.skeleton()->convention() == Convention::acclaim) {
+      model.skeleton = tc.clip.skeleton();
+      break;
+    }
   return model;
 }
 

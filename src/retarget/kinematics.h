@@ -12,11 +12,11 @@ namespace motiongen::retarget::detail {
 
 struct BoneKin {
   int parent = -1;
-  bool has_axis = false;     // Acclaim: C != identity is applied
-  Mat3 c, c_inv;             // Acclaim C, C^-1 (identity for BVH)
-  std::array<int, 3> axes{};  // composition order, leftmost factor first
-  std::array<int, 3> chan{};  // channel of axes[k] (-1: the bone lacks that rotation)
-  int rotations = 0;          // rotation DOF
+  bool has_axis = false;                 // Acclaim: C != identity is applied
+  Mat3 c, c_inv;                         // Acclaim C, C^-1 (identity for BVH)
+  std::array<int, 3> axes{};             // composition order, leftmost factor first
+  std::array<int, 3> chan{};             // channel of axes[k] (-1: the bone lacks that rotation)
+  int rotations = 0;                     // rotation DOF
   std::array<int, 3> tchan{-1, -1, -1};  // translation channel per axis x, y, z (-1: none)
   int depth = 0;
 };

@@ -73,6 +73,15 @@ bool is_ancestor_or_self(const Skeleton& sk, int a, int b) {
   return false;
 }
 
+Mat3 axis_angle(Vec3 u, double angle) {
+  const double c = std::cos(angle), sn = std::sin(angle), t = 1 - c;
+  Mat3 r;
+  r.m = {{{t * u.x * u.x + c, t * u.x * u.y - sn * u.z, t * u.x * u.z + sn * u.y},
+          {t * u.x * u.y + sn * u.z, t * u.y * u.y + c, t * u.y * u.z - sn * u.x},
+          {t * u.x * u.z - sn * u.y, t * u.y * u.z + sn * u.x, t * u.z * u.z + c}}};
+  return r;
+}
+
 }  // namespace
 
 void Settings::validate() const {
@@ -84,11 +93,21 @@ struct Retargeter::Impl {
   std::shared_ptr<const Skeleton> model, rig;
   RigMap map;
   SkeletonKin mk, rk;
-  std::vector<int> joint_of;    // per model bone: rig joint, -1 unmapped
-  std::vector<int> carrier_of;  // per rig joint: the deepest model bone it carries, -1 none
+  std::vector<int> joint_of;     // per model bone: rig joint, -1 unmapped
+  std::vector<int> carrier_of;   // per rig joint: the deepest model bone it carries, -1 none
   std::vector<Mat3> m_to_model;  // per model bone: W0^-1 A^-1 Q  (G = A W M)
   std::vector<Mat3> k_to_rig;    // per rig joint: Q^-1 A W0     (W = A^-1 G K)
   Mat3 a, a_inv;
+  // Twist fix-up for a 3-DOF bone whose next mapped bone is a hinge (one
+  // rotation DOF: knees, elbows): the bone's twist about its own axis is the
+  // one, nearest the rig's, that lets the hinge reach the rig's direction.
+  struct Hinge {
+    int child = -1;
+    Vec3 axis;     // the hinge axis in the bone's frame (C_child e_axis)
+    double k = 0;  // axis . child rest direction (kept by any hinge angle)
+  };
+  std::vector<Hinge> hinge;
+  std::vector<Vec3> dir;        // per model bone: its rest direction used for Q (unit; zero when none)
   std::vector<int> root_chain;  // rig joints from the rig's root down to the model root's joint
   std::vector<float> rest_frame;
   int up = 1;
@@ -227,6 +246,9 @@ Retargeter::Retargeter(std::shared_ptr<const Skeleton> model, std::shared_ptr<co
   const std::size_t nb = static_cast<std::size_t>(ms.bone_count());
   std::vector<Mat3> q(nb, Mat3::identity());
   std::vector<char> q_known(nb, 0);
+  std::vector<int> end_of(nb, -1);
+  s.dir.assign(nb, Vec3{});
+  s.hinge.assign(nb, Impl::Hinge{});
   q_known[0] = 1;
   const double eps_m = 1e-6 * std::max(1.0, m_leg), eps_r = 1e-6 * std::max(1.0, s.rig_leg);
   for (std::size_t b = 1; b < nb; ++b) {
@@ -234,7 +256,8 @@ Retargeter::Retargeter(std::shared_ptr<const Skeleton> model, std::shared_ptr<co
     if (j < 0) continue;
     // The first mapped bone below b (preorder) on another joint, elsewhere in both skeletons.
     int end = -1;
-    std::vector<int> stack(ms.bone(static_cast<int>(b)).children.rbegin(), ms.bone(static_cast<int>(b)).children.rend());
+    std::vector<int> stack(ms.bone(static_cast<int>(b)).children.rbegin(),
+                           ms.bone(static_cast<int>(b)).children.rend());
     while (!stack.empty() && end < 0) {
       const int c = stack.back();
       stack.pop_back();
@@ -262,7 +285,23 @@ Retargeter::Retargeter(std::shared_ptr<const Skeleton> model, std::shared_ptr<co
     if (have) {
       q[b] = detail::rotation_between(normalized(dm), normalized(s.a * dr));
       q_known[b] = 1;
+      s.dir[b] = normalized(dm);
+      end_of[b] = end;
     }
+  }
+  for (std::size_t b = 1; b < nb; ++b) {
+    const int c = end_of[b];
+    if (c < 0 || s.mk.bones[b].rotations != 3 || s.mk.bones[static_cast<std::size_t>(c)].rotations != 1 ||
+        ms.bone(c).parent != static_cast<int>(b) || norm(s.dir[static_cast<std::size_t>(c)]) == 0)
+      continue;
+    const BoneKin& ck = s.mk.bones[static_cast<std::size_t>(c)];
+    int axis = -1;
+    for (std::size_t i = 0; i < 3; ++i)
+      if (ck.chan[i] >= 0) axis = ck.axes[i];
+    Impl::Hinge& h = s.hinge[b];
+    h.child = c;
+    h.axis = ck.c * unit_axis(axis, 1.0);
+    h.k = dot(h.axis, s.dir[static_cast<std::size_t>(c)]);
   }
   for (std::size_t b = 1; b < nb; ++b)  // no direction: the nearest ancestor's
     if (!q_known[b]) q[b] = q[static_cast<std::size_t>(ms.bone(static_cast<int>(b)).parent)];
@@ -276,6 +315,31 @@ Retargeter::Retargeter(std::shared_ptr<const Skeleton> model, std::shared_ptr<co
     const int b = s.carrier_of[j];
     if (b >= 0) s.k_to_rig[j] = q[static_cast<std::size_t>(b)].transposed() * s.a * rr.world[j];
   }
+}
+
+// `target` (bone b's world rotation) turned about the bone's own axis by the
+// smallest angle that puts the rig's direction of b's hinge child within the
+// hinge's reach: with u the bone axis, h the hinge axis and t the child's
+// wanted direction, (R_u(theta) h) . t = h . d_child.
+Mat3 Retargeter::twist_for_hinge(const Impl& s, const std::vector<Mat3>& w, std::size_t b, const Mat3& target) {
+  const Impl::Hinge& h = s.hinge[b];
+  const std::size_t c = static_cast<std::size_t>(h.child);
+  const int jc = s.joint_of[c];
+  if (jc < 0) return target;
+  const Vec3 t = normalized((s.a * w[static_cast<std::size_t>(jc)] * s.m_to_model[c]) * s.dir[c]);
+  const Vec3 u = normalized(target * s.dir[b]);
+  const Vec3 hw = target * h.axis;
+  const Vec3 h_perp = hw - dot(hw, u) * u;
+  const double ca = dot(h_perp, t), sa = dot(cross(u, h_perp), t), rhs = h.k - dot(hw, u) * dot(u, t);
+  const double r = std::hypot(ca, sa);
+  if (r < 1e-9) return target;  // the hinge axis along the bone: twist does not matter
+  // ca cos(theta) + sa sin(theta) = r cos(theta - phi) = rhs
+  const double phi = std::atan2(sa, ca);
+  const double x = std::acos(std::max(-1.0, std::min(1.0, rhs / r)));
+  const auto wrap = [](double a) { return std::remainder(a, 2 * kPi); };
+  const double t1 = wrap(phi + x), t2 = wrap(phi - x);
+  const double theta = std::abs(t1) <= std::abs(t2) ? t1 : t2;
+  return axis_angle(u, theta) * target;
 }
 
 Clip Retargeter::to_model(const Clip& clip) const {
@@ -322,7 +386,8 @@ Clip Retargeter::to_model(const Clip& clip) const {
       if (j < 0 || k.rotations == 0) {
         g[b] = pg;  // at rest
       } else {
-        const Mat3 target = s.a * w[static_cast<std::size_t>(j)] * s.m_to_model[b];
+        Mat3 target = s.a * w[static_cast<std::size_t>(j)] * s.m_to_model[b];
+        if (s.hinge[b].child >= 0) target = twist_for_hinge(s, w, b, target);
         const Mat3 local = detail::decompose_into(k, detail::local_for(k, pg, target), prev[b], s.mk.angle_scale, out);
         g[b] = k.rotations == 3 ? target : detail::world_of(k, pg, local);
       }

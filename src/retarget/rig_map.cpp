@@ -26,19 +26,19 @@ RigMap make(std::string name, std::vector<std::pair<const char*, const char*>> p
 
 // The left side; the right side is the same with l -> r, Left -> Right.
 const std::vector<std::pair<const char*, const char*>> kCmuBvhLeft = {
-    {"lhipjoint", "LHipJoint"}, {"lfemur", "LeftUpLeg"},      {"ltibia", "LeftLeg"},       {"lfoot", "LeftFoot"},
-    {"ltoes", "LeftToeBase"},   {"lclavicle", "LeftShoulder"}, {"lhumerus", "LeftArm"},     {"lradius", "LeftForeArm"},
-    {"lwrist", "LeftHand"},     {"lhand", "LeftFingerBase"},   {"lfingers", "LeftHandIndex1"}, {"lthumb", "LThumb"}};
+    {"lhipjoint", "LHipJoint"},  {"lfemur", "LeftUpLeg"},        {"ltibia", "LeftLeg"},
+    {"lfoot", "LeftFoot"},       {"ltoes", "LeftToeBase"},       {"lclavicle", "LeftShoulder"},
+    {"lhumerus", "LeftArm"},     {"lradius", "LeftForeArm"},     {"lwrist", "LeftHand"},
+    {"lhand", "LeftFingerBase"}, {"lfingers", "LeftHandIndex1"}, {"lthumb", "LThumb"}};
 const std::vector<std::pair<const char*, const char*>> kMixamoLeft = {
-    {"lfemur", "LeftUpLeg"},       {"ltibia", "LeftLeg"},     {"lfoot", "LeftFoot"},
-    {"ltoes", "LeftToeBase"},      {"lclavicle", "LeftShoulder"}, {"lhumerus", "LeftArm"},
-    {"lradius", "LeftForeArm"},    {"lwrist", "LeftHand"},    {"lhand", "LeftHand"},
+    {"lfemur", "LeftUpLeg"},        {"ltibia", "LeftLeg"},         {"lfoot", "LeftFoot"},
+    {"ltoes", "LeftToeBase"},       {"lclavicle", "LeftShoulder"}, {"lhumerus", "LeftArm"},
+    {"lradius", "LeftForeArm"},     {"lwrist", "LeftHand"},        {"lhand", "LeftHand"},
     {"lfingers", "LeftHandIndex1"}, {"lthumb", "LeftHandThumb1"}};
 const std::vector<std::pair<const char*, const char*>> kPymoLeft = {
-    {"lfemur", "LeftUpLeg"},         {"ltibia", "LeftLeg"},     {"lfoot", "LeftFoot"},
-    {"ltoes", "LeftToeBase"},        {"lclavicle", "LeftShoulder"}, {"lhumerus", "LeftArm"},
-    {"lradius", "LeftForeArm"},      {"lwrist", "LeftHand"},    {"lhand", "LeftHand"},
-    {"lfingers", "LeftHand_End"},    {"lthumb", "LeftHandThumb1"}};
+    {"lfemur", "LeftUpLeg"},       {"ltibia", "LeftLeg"},        {"lfoot", "LeftFoot"},       {"ltoes", "LeftToeBase"},
+    {"lclavicle", "LeftShoulder"}, {"lhumerus", "LeftArm"},      {"lradius", "LeftForeArm"},  {"lwrist", "LeftHand"},
+    {"lhand", "LeftHand"},         {"lfingers", "LeftHand_End"}, {"lthumb", "LeftHandThumb1"}};
 
 std::string right_of(const std::string& s) {
   if (s.rfind("Left", 0) == 0) return "Right" + s.substr(4);
@@ -79,14 +79,14 @@ const std::vector<Builtin>& builtins() {
                              {"head", "Head"}},
                             kMixamoLeft),
                  {"Spine1", "Neck"}});
-    v.push_back(
-        {with_sides("pymo-23", {{"root", "Hips"}, {"upperback", "Spine"}, {"head", "Head"}}, kPymoLeft),
-         {"LeftHand_End", "RightHand_End"}});
+    v.push_back({with_sides("pymo-23", {{"root", "Hips"}, {"upperback", "Spine"}, {"head", "Head"}}, kPymoLeft),
+                 {"LeftHand_End", "RightHand_End"}});
     {
       // ASF names: every CMU/HDM05 bone carried by the joint of its own name.
       std::vector<std::pair<const char*, const char*>> mid = {
-          {"root", "root"},         {"lowerback", "lowerback"}, {"upperback", "upperback"}, {"thorax", "thorax"},
-          {"lowerneck", "lowerneck"}, {"upperneck", "upperneck"}, {"head", "head"}};
+          {"root", "root"},     {"lowerback", "lowerback"}, {"upperback", "upperback"},
+          {"thorax", "thorax"}, {"lowerneck", "lowerneck"}, {"upperneck", "upperneck"},
+          {"head", "head"}};
       std::vector<std::pair<const char*, const char*>> left;
       for (const auto& entry : kCmuBvhLeft) left.emplace_back(entry.first, entry.first);
       v.push_back({with_sides("asf", mid, left), {"lfemur", "rfemur"}});
@@ -115,8 +115,8 @@ const std::string* RigMap::joint_for(const std::string& bone) const {
 }
 
 const std::vector<std::string>& required_bones() {
-  static const std::vector<std::string> bones = {"root",   "lfemur",   "ltibia",  "lfoot",    "rfemur",  "rtibia",
-                                                 "rfoot",  "lhumerus", "lradius", "rhumerus", "rradius", "head"};
+  static const std::vector<std::string> bones = {"root",  "lfemur",   "ltibia",  "lfoot",    "rfemur",  "rtibia",
+                                                 "rfoot", "lhumerus", "lradius", "rhumerus", "rradius", "head"};
   return bones;
 }
 
@@ -212,9 +212,9 @@ RigMap parse_map(const std::string& text_in, const std::string& path, const Skel
       throw Error("expected 'MODEL_BONE RIG_JOINT' (two names), found " + std::to_string(tokens.size()) + " fields",
                   path, line_no);
     if (rig.find_bone(tokens[1]) < 0)
-      throw Error("the rig has no joint " + text::quote(tokens[1]) + " (for the model bone " +
-                      text::quote(tokens[0]) + ")",
-                  path, line_no);
+      throw Error(
+          "the rig has no joint " + text::quote(tokens[1]) + " (for the model bone " + text::quote(tokens[0]) + ")",
+          path, line_no);
     if (!seen.insert(tokens[0]).second)
       throw Error("the model bone " + text::quote(tokens[0]) + " is mapped twice", path, line_no);
     m.entries.push_back({tokens[0], tokens[1], line_no});

@@ -22,7 +22,8 @@ double max_position_error(const Clip& a, const Clip& b) {
   EXPECT_EQ(pa.points, pb.points);
   EXPECT_EQ(pa.frames, pb.frames);
   double worst = 0;
-  for (std::size_t i = 0; i < pa.xyz.size() && i < pb.xyz.size(); ++i) worst = std::max(worst, norm(pa.xyz[i] - pb.xyz[i]));
+  for (std::size_t i = 0; i < pa.xyz.size() && i < pb.xyz.size(); ++i)
+    worst = std::max(worst, norm(pa.xyz[i] - pb.xyz[i]));
   return worst;
 }
 
@@ -100,8 +101,8 @@ TEST(Retarget, AMixamoRigKeepsEveryLimbsDirection) {
   const Clip read = parse_bvh(write_bvh(rig));
   const Clip back = rt.to_model(Clip(rest.skeleton(), read.channel_names(), read.fps(), read.data()));
   // Legs and arms have a joint per bone in both: their directions come back.
-  EXPECT_LT(max_limb_angle_degrees(clip, back, {"ltibia", "lfoot", "rtibia", "rfoot", "lradius", "rradius",
-                                                "lwrist", "rwrist"}),
+  EXPECT_LT(max_limb_angle_degrees(clip, back,
+                                   {"ltibia", "lfoot", "rtibia", "rfoot", "lradius", "rradius", "lwrist", "rwrist"}),
             0.5);
   // The root moves as far, in the model's body size.
   const JointPositions pa = forward_kinematics(clip), pb = forward_kinematics(back);
@@ -114,7 +115,8 @@ TEST(Retarget, TheRigsUpAxisAndUnitsDoNotChangeTheResult) {
   const Clip clip = load_motion(test::data_path("cmu/35/35_01.amc"));
   const Clip y_up = parse_bvh(test_rigs::mixamo_bvh("", 1));
   const Retargeter ry(clip.skeleton(), y_up.skeleton(), *detect_map(*y_up.skeleton()));
-  for (const auto& [axes, scale] : std::vector<std::pair<std::string, double>>{{"z-up", 1.0}, {"y-up", 0.01}, {"z-up", 10.0}}) {
+  for (const auto& [axes, scale] :
+       std::vector<std::pair<std::string, double>>{{"z-up", 1.0}, {"y-up", 0.01}, {"z-up", 10.0}}) {
     const Clip other = parse_bvh(test_rigs::mixamo_bvh("", 1, axes, scale));
     const Retargeter ro(clip.skeleton(), other.skeleton(), *detect_map(*other.skeleton()));
     EXPECT_EQ(ro.up_axis(), axes == "z-up" ? 2 : 1);
@@ -152,11 +154,12 @@ TEST(Retarget, TheRestPoseSetsEachBonesTwistNotItsDirection) {
   for (std::size_t i = 0; i < pa.xyz.size(); ++i) moved = std::max(moved, norm(pa.xyz[i] - pc.xyz[i]));
   EXPECT_LT(moved, 0.5);  // units, of a 17-unit leg (the knee holds one DOF: what it cannot hold moves)
   // ... while the rest pose's twist of a bone about its own axis is the
-  // twist the model's bone starts from.
+  // twist the model's bone starts from (here the lower back: a thigh's twist
+  // is set by its knee, a hinge, instead).
   Settings twisted = zeros;
-  twisted.rest_frame[static_cast<std::size_t>(walk.find_channel("LeftUpLeg.ry"))] = 30;
+  twisted.rest_frame[static_cast<std::size_t>(walk.find_channel("LowerBack.ry"))] = 30;
   const Clip d = Retargeter(asf_clip.skeleton(), walk.skeleton(), map, twisted).to_model(walk);
-  const int twist = d.find_channel("lfemur.ry");
+  const int twist = d.find_channel("lowerback.ry");
   EXPECT_NEAR(std::abs(d.at(0, twist) - a.at(0, twist)), 30.0, 8.0);
   Settings wrong;
   wrong.rest_frame.assign(5, 0.0f);
@@ -200,6 +203,57 @@ TEST(Retarget, MapsThatDoNotFitTheModelAreErrors) {
             "'lradius'");
   EXPECT_NE(error_of("root Hips\nhead Head\n").find("places no rig joint for the model bones lfemur, ltibia"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace motiongen::retarget
+
+namespace motiongen::retarget {
+namespace {
+
+// A real rig's clip, carried onto the CMU skeleton: each limb points where
+// the rig's limb points, frame by frame (up to what the model bone's DOF
+// can hold: the knee and elbow bend about one axis).
+TEST(Retarget, RealRigsLimbsPointWhereTheRigsDo) {
+  MOTIONGEN_REQUIRE_DATA();
+  const Clip asf_clip = load_motion(test::data_path("cmu/35/35_01.amc"));
+  struct Limb {
+    const char* bone;
+    const char* from;
+    const char* to;
+  };
+  for (const char* file : {"third-party/xia-neutral_01_000.bvh", "third-party/pymo-AV_8Walk_Meredith_HVHA_Rep1.bvh"}) {
+    const Clip rig = load_bvh(test::data_path(file));
+    const Retargeter rt(asf_clip.skeleton(), rig.skeleton(), *detect_map(*rig.skeleton()));
+    const Clip model = rt.to_model(rig);
+    const JointPositions pr = forward_kinematics(rig), pm = forward_kinematics(model);
+    const Skeleton& ms = *model.skeleton();
+    const Skeleton& rs = *rig.skeleton();
+    double worst = 0;
+    std::string worst_bone;
+    for (const Limb& l : std::vector<Limb>{{"lfemur", "LeftUpLeg", "LeftLeg"},
+                                           {"ltibia", "LeftLeg", "LeftFoot"},
+                                           {"rfemur", "RightUpLeg", "RightLeg"},
+                                           {"rtibia", "RightLeg", "RightFoot"},
+                                           {"lhumerus", "LeftArm", "LeftForeArm"},
+                                           {"lradius", "LeftForeArm", "LeftHand"},
+                                           {"rhumerus", "RightArm", "RightForeArm"},
+                                           {"rradius", "RightForeArm", "RightHand"}}) {
+      const int b = ms.find_bone(l.bone), p = ms.bone(b).parent;
+      const int j0 = rs.find_bone(l.from), j1 = rs.find_bone(l.to);
+      for (int f = 0; f < rig.frames(); ++f) {
+        const Vec3 dm = pm.at(f, b) - pm.at(f, p);
+        const Vec3 dr = rt.scale() * (pr.at(f, j1) - pr.at(f, j0));  // the rig is Y up, facing +Z, as the ASF
+        const double angle = rad2deg(std::acos(std::min(1.0, dot(dm, dr) / (norm(dm) * norm(dr)))));
+        if (angle > worst) {
+          worst = angle;
+          worst_bone = l.bone;
+        }
+      }
+    }
+    std::printf("%s: largest limb direction difference %.2f degrees (%s)\n", file, worst, worst_bone.c_str());
+    EXPECT_LT(worst, 5.0) << file << " " << worst_bone;
+  }
 }
 
 }  // namespace

@@ -19,8 +19,12 @@ struct JointSpec {
 
 inline std::vector<JointSpec> mixamo_joints() {
   std::vector<JointSpec> j = {
-      {"Hips", -1, 0, 100, 0},         {"Spine", 0, 0, 10, 0.5},          {"Spine1", 1, 0, 12, 0},
-      {"Spine2", 2, 0, 13, -0.5},      {"Neck", 3, 0, 15, 0},             {"Head", 4, 0, 10, 2},
+      {"Hips", -1, 0, 100, 0},
+      {"Spine", 0, 0, 10, 0.5},
+      {"Spine1", 1, 0, 12, 0},
+      {"Spine2", 2, 0, 13, -0.5},
+      {"Neck", 3, 0, 15, 0},
+      {"Head", 4, 0, 10, 2},
       {"HeadTop_End", 5, 0, 18, 2, true},
   };
   // Arms and legs, left then right (x mirrored).
@@ -55,7 +59,8 @@ inline std::string rig_bvh(const std::vector<JointSpec>& joints, const std::stri
                            const std::string& axes = "y-up", double scale = 1.0) {
   std::string out = "HIERARCHY\n";
   std::vector<std::vector<int>> children(joints.size());
-  for (std::size_t i = 1; i < joints.size(); ++i) children[static_cast<std::size_t>(joints[i].parent)].push_back(static_cast<int>(i));
+  for (std::size_t i = 1; i < joints.size(); ++i)
+    children[static_cast<std::size_t>(joints[i].parent)].push_back(static_cast<int>(i));
   int channels = 0;
   char buf[256];
   auto emit = [&](auto&& self, int i, int depth) -> void {

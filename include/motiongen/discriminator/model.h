@@ -42,6 +42,9 @@ struct Model {
   double agreement_threshold = 0;      // version-1 files only: fraction of crucial DOF votes
   std::vector<double> distance_limit;  // version-1 files only: per style
   TrainingDiagnostics diagnostics;
+  // The skeleton of the first training clip (an ASF), which clips of other
+  // rigs are retargeted onto; null for files written before it was saved.
+  std::shared_ptr<const Skeleton> skeleton;
   // The crucial channels' templates interleaved for the DTW kernel; not
   // saved: pack_templates() rebuilds it (train() and load() call it).
   // recognize() uses it on one thread (and packs on the fly when it is out
@@ -60,6 +63,14 @@ struct Model {
     return paper_threshold_per_window() <= static_cast<double>(crucial_channels.size()) + 1e-9;
   }
 };
+
+// The model voting only on the crucial DOF of bones a clip can show: the
+// crucial channels of the `hidden` bones (e.g. those a rig's map leaves out)
+// leave the vote, and so do the hidden crucial joints; templates, distances
+// and the calibrated rule's limit are kept (its distances are means per
+// crucial DOF, so they stay comparable). Throws Error naming the hidden
+// bones when no crucial DOF is left.
+Model without_bones(const Model& model, const std::vector<std::string>& hidden);
 
 // Feature clip of a raw clip as the model sees it (normalised); resampled to
 // the model's rate when it differs.

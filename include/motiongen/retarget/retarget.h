@@ -18,7 +18,9 @@
 // and each local rotation (C^-1 G_parent^-1 G C for an ASF bone,
 // W_parent^-1 W for a BVH joint) is decomposed in the bone's own DOF order,
 // against the parent's actual rotation, so that a bone with fewer DOF loses
-// only what it cannot hold. The root: Q = identity; its position is turned
+// only what it cannot hold. A three-DOF bone whose next bone is a hinge (one
+// DOF: CMU's knees and elbows) first turns about its own axis by the
+// smallest angle that lets the hinge reach the rig's direction. The root: Q = identity; its position is turned
 // by A and scaled by the ratio of the rest leg lengths (the root's height
 // above the lowest mapped joint, along up), or by Settings::scale. All in
 // double precision; one pass over the frames, no allocation per frame.
@@ -75,9 +77,9 @@ class Retargeter {
   const std::vector<std::string>& unmapped_bones() const;
   // Rig joints with rotation channels no model bone is carried by.
   const std::vector<std::string>& ignored_joints() const;
-  int up_axis() const;             // the rig's: 0 x, 1 y, 2 z
-  double scale() const;            // rig length -> model length
-  double rig_leg_length() const;   // in rig units
+  int up_axis() const;              // the rig's: 0 x, 1 y, 2 z
+  double scale() const;             // rig length -> model length
+  double rig_leg_length() const;    // in rig units
   std::string units_guess() const;  // "centimetres", "metres", "inches", "CMU ASF units" or "unknown"
   // What the user should know (position channels below the root ignored, a
   // leg length that could not be measured, ...).
@@ -85,6 +87,7 @@ class Retargeter {
 
  private:
   struct Impl;
+  static Mat3 twist_for_hinge(const Impl& s, const std::vector<Mat3>& w, std::size_t b, const Mat3& target);
   std::unique_ptr<Impl> impl_;
 };
 

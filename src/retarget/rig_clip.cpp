@@ -1,0 +1,76 @@
+#include "motiongen/retarget/rig_clip.h"
+
+#include <cmath>
+
+#include "motiongen/mocap/bvh.h"
+#include "motiongen/mocap/error.h"
+
+namespace motiongen::retarget {
+
+std::vector<std::string> RigClip::unmapped_bones() const {
+  return retargeter ? retargeter->unmapped_bones() : std::vector<std::string>{};
+}
+
+std::string RigClip::map_name() const { return retargeter ? retargeter->map().name : std::string(); }
+
+bool has_model_channels(const Clip& clip, const Skeleton& model) {
+  if (!clip.skeleton() || clip.skeleton()->convention() != Convention::acclaim) return false;
+  for (const std::string& name : model.channel_names())
+    if (clip.find_channel(name) < 0) return false;
+  return true;
+}
+
+RigClip for_model(Clip clip, const std::string& file, std::shared_ptr<const Skeleton> model,
+                  const RigOptions& options) {
+  RigClip out;
+  out.file = file;
+  out.frames_read = clip.frames();
+  if (model ? has_model_channels(clip, *model) : clip.skeleton()->convention() == Convention::acclaim) {
+    out.rig = clip;
+    out.model = std::move(clip);
+    return out;
+  }
+  if (!model)
+    throw Error("the model holds no skeleton to retarget this rig onto (it was saved by an older motiongen): "
+                "pass --asf SKELETON.asf, the ASF it was trained on",
+                file);
+  try {
+    Settings settings;
+    settings.up_axis = options.up_axis;
+    settings.scale = options.scale;
+    if (!options.rest_file.empty()) {
+      const Clip rest = load_bvh(options.rest_file);
+      if (rest.channel_names() != clip.channel_names())
+        throw Error("the rest pose's joints and channels are not this rig's", options.rest_file);
+      if (rest.frames() < 1) throw Error("the rest pose file has no frame", options.rest_file);
+      settings.rest_frame.assign(rest.row(0), rest.row(0) + rest.channels());
+    }
+    RigMap map = options.map_file.empty() ? detect_map_or_throw(*clip.skeleton(), file)
+                                          : load_map(options.map_file, *clip.skeleton());
+    if (options.drop_rest_frame && leading_rest_frames(clip, settings.rest_frame) > 0) {
+      clip = frame_range(clip, 1, clip.frames() - 1);
+      out.frames_dropped = 1;
+      out.notes.push_back("dropped frame 1, a rest pose before the motion");
+    }
+    out.retargeter = std::make_shared<const Retargeter>(model, clip.skeleton(), std::move(map), settings);
+    for (const std::string& n : out.retargeter->notes()) out.notes.push_back(n);
+    out.model = out.retargeter->to_model(clip);
+    out.rig = std::move(clip);
+  } catch (const Error& e) {
+    if (!e.file().empty()) throw;
+    throw Error(e.reason(), file);
+  }
+  return out;
+}
+
+Clip to_input_rig(const RigClip& input, const Clip& model_frames) {
+  const double fps = input.rig.fps();
+  const bool other_rate = std::abs(model_frames.fps() - fps) > 1e-6;
+  if (!input.retargeter) return other_rate ? resample(model_frames, fps) : model_frames;
+  std::vector<float> hold;
+  if (input.rig.frames() > 0) hold.assign(input.rig.row(input.rig.frames() - 1), input.rig.row(input.rig.frames() - 1) + input.rig.channels());
+  Clip rig = input.retargeter->to_rig(model_frames, hold.empty() ? nullptr : &hold);
+  return other_rate ? resample(rig, fps) : rig;
+}
+
+}  // namespace motiongen::retarget
