@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/rig_args.h"
 #include "cli/torch_args.h"
 
 namespace motiongen::cli {
@@ -92,21 +93,29 @@ void add_generator(CLI::App& app, Registry& registry) {
   generate->add_option("MODEL", gen->model, "generator model (or --bank)");
   generate->add_option("--bank", gen->bank, "folder of generator models (each file's style is read from it)");
   generate->add_option("--styles", gen->styles, "with --bank: STYLE:N,... new frames per style, in order");
-  generate->add_option("--seed-clip", gen->seed, "AMC clip to continue")->required();
-  generate->add_option("--asf", gen->asf, "skeleton of the seed clip (then no ASF is written beside an AMC output)");
+  generate->add_option("--seed-clip", gen->seed, "clip to continue: an AMC, or a BVH of any mapped rig")->required();
+  generate->add_option("--asf", gen->asf,
+                       "skeleton of an AMC seed (then no ASF is written beside an AMC output); for a rig, the ASF to "
+                       "retarget onto (default: the model's)");
+  add_clip_options(generate, &gen->input);
+  generate->add_flag("--json", gen->json, "print one JSON object");
   generate->add_option("--seed-frames", gen->seed_frames, "use the first N frames of the seed clip (default: all)");
   generate->add_option("--frames", gen->frames, "frames to generate, at the clip's rate (with MODEL)")
       ->check(CLI::PositiveNumber);
-  generate->add_option("-o,--output", gen->out, "OUT.amc or OUT.bvh: the seed frames followed by the new ones")
+  generate
+      ->add_option("-o,--output", gen->out,
+                   "OUT.amc or OUT.bvh: the seed frames followed by the new ones (a rig's seed: OUT.bvh in its rig)")
       ->required();
   registry.commands.emplace_back(generate, [gen] { return run_torch_command("generate", *gen); });
 
   auto r = std::make_shared<RepairArgs>();
-  CLI::App* rp = app.add_subcommand("repair", "Fill missing joint data in an AMC clip");
+  CLI::App* rp = app.add_subcommand("repair", "Fill missing joint data in a clip (AMC, or a BVH of any mapped rig)");
   rp->add_option("MODEL", r->model, "generator model of the clip's style")->required();
-  rp->add_option("IN", r->in, "the AMC clip")->required();
-  rp->add_option("--asf", r->asf, "skeleton of the clip");
-  rp->add_option("--missing", r->missing, "bones whose data is missing, comma-separated")->required();
+  rp->add_option("IN", r->in, "the clip")->required();
+  rp->add_option("--asf", r->asf, "skeleton of an AMC; for a rig, the ASF to retarget onto (default: the model's)");
+  add_clip_options(rp, &r->input);
+  rp->add_option("--missing", r->missing, "bones (model bones or rig joints) whose data is missing, comma-separated")
+      ->required();
   rp->add_option("--frames", r->frames, "A-B: AMC frame numbers (1-based, inclusive) of the gap")->required();
   rp->add_option("--method", r->method, "model (default), or the linear / cubic interpolation baselines")
       ->check(CLI::IsMember({"model", "linear", "cubic"}));
@@ -116,12 +125,17 @@ void add_generator(CLI::App& app, Registry& registry) {
   auto ra = std::make_shared<RunArgs>();
   CLI::App* run =
       app.add_subcommand("run", "Recognise a clip's style, then continue it in that style (the paper's Fig. 1)");
-  run->add_option("CLIP", ra->clip, "AMC clip")->required();
-  run->add_option("--asf", ra->asf, "skeleton of the clip (then no ASF is written beside an AMC output)");
+  run->add_option("CLIP", ra->clip, "the clip: an AMC, or a BVH of any mapped rig")->required();
+  run->add_option("--asf", ra->asf,
+                  "skeleton of an AMC (then no ASF is written beside an AMC output); for a rig, the ASF to retarget "
+                  "onto (default: the discriminator's)");
+  add_clip_options(run, &ra->input);
   run->add_option("--discriminator", ra->discriminator, "discriminator model")->required();
   run->add_option("--bank", ra->bank, "folder of generator models")->required();
   run->add_option("--frames", ra->frames, "frames to generate")->required()->check(CLI::PositiveNumber);
-  run->add_option("-o,--output", ra->out, "OUT.amc or OUT.bvh: the clip followed by the new frames (and OUT.json)")
+  run->add_option("-o,--output", ra->out,
+                  "OUT.amc or OUT.bvh: the clip followed by the new frames (and OUT.json); a rig's clip: OUT.bvh in "
+                  "its own rig")
       ->required();
   run->add_option("--style", ra->style, "generate in this style even when the clip is not in the database");
   run->add_option("--rule", ra->rule, ra->rule + " (default) or paper")->check(CLI::IsMember({"paper", "calibrated"}));

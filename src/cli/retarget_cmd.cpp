@@ -41,7 +41,8 @@ int run_retarget(const RetargetArgs& a) {
   if (a.in.empty() || a.to.empty() || a.out.empty()) throw Error("retarget needs IN, --to SKELETON and -o OUT");
   const std::string to_ext = extension_of(a.to), out_ext = extension_of(a.out);
   if (to_ext != "asf" && to_ext != "bvh") throw Error("--to must be an .asf skeleton or a .bvh rig", a.to);
-  if (out_ext != "amc" && out_ext != "bvh") throw Error("output must end in .amc or .bvh, not '." + out_ext + "'", a.out);
+  if (out_ext != "amc" && out_ext != "bvh")
+    throw Error("output must end in .amc or .bvh, not '." + out_ext + "'", a.out);
   LoadOptions opt;
   if (!a.asf.empty()) opt.asf = a.asf;
   apply_input_fps(a.clip, &opt);
@@ -123,7 +124,8 @@ int run_retarget(const RetargetArgs& a) {
 void add_retarget(CLI::App& app, Registry& registry) {
   auto a = std::make_shared<RetargetArgs>();
   CLI::App* sub = app.add_subcommand(
-      "retarget", "Carry a clip onto another skeleton through the rest poses (a BVH rig onto an ASF, an AMC onto a rig)");
+      "retarget",
+      "Carry a clip onto another skeleton through the rest poses (a BVH rig onto an ASF, an AMC onto a rig)");
   sub->add_option("IN", a->in, "input .bvh (a rig) or .amc");
   sub->add_option("--to", a->to, "the skeleton to carry it onto: SKELETON.asf or RIG.bvh");
   sub->add_option("-o,--output", a->out, "output .amc or .bvh");

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/clip_args.h"
 #include "cli/defaults.h"
 #include "motiongen/eval/benchmark_model_settings.h"
 #include "motiongen/eval/generator_eval.h"
@@ -37,10 +38,13 @@ struct TrainArgs {
 struct GenerateArgs {
   std::string model, seed, asf, out, bank, styles;
   int seed_frames = 0, frames = 0;
+  bool json = false;
+  ClipArgs input;  // rig and frame-rate options of the seed clip
 };
 
 struct RepairArgs {
   std::string model, in, out, asf, missing, frames, method = "model";
+  ClipArgs input;  // rig and frame-rate options of the clip
 };
 
 struct GenEvalArgs {
@@ -75,15 +79,16 @@ struct RunArgs {
       rule = discriminator::rule_name(pipeline::PipelineSettings{}.rule);
   int frames = pipeline::PipelineSettings{}.frames;
   bool json = false;
+  ClipArgs input;  // rig and frame-rate options of the clip
 };
 
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out, style, rule, frames, json)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out, style, rule, frames, json, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume,
                                    layers, hidden, window, epochs, batch, threads, dropout, lr, weight_decay,
                                    max_minutes, seed, rollout, rate_step, relative_mean, clip_grad, root_frame, tempo,
                                    mirror, heading_seconds, ema)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames, json, input)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, epochs,
                                    batch, window_stride, max_train_files, dropout, lr, max_minutes, json, no_model, log,
                                    norm, zero_init, velocity_inputs, no_clamp, clamp_margin)

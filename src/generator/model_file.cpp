@@ -141,6 +141,7 @@ ModelFile parse_document(const json& j) {
     require_finite(f.reference_min, "reference ranges");
     require_finite(f.reference_max, "reference ranges");
   }
+  if (j.contains("skeleton_asf")) f.skeleton_asf = j.at("skeleton_asf").get<std::string>();
   read_tensors(j.at("parameters"), f);
   return f;
 }
@@ -172,6 +173,7 @@ void write_model_file(const std::string& path, const ModelFile& f) {
   j["norm_max"] = f.norm_max;
   if (!f.reference_names.empty())
     j["reference_ranges"] = {{"names", f.reference_names}, {"min", f.reference_min}, {"max", f.reference_max}};
+  if (!f.skeleton_asf.empty()) j["skeleton_asf"] = f.skeleton_asf;
   json params = json::array();
   for (const ModelTensor& t : f.tensors) params.push_back({{"name", t.name}, {"shape", t.shape}, {"data", t.data}});
   j["parameters"] = params;

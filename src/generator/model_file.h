@@ -30,6 +30,7 @@ struct ModelFile {
   // RootFrame::heading: the world-frame root features' training ranges.
   std::vector<std::string> reference_names;
   std::vector<float> reference_min, reference_max;
+  std::string skeleton_asf;          // ASF text of the training skeleton ("" in older files)
   std::vector<ModelTensor> tensors;  // in the file's order
 };
 

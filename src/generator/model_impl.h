@@ -22,8 +22,9 @@ struct Model::Impl {
   // Model::training_range).
   std::vector<std::string> reference_names;
   std::vector<float> reference_min, reference_max;
-  mutable Net net{nullptr};  // forward() is not const in libtorch
-  FastNet fast;              // net's weights for batch-1 inference, set by freeze()
+  std::shared_ptr<const Skeleton> skeleton;  // the training clips' ASF (null in older files)
+  mutable Net net{nullptr};                  // forward() is not const in libtorch
+  FastNet fast;                              // net's weights for batch-1 inference, set by freeze()
   Inference inference = Inference::fast;
   // The module is final (trained or loaded): eval mode, the fast copy made.
   void freeze() {

@@ -5,6 +5,7 @@
 
 #include "generator/model_file.h"
 #include "generator/model_impl.h"
+#include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/error.h"
 
 namespace motiongen::generator {
@@ -16,6 +17,7 @@ Model& Model::operator=(Model&&) noexcept = default;
 const Settings& Model::settings() const { return impl_->settings; }
 const std::string& Model::style() const { return impl_->style; }
 double Model::fps() const { return impl_->fps; }
+const std::shared_ptr<const Skeleton>& Model::skeleton() const { return impl_->skeleton; }
 const std::vector<std::string>& Model::feature_names() const { return impl_->names; }
 const std::vector<float>& Model::feature_min() const { return impl_->norm.min; }
 const std::vector<float>& Model::feature_max() const { return impl_->norm.max; }
@@ -51,6 +53,7 @@ void Model::save(const std::string& path) const {
   f.reference_names = m.reference_names;
   f.reference_min = m.reference_min;
   f.reference_max = m.reference_max;
+  if (m.skeleton) f.skeleton_asf = write_asf(*m.skeleton);
   for (const auto& p : m.net->named_parameters()) {
     const torch::Tensor t = p.value().detach().contiguous();
     f.tensors.push_back(
@@ -73,6 +76,13 @@ Model Model::load(const std::string& path) {
   m.reference_names = std::move(f.reference_names);
   m.reference_min = std::move(f.reference_min);
   m.reference_max = std::move(f.reference_max);
+  if (!f.skeleton_asf.empty()) {
+    try {
+      m.skeleton = parse_asf(f.skeleton_asf);
+    } catch (const Error& e) {
+      throw Error("corrupt generator model: its skeleton: " + e.reason(), path);
+    }
+  }
   m.net = Net(static_cast<int>(m.names.size()), m.settings);
   auto named = m.net->named_parameters();
   if (f.tensors.size() != named.size())

@@ -296,6 +296,8 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
   if (!report) report = &local;
   Model model = train_series(series, style, s, report, progress, resume);
   model.impl()->fps = clips[0].clip.fps();
+  if (clips[0].clip.skeleton() && clips[0].clip.skeleton()->convention() == Convention::acclaim)
+    model.impl()->skeleton = clips[0].clip.skeleton();  // what other rigs are retargeted onto
   if (s.root != RootFrame::world) set_reference_ranges(*model.impl(), world, report->val_clips);
   return model;
 }

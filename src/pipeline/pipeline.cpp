@@ -1,9 +1,12 @@
 // The Fig. 1 pipeline: recognise, then generate in the recognised (or forced) style.
 #include "motiongen/pipeline/pipeline.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
 #include "motiongen/mocap/motion_file.h"
 
 namespace motiongen::pipeline {
@@ -28,16 +31,63 @@ Clip load_amc_clip(const std::string& path, const std::string& asf, int frames, 
   return clip;
 }
 
+retarget::RigClip load_user_clip(const std::string& path, const std::string& asf, double input_fps,
+                                 const retarget::RigOptions& rig, std::shared_ptr<const Skeleton> model) {
+  LoadOptions options;
+  if (input_fps > 0) options.fps = input_fps;
+  Clip clip;
+  if (!asf.empty() && extension_of(path) == "amc") {
+    options.asf = asf;
+    clip = load_motion(path, options);
+  } else {
+    clip = load_motion(path, options);
+    if (!asf.empty()) model = load_asf(asf);
+  }
+  return retarget::for_model(std::move(clip), path, std::move(model), rig);
+}
+
+Continuation continue_clip(const retarget::RigClip& input,
+                           const std::vector<std::pair<const generator::Model*, int>>& parts) {
+  if (parts.empty()) throw Error("nothing to generate");
+  const double clip_fps = input.model.fps(), model_fps = parts.front().first->fps();
+  const bool other_rate = std::abs(clip_fps - model_fps) > 1e-6;
+  const Clip seed = other_rate ? resample(input.model, model_fps) : input.model;
+  std::vector<std::pair<const generator::Model*, int>> at_model_rate;
+  int frames = 0;
+  for (const auto& [m, n] : parts) {
+    at_model_rate.emplace_back(m, std::max(1, static_cast<int>(std::lround(n * model_fps / clip_fps))));
+    frames += n;
+  }
+  const Clip out = generator::generate_sequence(seed, at_model_rate);
+  const Clip fresh = frame_range(out, seed.frames(), out.frames() - seed.frames());
+  Continuation c;
+  Clip fresh_clip_rate = other_rate ? resample(fresh, clip_fps) : fresh;
+  if (fresh_clip_rate.frames() > frames) fresh_clip_rate = frame_range(fresh_clip_rate, 0, frames);
+  c.model = concat_frames(input.model, fresh_clip_rate);
+  if (input.retargeter) {
+    Clip rig_new = retarget::to_input_rig(input, fresh);
+    if (rig_new.frames() > frames) rig_new = frame_range(rig_new, 0, frames);
+    c.rig = concat_frames(input.rig, rig_new);
+  } else {
+    c.rig = c.model;
+  }
+  c.frames_generated = c.model.frames() - input.model.frames();
+  return c;
+}
+
 PipelineResult run_pipeline(const PipelineSettings& settings) {
   settings.validate();
   const discriminator::Model disc = discriminator::load(settings.discriminator);
   const generator::Bank bank = generator::load_bank(settings.bank);
   PipelineResult result;
   result.file = settings.clip;
-  result.input = load_amc_clip(settings.clip, settings.asf);
+  result.read = load_user_clip(settings.clip, settings.asf, settings.input_fps, settings.rig, disc.skeleton);
+  result.input = result.read.model;
   result.styles = disc.styles;
   result.rule = settings.rule;
-  result.recognition = discriminator::recognize(disc, result.input, settings.threads);
+  const std::vector<std::string> unmapped = result.read.unmapped_bones();
+  result.recognition = discriminator::recognize(unmapped.empty() ? disc : discriminator::without_bones(disc, unmapped),
+                                                result.input, settings.threads);
   result.accepted = result.recognition.accepted(settings.rule);
   result.nearest_style = disc.styles[static_cast<std::size_t>(result.recognition.style(settings.rule))];
   result.forced_style = settings.style;
@@ -47,7 +97,9 @@ PipelineResult run_pipeline(const PipelineSettings& settings) {
   if (!model) {
     throw Error("no generator of style '" + use + "' in the bank (it has: " + bank.style_list() + ")", settings.bank);
   }
-  result.output = generator::generate_sequence(result.input, {{model, settings.frames}});
+  const Continuation c = continue_clip(result.read, {{model, settings.frames}});
+  result.output = c.model;
+  result.rig_output = c.rig;
   result.style_generated = use;
   return result;
 }
@@ -62,6 +114,11 @@ std::string result_json(const PipelineResult& result, const std::string& output_
   out["nearest_style"] = result.nearest_style;
   out["rule"] = discriminator::rule_name(result.rule);
   out["votes"] = votes;
+  out["rig"] = result.read.retargeter ? nlohmann::json(result.read.map_name()) : nlohmann::json(nullptr);
+  out["unmapped_bones"] = result.read.unmapped_bones();
+  out["frames_read"] = result.read.frames_read;
+  out["frames_dropped"] = result.read.frames_dropped;
+  out["fps"] = result.input.fps();
   if (!result.forced_style.empty()) out["forced_style"] = result.forced_style;
   if (result.style_generated.empty()) {
     out["frames_generated"] = 0;
@@ -70,7 +127,8 @@ std::string result_json(const PipelineResult& result, const std::string& output_
   } else {
     out["style_generated"] = result.style_generated;
     out["frames_generated"] = result.frames_generated();
-    out["frames_written"] = result.output.frames();
+    const bool in_rig = result.read.retargeter && extension_of(output_file) == "bvh";
+    out["frames_written"] = in_rig ? result.rig_output.frames() : result.output.frames();
     out["output"] = output_file;
   }
   if (!record) return out.dump();

@@ -400,8 +400,23 @@ Clip Retargeter::to_model(const Clip& clip) const {
   return Clip(s.model, ms.channel_names(), clip.fps(), std::move(values), ms.units().angle);
 }
 
-Clip Retargeter::to_rig(const Clip& clip, const std::vector<float>* hold) const {
+Clip Retargeter::to_rig(const Clip& clip, const std::vector<float>* hold, const std::vector<float>* hold_model) const {
   const Impl& s = *impl_;
+  std::vector<Mat3> offset;  // per rig joint: L_hold * L_(hold_model on the rig)^-1
+  if (hold && hold_model) {
+    if (hold_model->size() != static_cast<std::size_t>(s.model->channel_count()))
+      throw Error("retargeting: the held model frame has the wrong number of values");
+    const Clip carried =
+        to_rig(Clip(s.model, s.model->channel_names(), clip.fps(), *hold_model, clip.angle_unit()), hold);
+    const double rad = s.rk.acclaim && s.rig->units().angle == AngleUnit::radians ? 1.0 : deg2rad(1.0);
+    offset.assign(static_cast<std::size_t>(s.rig->bone_count()), Mat3::identity());
+    for (std::size_t j = 0; j < offset.size(); ++j) {
+      const BoneKin& k = s.rk.bones[j];
+      if (s.carrier_of[j] < 0 || k.rotations == 0) continue;
+      offset[j] =
+          detail::compose_local(k, hold->data(), rad) * detail::compose_local(k, carried.row(0), rad).transposed();
+    }
+  }
   if (!clip.skeleton() || clip.skeleton()->channel_names() != s.model->channel_names() || !clip.has_full_layout())
     throw Error("retargeting: the clip does not have the model skeleton's full channel layout");
   const Skeleton& ms = *s.model;
@@ -441,6 +456,11 @@ Clip Retargeter::to_rig(const Clip& clip, const std::vector<float>* hold) const 
         continue;
       }
       const Mat3 target = s.a_inv * g[static_cast<std::size_t>(b)] * s.k_to_rig[j];
+      if (!offset.empty()) {  // the held difference on top; children still aim at their own targets
+        detail::decompose_into(k, offset[j] * detail::local_for(k, pw, target), prev[j], s.rk.angle_scale, out);
+        w[j] = target;
+        continue;
+      }
       const Mat3 local = detail::decompose_into(k, detail::local_for(k, pw, target), prev[j], s.rk.angle_scale, out);
       w[j] = k.rotations == 3 ? target : detail::world_of(k, pw, local);
     }

@@ -31,9 +31,10 @@ RigClip for_model(Clip clip, const std::string& file, std::shared_ptr<const Skel
     return out;
   }
   if (!model)
-    throw Error("the model holds no skeleton to retarget this rig onto (it was saved by an older motiongen): "
-                "pass --asf SKELETON.asf, the ASF it was trained on",
-                file);
+    throw Error(
+        "the model holds no skeleton to retarget this rig onto (it was saved by an older motiongen): "
+        "pass --asf SKELETON.asf, the ASF it was trained on",
+        file);
   try {
     Settings settings;
     settings.up_axis = options.up_axis;
@@ -67,9 +68,14 @@ Clip to_input_rig(const RigClip& input, const Clip& model_frames) {
   const double fps = input.rig.fps();
   const bool other_rate = std::abs(model_frames.fps() - fps) > 1e-6;
   if (!input.retargeter) return other_rate ? resample(model_frames, fps) : model_frames;
-  std::vector<float> hold;
-  if (input.rig.frames() > 0) hold.assign(input.rig.row(input.rig.frames() - 1), input.rig.row(input.rig.frames() - 1) + input.rig.channels());
-  Clip rig = input.retargeter->to_rig(model_frames, hold.empty() ? nullptr : &hold);
+  std::vector<float> hold, hold_model;
+  if (input.rig.frames() > 0) {
+    const int last = input.rig.frames() - 1;
+    hold.assign(input.rig.row(last), input.rig.row(last) + input.rig.channels());
+    hold_model.assign(input.model.row(last), input.model.row(last) + input.model.channels());
+  }
+  Clip rig =
+      input.retargeter->to_rig(model_frames, hold.empty() ? nullptr : &hold, hold.empty() ? nullptr : &hold_model);
   return other_rate ? resample(rig, fps) : rig;
 }
 

@@ -175,6 +175,9 @@ class Model {
   const Settings& settings() const;
   const std::string& style() const;
   double fps() const;  // the clip rate it was trained on
+  // The ASF of its training clips, which other rigs are retargeted onto
+  // (null for files written before it was saved).
+  const std::shared_ptr<const Skeleton>& skeleton() const;
   const std::vector<std::string>& feature_names() const;
   // Training ranges of the features (min-max normalisation).
   const std::vector<float>& feature_min() const;

@@ -9,12 +9,15 @@
 #include "motiongen/discriminator/discriminator.h"
 #include "motiongen/generator/generator.h"
 #include "motiongen/mocap/clip.h"
+#include "motiongen/retarget/rig_clip.h"
 
 namespace motiongen::pipeline {
 
 struct PipelineSettings {
-  std::string clip;           // the AMC clip to recognise and continue
-  std::string asf;            // its skeleton; "" : found as load_motion finds it
+  std::string clip;           // the clip to recognise and continue: an AMC, or a BVH of any mapped rig
+  std::string asf;            // an AMC's skeleton, or the ASF to retarget a rig onto; "" : found / the model's
+  double input_fps = 0;       // an AMC's frame rate (0: its '# fps' comment, else 120)
+  retarget::RigOptions rig;   // how a rig is mapped and retargeted
   std::string discriminator;  // discriminator model file
   std::string bank;           // folder of generator models (load_bank)
   int frames = 0;             // new frames to generate, at the clip's rate (> 0)
@@ -35,8 +38,10 @@ struct PipelineResult {
   std::string nearest_style;    // the style the rule names (accepted or not)
   std::string forced_style;     // PipelineSettings::style
   std::string style_generated;  // "" : nothing generated
-  Clip input;                   // the clip as read
+  retarget::RigClip read;       // the clip as read, and on the model's skeleton
+  Clip input;                   // the clip on the model's skeleton (read.model)
   Clip output;                  // the clip followed by the new frames (empty when nothing was generated)
+  Clip rig_output;              // the same in the input's rig (== output for an AMC)
   int frames_generated() const { return style_generated.empty() ? 0 : output.frames() - input.frames(); }
 };
 
@@ -53,6 +58,22 @@ PipelineResult run_pipeline(const PipelineSettings& settings);
 // written beside the output instead (indented, a final newline), whose style
 // is the one generated.
 std::string result_json(const PipelineResult& result, const std::string& output_file, bool record = false);
+
+// Reads a user's clip: an AMC (with `asf`, else found), or a BVH of any
+// mapped rig retargeted onto `model` (`asf`, when given, replaces `model`).
+retarget::RigClip load_user_clip(const std::string& path, const std::string& asf, double input_fps,
+                                 const retarget::RigOptions& rig, std::shared_ptr<const Skeleton> model);
+
+// The clip followed by new frames: the parts' frames count at the clip's
+// rate; the models run at their own rate (the clip resampled to it and the
+// new frames back). `model`: on the model's skeleton; `rig`: in the input's
+// rig (the input's own frames untouched; == model for an AMC).
+struct Continuation {
+  Clip model, rig;
+  int frames_generated = 0;  // at the clip's rate
+};
+Continuation continue_clip(const retarget::RigClip& input,
+                           const std::vector<std::pair<const generator::Model*, int>>& parts);
 
 // Reads an AMC clip (the pipeline's input, a generator's seed): its first
 // `frames` frames (0: all). Throws Error for another format or too few frames.

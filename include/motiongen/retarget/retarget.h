@@ -68,7 +68,12 @@ class Retargeter {
   // model bone drives (fingers, extra spine joints) and position channels
   // below the root take the values of `hold` (one frame of the rig's
   // channels, e.g. the input's last frame), else those of the rest pose.
-  Clip to_rig(const Clip& model_clip, const std::vector<float>* hold = nullptr) const;
+  // `hold_model` (with `hold`): that frame on the model's skeleton; each
+  // driven joint then keeps the local rotation by which `hold` differs from
+  // `hold_model` carried onto the rig (what the model's DOF could not hold),
+  // so that frames continuing `hold_model` continue `hold` without a jump.
+  Clip to_rig(const Clip& model_clip, const std::vector<float>* hold = nullptr,
+              const std::vector<float>* hold_model = nullptr) const;
 
   const std::shared_ptr<const Skeleton>& model() const;
   const std::shared_ptr<const Skeleton>& rig() const;

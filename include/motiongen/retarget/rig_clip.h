@@ -15,9 +15,9 @@ namespace motiongen::retarget {
 
 // The rig options of the CLI (--map, --rest, --up, --scale).
 struct RigOptions {
-  std::string map_file;        // "" : the built-in map detected from the joint names
-  std::string rest_file;       // "" : the rig's OFFSET pose; else a BVH of the rig whose first frame is the rest
-  std::optional<int> up_axis;  // 1 (y) or 2 (z); default detected
+  std::string map_file;         // "" : the built-in map detected from the joint names
+  std::string rest_file;        // "" : the rig's OFFSET pose; else a BVH of the rig whose first frame is the rest
+  std::optional<int> up_axis;   // 1 (y) or 2 (z); default detected
   std::optional<double> scale;  // rig units -> model units; default the ratio of the rest leg lengths
   bool drop_rest_frame = true;  // drop a leading rest/T-pose frame (leading_rest_frames)
 };
@@ -51,7 +51,9 @@ RigClip for_model(Clip clip, const std::string& file, std::shared_ptr<const Skel
 
 // New frames on the model's skeleton (any rate) as frames of the input's
 // rig at the input's rate, joints the model does not drive holding the
-// input's last frame. For an AMC input: resampled to its rate only.
+// input's last frame, driven joints keeping what the model could not hold
+// of it (Retargeter::to_rig's hold_model). For an AMC input: resampled to
+// its rate only.
 Clip to_input_rig(const RigClip& input, const Clip& model_frames);
 
 }  // namespace motiongen::retarget
