@@ -84,7 +84,8 @@ cli_test(train_one_style 2 - "^motiongen: error: --styles needs at least two sty
 # A BVH of the same clip, mapped onto the ASF by joint name, is recognised too.
 cli_model_test(recognize_bvh 0 "nearest_style.:.squat" EMPTY
                -- sh -c "${MG} convert ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf >/dev/null && ${MG} recognize ${FIX}/hdm.disc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf --json")
-cli_model_test(recognize_bvh_needs_asf 2 - "^motiongen: error: [^ ]*squat\\.bvh: a BVH needs --asf PATH"
+# A BVH written from an AMC has the ASF's own bone names (the asf map): no --asf needed.
+cli_model_test(recognize_bvh_without_asf 0 "squat\\.bvh: squat " EMPTY
                -- sh -c "${MG} convert ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf >/dev/null && ${MG} recognize ${FIX}/hdm.disc ${FIX}/squat.bvh")
 
 # Generator: a tiny model (one epoch), then a continuation that loads again.
@@ -197,3 +198,40 @@ cli_test(benchmark_cmu_mocap_missing_data 2 - "^motiongen: error: [^ ]*basketbal
 # Every long option of every subcommand's --help is documented in docs/cli.md.
 add_test(NAME cli.docs_cover_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_docs_test.sh $<TARGET_FILE:motiongen> ${PROJECT_SOURCE_DIR}/docs/cli.md)
 set_tests_properties(cli.docs_cover_help PROPERTIES LABELS "cli")
+
+# Rigs: skeleton maps and retargeting (the shared third-party BVH files).
+set(RIGS ${MOTIONGEN_DATA_DIR}/third-party)
+set(CMU6 "walk,slow walk,run,run/jog,jump,forward jump")
+cli_test(info_rig 0 "\"rig\":\"cmu-bvh\"" EMPTY -- ${MG} info ${RIGS}/xia-rest.bvh --json)
+cli_test(info_rig_pymo 0 "^rig: +pymo-23" EMPTY -- ${MG} info ${RIGS}/pymo-AV_8Walk_Meredith_HVHA_Rep1.bvh)
+cli_test(retarget_print_map 0 "^lfemur LeftUpLeg$" EMPTY -- ${MG} retarget --print-map cmu-bvh)
+cli_test(retarget_no_map_fits 2 - "odd_rig\\.bvh: no built-in skeleton map fits .*'Hips'.*--map FILE" --absent ${FIX}/odd.amc
+         -- ${MG} retarget ${FIX}/odd_rig.bvh --to ${FIX}/35.asf -o ${FIX}/odd.amc)
+cli_test(retarget_map_names_missing_joint 2 - "odd_rig\\.map:3: the rig has no joint 'LeftUpperLeg'" --absent ${FIX}/odd.amc
+         -- ${MG} retarget ${FIX}/odd_rig.bvh --to ${FIX}/35.asf --map ${FIX}/odd_rig.map -o ${FIX}/odd.amc)
+cli_test(retarget_xia_onto_asf 0 "\"frames_read\":327.*\"frames_written\":327.*\"rig\":\"cmu-bvh\".*\"unmapped_bones\":\\[\\].*\"up\":\"y\"" EMPTY
+         -- ${MG} retarget ${RIGS}/xia-neutral_01_000.bvh --to ${FIX}/35.asf -o ${FIX}/xia_walk.amc --json)
+cli_test(retarget_mixamo 0 "\"rig\":\"mixamo\".*\"rig_units\":\"centimetres\".*\"unmapped_bones\":..upperneck" EMPTY
+         -- ${MG} retarget ${CLIP} --to ${FIX}/mixamo_rest.bvh -o ${FIX}/walk_mixamo.bvh --json)
+set_tests_properties(cli.retarget_mixamo PROPERTIES FIXTURES_SETUP cli_mixamo)
+add_test(NAME cli.discriminator_train_cmu6
+         COMMAND ${EXPECT} 0 "^wrote " EMPTY --
+                 ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles ${CMU6} -o ${FIX}/cmu6.disc --threads 2)
+set_tests_properties(cli.discriminator_train_cmu6 PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cli_cmu6 LABELS "cli")
+function(cli_cmu6_test name)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_cmu6" LABELS "cli")
+endfunction()
+# The model holds its training skeleton: the rigs need no --asf.
+cli_cmu6_test(recognize_xia_walk 0 "\"nearest_style\":\"walk\".*\"rig\":\"cmu-bvh\"" EMPTY
+              -- ${MG} recognize ${FIX}/cmu6.disc ${RIGS}/xia-neutral_01_000.bvh --json)
+cli_cmu6_test(recognize_xia_run 0 "\"style\":\"(run|run/jog)\"" EMPTY -- ${MG} recognize ${FIX}/cmu6.disc ${RIGS}/xia-angry_13_000.bvh --json)
+cli_cmu6_test(recognize_pymo_walk 0 "\"nearest_style\":\"(walk|slow walk)\".*\"rig\":\"pymo-23\".*\"unmapped_bones\":\\[\"lowerback\",\"thorax\",\"lowerneck\",\"upperneck\"\\]" EMPTY
+              -- ${MG} recognize ${FIX}/cmu6.disc ${RIGS}/pymo-AV_8Walk_Meredith_HVHA_Rep1.bvh --json)
+add_test(NAME cli.recognize_mixamo_walk COMMAND ${EXPECT} 0 "\"rig\":\"mixamo\".*\"style\":\"walk\"" EMPTY
+         -- ${MG} recognize ${FIX}/cmu6.disc ${FIX}/walk_mixamo.bvh --json)
+set_tests_properties(cli.recognize_mixamo_walk PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_cmu6;cli_mixamo" LABELS "cli")
+# A CMU trial written as a CMU-as-BVH file: the same style, distances within 5 %.
+cli_cmu6_test(recognize_cmu_as_bvh 0 "^same style walk" EMPTY -- sh -c "${MG} retarget ${MOTIONGEN_DATA_DIR}/cmu/02/02_01.amc --to ${RIGS}/xia-rest.bvh -o ${FIX}/02_01_xia.bvh >/dev/null && ${MG} recognize ${FIX}/cmu6.disc ${MOTIONGEN_DATA_DIR}/cmu/02/02_01.amc --json > ${FIX}/amc.json && ${MG} recognize ${FIX}/cmu6.disc ${FIX}/02_01_xia.bvh --json > ${FIX}/bvh.json && python3 ${CMAKE_CURRENT_SOURCE_DIR}/same_recognition.py ${FIX}/amc.json ${FIX}/bvh.json 0.05")
+cli_test(recognize_rig_old_model 2 - "xia-rest\\.bvh: the model holds no skeleton.*--asf" --
+         ${MG} recognize ${PROJECT_SOURCE_DIR}/tests/fixtures/models/disc_v2_57e4a95.disc ${RIGS}/xia-rest.bvh)

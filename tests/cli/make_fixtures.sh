@@ -16,3 +16,8 @@ awk 'NR==34{$0="5"} {print}' "$amc" > "$out/35_92.amc"
 printf 'HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 3 Xposition Yposition Zposition\n\tEnd Site\n\t{\n\t\tOFFSET 0 1 0\n\t}\n}\nMOTION\nFrames: 2\nFrame Time: 0.01\n1 2 3\n1 2\n' > "$out/bad.bvh"
 printf 'keep me\n' > "$out/saved.bvh"
 printf '\x00\x01\x02binary' > "$out/garbage.amc"
+# A rig no built-in map fits (a pelvis and one thigh), and a map naming a joint it lacks.
+printf 'HIERARCHY\nROOT Pelvis\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n\tJOINT LeftThigh\n\t{\n\t\tOFFSET 1 -1 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 -4 0\n\t\t}\n\t}\n}\nMOTION\nFrames: 2\nFrame Time: 0.01\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n' > "$out/odd_rig.bvh"
+printf '# the pelvis\nroot Pelvis\nlfemur LeftUpperLeg\n' > "$out/odd_rig.map"
+# A rig with Mixamo's joint names (prefix mixamorig:).
+python3 "$(dirname "$0")/mixamo_rig.py" "$out/mixamo_rest.bvh"

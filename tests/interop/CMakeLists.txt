@@ -9,6 +9,10 @@ if(BLENDER_EXECUTABLE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender_interop.sh $<TARGET_FILE:motiongen>
                    $<TARGET_FILE:blender_check> ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender_work)
   set_tests_properties(interop.blender_bvh PROPERTIES LABELS "interop" TIMEOUT 300)
+  add_test(NAME interop.rig_in_rig_out
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rig_interop.sh $<TARGET_FILE:motiongen> ${MOTIONGEN_DATA_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/rig_work)
+  set_tests_properties(interop.rig_in_rig_out PROPERTIES LABELS "interop" TIMEOUT 300)
 else()
   message(WARNING "blender not found: the interop test is not registered (run scripts/setup.sh)")
 endif()
