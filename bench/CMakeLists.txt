@@ -22,3 +22,8 @@ target_compile_definitions(generator_bench PRIVATE MOTIONGEN_BENCH_DIR="${CMAKE_
 add_executable(openset_probe openset_probe.cpp)
 target_link_libraries(openset_probe PRIVATE motiongen_discriminator motiongen_eval_cmu)
 target_compile_options(openset_probe PRIVATE ${MOTIONGEN_WARNINGS})
+
+add_executable(retarget_bench retarget_bench.cpp)
+target_link_libraries(retarget_bench PRIVATE motiongen_retarget)
+target_compile_options(retarget_bench PRIVATE ${MOTIONGEN_WARNINGS})
+target_compile_definitions(retarget_bench PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")

@@ -1,4 +1,11 @@
 find_package(GTest REQUIRED)
+
+# Sanitizer builds run several times slower: the long tests' time limits scale.
+if(MOTIONGEN_SANITIZE)
+  set(MOTIONGEN_TIMEOUT_SCALE 5)
+else()
+  set(MOTIONGEN_TIMEOUT_SCALE 1)
+endif()
 include(GoogleTest)
 
 # A small support library: access to the shared data (../shared/mocap).

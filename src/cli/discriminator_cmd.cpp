@@ -38,7 +38,9 @@ int run_train(const TrainArgs& a) {
   f.exclude_subjects = split_list(a.exclude);
   const std::string root = a.root.empty() ? m.root : a.root;
   if (stderr_is_terminal()) std::fprintf(stderr, "loading clips ...\n");
-  const auto clips = load_dataset(m, root, f);
+  f.with_bvh = true;  // rows of other rigs, carried onto the AMC rows' skeleton
+  auto clips = load_dataset(m, root, f);
+  retarget::onto_model(clips);
   std::vector<discriminator::TrainingClip> train;
   for (const auto& c : clips) train.push_back({c.row->path, c.row->subject, c.row->style, c.clip});
   discriminator::Settings s = a.settings;

@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "motiongen/mocap/amc.h"
+#include "motiongen/mocap/gait.h"
 #include "motiongen/mocap/io.h"
 #include "motiongen/mocap/motion_file.h"
 #include "motiongen/retarget/rig_map.h"
@@ -52,6 +53,9 @@ int run_info(const InfoArgs& a) {
   // The built-in skeleton map the joint names fit (null: none; an ASF's own bone names are "asf").
   std::string why;
   const std::optional<retarget::RigMap> rig = retarget::detect_map(sk, &why);
+  // An AMC has no rate in the file: say when its motion looks too fast for the one assumed.
+  const std::string rate_warning = extension_of(a.file) == "amc" ? frame_rate_warning(clip) : std::string();
+  if (!rate_warning.empty()) std::fprintf(stderr, "motiongen: warning: %s: %s\n", a.file.c_str(), rate_warning.c_str());
   if (a.json) {
     nlohmann::json j;
     j["file"] = a.file;
@@ -67,6 +71,7 @@ int run_info(const InfoArgs& a) {
     j["angle_unit"] = clip.angle_unit() == AngleUnit::degrees ? "deg" : "rad";
     j["length_unit"] = sk.units().length;
     j["rig"] = rig ? nlohmann::json(rig->name) : nlohmann::json(nullptr);
+    j["frame_rate_warning"] = rate_warning.empty() ? nlohmann::json(nullptr) : nlohmann::json(rate_warning);
     if (rig) {
       nlohmann::json m = nlohmann::json::object();
       for (const retarget::MapEntry& e : rig->entries) m[e.bone] = e.joint;

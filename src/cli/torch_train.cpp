@@ -9,6 +9,7 @@
 #include "motiongen/mocap/dataset.h"
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/manifest.h"
+#include "motiongen/retarget/rig_clip.h"
 
 namespace motiongen::cli {
 namespace {
@@ -65,8 +66,11 @@ int run_generator_train(const TrainArgs& a) {
   f.trials = split_list(a.trials);
   const std::string root = a.root.empty() ? m.root : a.root;
   std::vector<generator::TrainingClip> clips;
-  for (auto& c : load_dataset(m, root, f)) clips.push_back({trial_id(*c.row), std::move(c.clip)});
-  if (clips.empty()) throw Error("no AMC clip of style '" + a.style + "' matches", a.manifest);
+  f.with_bvh = true;  // rows of other rigs, carried onto the AMC rows' skeleton
+  std::vector<DatasetClip> rows = load_dataset(m, root, f);
+  retarget::onto_model(rows);
+  for (auto& c : rows) clips.push_back({trial_id(*c.row), std::move(c.clip)});
+  if (clips.empty()) throw Error("no AMC or BVH clip of style '" + a.style + "' matches", a.manifest);
   const generator::Settings s = train_settings(a);
   generator::keep_training_buffers_resident();
   generator::TrainReport rep;

@@ -23,6 +23,7 @@ namespace fs = std::filesystem;
 struct ViewArgs {
   std::vector<std::string> files, labels;
   std::string asf;
+  double input_fps = 0;
   int port = 8080;
 };
 
@@ -52,7 +53,8 @@ int run_view(const ViewArgs& a) {
   for (std::size_t k = 0; k < a.files.size(); ++k) {
     LoadOptions opt;
     if (!a.asf.empty()) opt.asf = a.asf;
-    const Clip clip = load_motion(a.files[k], opt);
+    if (a.input_fps > 0) opt.fps = a.input_fps;
+    const Clip clip = load_motion(a.files[k], opt);  // any rig: drawn as its own skeleton
     if (clip.frames() == 0) throw Error("no frames to play", a.files[k]);
     const JointPositions p = forward_kinematics(clip);
     std::vector<float> xyz;
@@ -100,8 +102,10 @@ int run_view(const ViewArgs& a) {
 void add_view(CLI::App& app, Registry& registry) {
   auto a = std::make_shared<ViewArgs>();
   CLI::App* v = app.add_subcommand("view", "Play clips as 3D skeletons side by side in the browser (127.0.0.1)");
-  v->add_option("FILE", a->files, "AMC or BVH clips")->required();
+  v->add_option("FILE", a->files, "AMC or BVH clips (a BVH of any rig is drawn as its own skeleton)")->required();
   v->add_option("--asf", a->asf, "skeleton for the AMC files");
+  v->add_option("--input-fps", a->input_fps, "frame rate of the AMC files (default: their '# fps' comment, else 120)")
+      ->check(CLI::PositiveNumber);
   v->add_option("--label", a->labels,
                 "label of each clip, in order (default: the style in FILE.json, else the file name)");
   v->add_option("--port", a->port, "port on 127.0.0.1 (default " + number_text(a->port) + "; 0: any free port)");

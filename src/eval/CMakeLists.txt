@@ -7,7 +7,7 @@ motiongen_library(motiongen_eval_cmu SOURCES cmu_mocap.cpp benchmark_model_setti
 motiongen_library(motiongen_eval
   SOURCES discriminator_eval.cpp discriminator_protocol.cpp svm_baseline.cpp plots.cpp report.cpp repair_baselines.cpp
   PUBLIC motiongen_discriminator motiongen_eval_cmu
-  PRIVATE nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
+  PRIVATE motiongen_retarget nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
 target_include_directories(motiongen_eval PRIVATE ${LIBSVM_INCLUDE})
 if(TARGET motiongen_generator)
   motiongen_library(motiongen_eval_generator

@@ -10,6 +10,7 @@
 #include "motiongen/eval/plots.h"
 #include "motiongen/mocap/dataset.h"
 #include "motiongen/mocap/io.h"
+#include "motiongen/retarget/rig_clip.h"
 
 namespace motiongen::eval {
 namespace {
@@ -56,8 +57,10 @@ DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest,
   // CMU: every clip is read once, then split into the known styles and the rest.
   if (dataset == Dataset::hdm05) filter.styles = styles;
   std::vector<DatasetClip> known, unknown;
-  for (auto& c : load_dataset(manifest, manifest.root, filter))
-    (contains(styles, c.row->style) ? known : unknown).push_back(std::move(c));
+  filter.with_bvh = true;  // rows of other rigs, carried onto the AMC rows' skeleton
+  std::vector<DatasetClip> all = load_dataset(manifest, manifest.root, filter);
+  retarget::onto_model(all);
+  for (auto& c : all) (contains(styles, c.row->style) ? known : unknown).push_back(std::move(c));
   const std::vector<Split> splits = dataset == Dataset::cmu
                                         ? random_splits(known, styles, settings.repeats, settings.seed)
                                         : leave_one_subject_out(known, hdm05_actors());

@@ -7,6 +7,7 @@
 
 #include "motiongen/mocap/amc.h"
 #include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/bvh.h"
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/io.h"
 
@@ -41,12 +42,17 @@ std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::strin
   std::map<std::string, std::shared_ptr<const Skeleton>> skeletons;
   std::vector<DatasetClip> out;
   for (const ManifestRow& row : manifest.rows) {
-    if (extension_of(row.path) != "amc") continue;
+    const std::string ext = extension_of(row.path);
+    if (ext != "amc" && !(filter.with_bvh && ext == "bvh")) continue;
     if (!filter.dataset.empty() && lower(row.dataset) != lower(filter.dataset)) continue;
     if (!filter.styles.empty() && !contains(filter.styles, row.style)) continue;
     if (!filter.subjects.empty() && !contains(filter.subjects, row.subject)) continue;
     if (contains(filter.exclude_subjects, row.subject)) continue;
     if (!filter.trials.empty() && !contains(filter.trials, trial_id(row))) continue;
+    if (ext == "bvh") {
+      out.push_back({&row, load_bvh(root + "/" + row.path)});
+      continue;
+    }
     if (row.skeleton.empty()) throw Error("manifest row has no skeleton column", row.path);
     auto& sk = skeletons[row.skeleton];
     if (!sk) sk = load_asf(root + "/" + row.skeleton);

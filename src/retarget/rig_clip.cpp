@@ -64,6 +64,22 @@ RigClip for_model(Clip clip, const std::string& file, std::shared_ptr<const Skel
   return out;
 }
 
+void onto_model(std::vector<DatasetClip>& clips, std::shared_ptr<const Skeleton> model, const RigOptions& options) {
+  if (!model)
+    for (const DatasetClip& c : clips)
+      if (c.clip.skeleton()->convention() == Convention::acclaim) {
+        model = c.clip.skeleton();
+        break;
+      }
+  for (DatasetClip& c : clips) {
+    if (model && has_model_channels(c.clip, *model)) continue;
+    if (c.clip.skeleton()->convention() == Convention::acclaim && !model) continue;
+    RigOptions o = options;
+    o.drop_rest_frame = true;
+    c.clip = for_model(std::move(c.clip), c.row ? c.row->path : std::string(), model, o).model;
+  }
+}
+
 Clip to_input_rig(const RigClip& input, const Clip& model_frames) {
   const double fps = input.rig.fps();
   const bool other_rate = std::abs(model_frames.fps() - fps) > 1e-6;

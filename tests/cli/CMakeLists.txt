@@ -137,11 +137,13 @@ cli_gen_test(repair_bad_frames 2 - "^motiongen: error: --frames takes A-B" -- ${
 # Getting the data, through the CLI, from a local server (no internet).
 # reproduce on the tiny config: report, figures, same numbers as the eval commands, reuse on re-run.
 add_test(NAME cli.reproduce_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reproduce_work)
-set_tests_properties(cli.reproduce_tiny PROPERTIES LABELS "cli" TIMEOUT 600)
+math(EXPR long_timeout "600 * ${MOTIONGEN_TIMEOUT_SCALE}")
+set_tests_properties(cli.reproduce_tiny PROPERTIES LABELS "cli" TIMEOUT ${long_timeout})
 # SIGKILL at random moments: no partial output at a final name, resume and reuse after it; one run per folder.
 foreach(crash generator reproduce reproduce_lock)
   add_test(NAME cli.crash_${crash} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crash_${crash}.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/crash_${crash}_work)
-  set_tests_properties(cli.crash_${crash} PROPERTIES LABELS "cli" TIMEOUT 180)
+  math(EXPR crash_timeout "180 * ${MOTIONGEN_TIMEOUT_SCALE}")
+  set_tests_properties(cli.crash_${crash} PROPERTIES LABELS "cli" TIMEOUT ${crash_timeout})
 endforeach()
 add_test(NAME cli.data_fetch_cmu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fetch_work)
 set_tests_properties(cli.data_fetch_cmu PROPERTIES LABELS "cli" TIMEOUT 60)

@@ -16,6 +16,9 @@ struct DatasetFilter {
   std::vector<std::string> exclude_subjects;
   std::vector<std::string> trials;  // empty: every trial; else trial ids as trial_id() gives them
   std::string dataset;              // "" or e.g. "CMU", "HDM05" (case-insensitive)
+  // Also the BVH rows, as clips of their own rigs (retarget::onto_model
+  // carries them onto the ASF the AMC rows use).
+  bool with_bvh = false;
 };
 
 struct DatasetClip {
@@ -26,7 +29,8 @@ struct DatasetClip {
 // "<subject>_<trial>", e.g. "35_01": how trials are named on the command line.
 std::string trial_id(const ManifestRow& row);
 
-// Every AMC row matching the filter. Throws Error naming a file that fails.
+// Every AMC row (and BVH row, with_bvh) matching the filter. Throws Error
+// naming a file that fails.
 std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::string& root, const DatasetFilter& filter);
 
 // Splits "a,b,c" (empty parts dropped).

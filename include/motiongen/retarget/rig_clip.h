@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "motiongen/mocap/clip.h"
+#include "motiongen/mocap/dataset.h"
 #include "motiongen/retarget/retarget.h"
 
 namespace motiongen::retarget {
@@ -48,6 +49,13 @@ bool has_model_channels(const Clip& clip, const Skeleton& model);
 // file does not have the rig's channels.
 RigClip for_model(Clip clip, const std::string& file, std::shared_ptr<const Skeleton> model,
                   const RigOptions& options = {});
+
+// Carries every clip that lacks the model's channels (a BVH row of a
+// manifest, DatasetFilter::with_bvh) onto `model` (null: the skeleton of
+// the first clip that is an ASF's) through its rig's detected map, at its
+// own rate; the others are kept. Throws Error naming the file.
+void onto_model(std::vector<DatasetClip>& clips, std::shared_ptr<const Skeleton> model = nullptr,
+                const RigOptions& options = {});
 
 // New frames on the model's skeleton (any rate) as frames of the input's
 // rig at the input's rate, joints the model does not drive holding the
