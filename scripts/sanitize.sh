@@ -3,7 +3,7 @@
 # usage: scripts/sanitize.sh address|thread [--full]
 #   address  ASan + UBSan (GCC), every finding fatal. Default: built without
 #            libtorch in build-asan-core/, the tests of the parsers and the rest
-#            of mocap, DTW, features, the discriminator and the CLI (every
+#            of mocap, retargeting, DTW, features, the discriminator and the CLI (every
 #            command but the generator's). --full: every test, torch ones
 #            included, in build-asan/.
 #   thread   TSan (clang, libomp with its Archer tool), in build-tsan/:
@@ -38,8 +38,8 @@ case $mode in
       targets=(all)
       select=()
     else
-      targets=(motiongen mocap_tests dtw_tests features_tests discriminator_tests)
-      select=(-R '^(mocap|dtw|features|discriminator|cli)[.]')
+      targets=(motiongen mocap_tests retarget_tests dtw_tests features_tests discriminator_tests)
+      select=(-R '^(mocap|retarget|dtw|features|discriminator|cli)[.]')
     fi
     ;;
   thread)

@@ -237,3 +237,10 @@ set_tests_properties(cli.recognize_mixamo_walk PROPERTIES FIXTURES_REQUIRED "cli
 cli_cmu6_test(recognize_cmu_as_bvh 0 "^same style walk" EMPTY -- sh -c "${MG} retarget ${MOTIONGEN_DATA_DIR}/cmu/02/02_01.amc --to ${RIGS}/xia-rest.bvh -o ${FIX}/02_01_xia.bvh >/dev/null && ${MG} recognize ${FIX}/cmu6.disc ${MOTIONGEN_DATA_DIR}/cmu/02/02_01.amc --json > ${FIX}/amc.json && ${MG} recognize ${FIX}/cmu6.disc ${FIX}/02_01_xia.bvh --json > ${FIX}/bvh.json && python3 ${CMAKE_CURRENT_SOURCE_DIR}/same_recognition.py ${FIX}/amc.json ${FIX}/bvh.json 0.05")
 cli_test(recognize_rig_old_model 2 - "xia-rest\\.bvh: the model holds no skeleton.*--asf" --
          ${MG} recognize ${PROJECT_SOURCE_DIR}/tests/fixtures/models/disc_v2_57e4a95.disc ${RIGS}/xia-rest.bvh)
+# generate and repair on a rig's clip: the output in the rig.
+add_test(NAME cli.generate_rig_seed COMMAND ${EXPECT} 0 "\"frames_generated\":60.*\"frames_read\":327.*\"frames_written\":387.*\"rig\":\"cmu-bvh\"" EMPTY
+         -- ${MG} generate ${FIX}/walk.gen --seed-clip ${RIGS}/xia-neutral_01_000.bvh --frames 60 -o ${FIX}/xia_gen.bvh --json)
+set_tests_properties(cli.generate_rig_seed PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen" LABELS "cli")
+add_test(NAME cli.repair_rig COMMAND ${EXPECT} 0 "^frames: +327$" EMPTY
+         -- sh -c "${MG} repair ${FIX}/walk.gen ${RIGS}/xia-neutral_01_000.bvh --missing LeftArm,lradius --frames 100-120 -o ${FIX}/xia_rep.bvh >/dev/null && ${MG} info ${FIX}/xia_rep.bvh | grep '^frames:'")
+set_tests_properties(cli.repair_rig PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen" LABELS "cli")
