@@ -4,12 +4,13 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MOTIONGEN_FUZZ needs clang (CXX=clang++)")
 endif()
 set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
-foreach(lib motiongen_mocap motiongen_dtw motiongen_features motiongen_discriminator motiongen_generator_file)
+foreach(lib motiongen_mocap motiongen_retarget motiongen_dtw motiongen_features motiongen_discriminator motiongen_generator_file)
   target_compile_options(${lib} PRIVATE ${FUZZ_FLAGS})
 endforeach()
 # target:library
 foreach(pair fuzz_asf:motiongen_mocap fuzz_amc:motiongen_mocap fuzz_bvh:motiongen_mocap fuzz_manifest:motiongen_mocap
-             fuzz_discriminator_model:motiongen_discriminator fuzz_generator_model:motiongen_generator_file)
+             fuzz_discriminator_model:motiongen_discriminator fuzz_generator_model:motiongen_generator_file
+             fuzz_rig_map:motiongen_retarget)
   string(REPLACE ":" ";" pair ${pair})
   list(GET pair 0 target)
   list(GET pair 1 lib)

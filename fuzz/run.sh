@@ -13,12 +13,12 @@ secs=${1:-30}
 data=${2:-$root/../shared/mocap}
 build=${FUZZ_BUILD:-$root/build-fuzz}
 jobs=${JOBS:-2}
-targets=${TARGETS:-asf amc bvh manifest discriminator_model generator_model}
+targets=${TARGETS:-asf amc bvh manifest discriminator_model generator_model rig_map}
 CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DMOTIONGEN_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 ninja -C "$build" $(for t in $targets; do echo "fuzz_$t"; done) >/dev/null
 seeds=$build/seeds
 rm -rf "$seeds"
-for t in asf amc bvh manifest discriminator_model generator_model; do
+for t in asf amc bvh manifest discriminator_model generator_model rig_map; do
   mkdir -p "$seeds/$t"
   [ -d "$root/fuzz/corpus/$t" ] && cp "$root/fuzz/corpus/$t"/* "$seeds/$t/"
 done
