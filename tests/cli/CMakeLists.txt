@@ -244,3 +244,10 @@ set_tests_properties(cli.generate_rig_seed PROPERTIES FIXTURES_REQUIRED "cli_fix
 add_test(NAME cli.repair_rig COMMAND ${EXPECT} 0 "^frames: +327$" EMPTY
          -- sh -c "${MG} repair ${FIX}/walk.gen ${RIGS}/xia-neutral_01_000.bvh --missing LeftArm,lradius --frames 100-120 -o ${FIX}/xia_rep.bvh >/dev/null && ${MG} info ${FIX}/xia_rep.bvh | grep '^frames:'")
 set_tests_properties(cli.repair_rig PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen" LABELS "cli")
+# run on the PyMO walk (another rig) and on the 30-fps PFNN clip: continued in their own rigs and rates.
+add_test(NAME cli.run_pymo_in_its_rig COMMAND ${EXPECT} 0 "^23 joints, 1304 frames, 120 fps$" -
+         -- sh -c "rm -rf ${FIX}/rigbank && mkdir -p ${FIX}/rigbank && cp ${FIX}/walk.gen ${FIX}/rigbank/ && ${MG} run ${RIGS}/pymo-AV_8Walk_Meredith_HVHA_Rep1.bvh --discriminator ${FIX}/cmu6.disc --bank ${FIX}/rigbank --frames 240 --style walk -o ${FIX}/pymo_cont.bvh >/dev/null && ${MG} info ${FIX}/pymo_cont.bvh --json | python3 -c \"import json,sys; j=json.load(sys.stdin); print(j['bones'], 'joints,', j['frames'], 'frames,', int(j['fps']), 'fps')\"")
+set_tests_properties(cli.run_pymo_in_its_rig PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen;cli_cmu6" LABELS "cli")
+add_test(NAME cli.run_pfnn_at_its_rate COMMAND ${EXPECT} 0 "\"fps\":30.0.*\"frames_generated\":60.*\"frames_read\":60.*\"frames_written\":120" -
+         -- sh -c "rm -rf ${FIX}/rigbank2 && mkdir -p ${FIX}/rigbank2 && cp ${FIX}/walk.gen ${FIX}/rigbank2/ && ${MG} run ${RIGS}/fairmotion-pfnn_hierarchy.bvh --discriminator ${FIX}/cmu6.disc --bank ${FIX}/rigbank2 --frames 60 --style walk -o ${FIX}/pfnn_cont.bvh --json")
+set_tests_properties(cli.run_pfnn_at_its_rate PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen;cli_cmu6" LABELS "cli")
