@@ -19,7 +19,7 @@ namespace {
 std::string rig_text(const char* const* names) {
   const int parent[] = {-1, 0, 1, 2, 0, 4, 5, 0, 7, 8, 7, 10, 7, 12};
   const char* offset[] = {"0 10 0", "1 -1 0", "0 -4 0", "0 -4 0", "-1 -1 0", "0 -4 0", "0 -4 0",
-                          "0 2 0",  "2 3 0",  "3 0 0",  "-2 3 0", "-3 0 0", "0 4 0"};
+                          "0 2 0",  "2 3 0",  "3 0 0",  "-2 3 0", "-3 0 0",  "0 4 0"};
   std::string out = "HIERARCHY\n";
   int depth[14] = {0};
   std::vector<int> open;
@@ -46,10 +46,10 @@ std::string rig_text(const char* const* names) {
   return out + "\n";
 }
 
-const char* const kRig[] = {"Hips",    "LeftUpLeg", "LeftLeg",      "LeftFoot",  "RightUpLeg", "RightLeg", "RightFoot",
-                            "Spine",   "LeftArm",   "LeftForeArm",  "RightArm",  "RightForeArm", "Head"};
-const char* const kAsf[] = {"root",    "lfemur",   "ltibia",   "lfoot",    "rfemur",  "rtibia", "rfoot",
-                            "thorax",  "lhumerus", "lradius",  "rhumerus", "rradius", "head"};
+const char* const kRig[] = {"Hips",  "LeftUpLeg", "LeftLeg",     "LeftFoot", "RightUpLeg",   "RightLeg", "RightFoot",
+                            "Spine", "LeftArm",   "LeftForeArm", "RightArm", "RightForeArm", "Head"};
+const char* const kAsf[] = {"root",   "lfemur",   "ltibia",  "lfoot",    "rfemur",  "rtibia", "rfoot",
+                            "thorax", "lhumerus", "lradius", "rhumerus", "rradius", "head"};
 
 }  // namespace
 
