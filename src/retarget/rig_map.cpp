@@ -2,6 +2,8 @@
 #include "motiongen/retarget/rig_map.h"
 
 #include <algorithm>
+#include <cctype>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "motiongen/mocap/error.h"
@@ -96,14 +98,20 @@ const std::vector<Builtin>& builtins() {
   return maps;
 }
 
-// `rig` joint names with `prefix` removed; false if some joint lacks it.
-bool strip_prefix(const Skeleton& rig, const std::string& prefix, std::unordered_set<std::string>* names) {
-  names->clear();
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// The rig's joints by their name without `prefix` (where they have it),
+// lower-cased: the names a map's joints are looked up by.
+std::unordered_map<std::string, std::string> joints_by_name(const Skeleton& rig, const std::string& prefix) {
+  std::unordered_map<std::string, std::string> names;
   for (const Bone& b : rig.bones()) {
-    if (b.name.compare(0, prefix.size(), prefix) != 0) return false;
-    names->insert(b.name.substr(prefix.size()));
+    const bool has = !prefix.empty() && b.name.compare(0, prefix.size(), prefix) == 0;
+    names.emplace(lower(has ? b.name.substr(prefix.size()) : b.name), b.name);
   }
-  return true;
+  return names;
 }
 
 }  // namespace
@@ -134,24 +142,25 @@ std::optional<RigMap> detect_map(const Skeleton& rig, std::string* why) {
   std::size_t best_count = 0;
   std::vector<std::string> closest_missing;
   std::string closest_name;
-  std::unordered_set<std::string> names;
-  const std::string& root_name = rig.bones().empty() ? std::string() : rig.bone(0).name;
   for (const Builtin& b : builtins()) {
-    const std::string& map_root = *b.map.joint_for("root");
-    // The prefix every joint carries (Mixamo's "mixamorig:"), read off the root.
+    // A prefix on the joints (Mixamo's "mixamorig:"), read off the joint
+    // named as the map's root ("mixamorig:Hips"; the rig's root may be
+    // another joint above it). Names compare without case.
+    const std::string map_root = lower(*b.map.joint_for("root"));
     std::string prefix;
-    if (root_name.size() > map_root.size() &&
-        root_name.compare(root_name.size() - map_root.size(), map_root.size(), map_root) == 0)
-      prefix = root_name.substr(0, root_name.size() - map_root.size());
-    if (!strip_prefix(rig, prefix, &names)) {
-      prefix.clear();
-      strip_prefix(rig, prefix, &names);
+    for (const Bone& bone : rig.bones()) {
+      const std::string n = lower(bone.name);
+      if (n.size() > map_root.size() && n.compare(n.size() - map_root.size(), map_root.size(), map_root) == 0) {
+        prefix = bone.name.substr(0, n.size() - map_root.size());
+        break;
+      }
     }
+    const std::unordered_map<std::string, std::string> names = joints_by_name(rig, prefix);
     std::vector<std::string> missing;
     for (const std::string& bone : required_bones())
-      if (!names.count(*b.map.joint_for(bone))) missing.push_back(*b.map.joint_for(bone));
-    for (const std::string& s : b.signature)
-      if (!names.count(s)) missing.push_back(s);
+      if (!names.count(lower(*b.map.joint_for(bone)))) missing.push_back(*b.map.joint_for(bone));
+    for (const std::string& sig : b.signature)
+      if (!names.count(lower(sig))) missing.push_back(sig);
     if (!missing.empty()) {
       if (closest_name.empty() || missing.size() < closest_missing.size()) {  // ties: the earlier map
         closest_missing = missing;
@@ -162,7 +171,7 @@ std::optional<RigMap> detect_map(const Skeleton& rig, std::string* why) {
     RigMap m;
     m.name = b.map.name;
     for (const MapEntry& e : b.map.entries)
-      if (names.count(e.joint)) m.entries.push_back({e.bone, prefix + e.joint, 0});
+      if (const auto it = names.find(lower(e.joint)); it != names.end()) m.entries.push_back({e.bone, it->second, 0});
     if (!best || m.entries.size() > best_count) {
       best_count = m.entries.size();
       best = std::move(m);

@@ -110,6 +110,18 @@ TEST(Retarget, AMixamoRigKeepsEveryLimbsDirection) {
   EXPECT_LT(norm((pa.at(last, 0) - pa.at(0, 0)) - (pb.at(last, 0) - pb.at(0, 0))), 1e-2);
 }
 
+TEST(Retarget, ARigWhoseHipsAreBelowAnotherRootMovesTheSame) {
+  MOTIONGEN_REQUIRE_DATA();
+  const Clip clip = load_motion(test::data_path("cmu/35/35_01.amc"));
+  const Clip plain = parse_bvh(test_rigs::mixamo_bvh("", 1));
+  const Clip nested = parse_bvh(test_rigs::with_extra_root(test_rigs::mixamo_bvh("", 1)));
+  const Retargeter rp(clip.skeleton(), plain.skeleton(), *detect_map(*plain.skeleton()));
+  const Retargeter rn(clip.skeleton(), nested.skeleton(), *detect_map(*nested.skeleton()));
+  const Clip on_nested = rn.to_rig(clip);
+  EXPECT_EQ(on_nested.at(0, 0), 0.0f);  // the extra root stays where it was
+  EXPECT_LT(max_position_error(rp.to_model(rp.to_rig(clip)), rn.to_model(on_nested)), 1e-3);
+}
+
 TEST(Retarget, TheRigsUpAxisAndUnitsDoNotChangeTheResult) {
   MOTIONGEN_REQUIRE_DATA();
   const Clip clip = load_motion(test::data_path("cmu/35/35_01.amc"));

@@ -115,3 +115,26 @@ TEST(RigMap, MapTextParsesBackToTheSameMap) {
 
 }  // namespace
 }  // namespace motiongen::retarget
+
+namespace motiongen::retarget {
+namespace {
+
+TEST(RigMap, AMixamoRigUnderAnotherRootJointAndInOtherCaseIsDetected) {
+  // An exporter's extra root above the hips, and lower-case names.
+  std::string text = test_rigs::with_extra_root(test_rigs::mixamo_bvh("mixamorig:", 1));
+  for (const std::string joint : {"LeftUpLeg", "RightForeArm"}) {
+    const std::size_t at = text.find("mixamorig:" + joint);
+    for (std::size_t i = 0; i < joint.size(); ++i)
+      text[at + 10 + i] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[at + 10 + i])));
+  }
+  const Clip clip = parse_bvh(text);
+  ASSERT_EQ(clip.skeleton()->bone(0).name, "Armature");
+  const std::optional<RigMap> m = detect_map(*clip.skeleton());
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->name, "mixamo");
+  EXPECT_EQ(*m->joint_for("root"), "mixamorig:Hips");
+  EXPECT_EQ(*m->joint_for("lfemur"), "mixamorig:leftupleg");
+}
+
+}  // namespace
+}  // namespace motiongen::retarget

@@ -100,4 +100,21 @@ inline std::string mixamo_bvh(const std::string& prefix, int frames, const std::
   return rig_bvh(mixamo_joints(), prefix, frames, axes, scale);
 }
 
+// The rig under an extra root joint (an exporter's "Armature") with three
+// position channels, every frame's values shifted by three zeros.
+inline std::string with_extra_root(std::string text, const std::string& name = "Armature") {
+  const std::size_t root = text.find("ROOT ");
+  text.replace(root, 4, "JOINT");
+  text.insert(root, "ROOT " + name + "\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n");
+  text.insert(text.find("MOTION"), "}\n");
+  std::size_t row = text.find('\n', text.find("Frame Time:")) + 1;
+  while (row < text.size()) {
+    text.insert(row, "0 0 0 ");
+    row = text.find('\n', row);
+    if (row == std::string::npos) break;
+    ++row;
+  }
+  return text;
+}
+
 }  // namespace motiongen::test_rigs

@@ -53,8 +53,10 @@ const std::vector<std::string>& required_bones();
 const std::vector<RigMap>& builtin_maps();
 
 // The built-in map that fits the rig's joint names: every required bone's
-// joint present (a prefix such as `mixamorig:` is allowed, the same on every
-// joint); of several, the one placing the most bones. Entries whose joint
+// joint present, and the joints only that kind of rig has (names compare
+// without case; a prefix such as `mixamorig:`, read off the joint named as
+// the map's root, is allowed; the rig's root may be a joint above that
+// one); of several, the one placing the most bones. Entries whose joint
 // the rig lacks are dropped (a rig without fingers). std::nullopt when none
 // fits; `why` (optional) then names the closest map's first missing
 // required joints.
