@@ -113,9 +113,14 @@ int run_recognize(const RecognizeArgs& a) {
     for (const std::string& note : input.notes)
       std::fprintf(stderr, "motiongen: note: %s: %s\n", file.c_str(), note.c_str());
     const std::vector<std::string> unmapped = input.unmapped_bones();
-    const discriminator::Model seen =
-        unmapped.empty() ? discriminator::Model() : discriminator::without_bones(model, unmapped);
-    const discriminator::Model& use = unmapped.empty() ? model : seen;
+    const discriminator::Model seen = input.hidden_bones().empty()
+                                          ? discriminator::Model()
+                                          : discriminator::without_bones(model, unmapped, input.static_bones);
+    const discriminator::Model& use = input.hidden_bones().empty() ? model : seen;
+    std::vector<std::string> hidden;  // the bones whose crucial DOF did not vote
+    for (const std::string& j : model.crucial_joints)
+      if (std::find(use.crucial_joints.begin(), use.crucial_joints.end(), j) == use.crucial_joints.end())
+        hidden.push_back(j);
     const Clip& clip = input.model;
     const discriminator::Recognition r = discriminator::recognize(use, clip, a.threads);
     const bool accepted = r.accepted(rule);
@@ -156,6 +161,7 @@ int run_recognize(const RecognizeArgs& a) {
       j["windows"] = wins;
       j["rig"] = input.retargeter ? nlohmann::json(input.map_name()) : nlohmann::json(nullptr);
       j["unmapped_bones"] = unmapped;
+      j["static_bones"] = input.static_bones;
       j["frames_read"] = input.frames_read;
       j["frames_dropped"] = input.frames_dropped;
       std::cout << j.dump() << "\n";
@@ -164,10 +170,11 @@ int run_recognize(const RecognizeArgs& a) {
                   accepted ? best.c_str() : "not in the database", discriminator::rule_name(rule).c_str(), best.c_str(),
                   r.votes[static_cast<std::size_t>(r.style(rule))],
                   static_cast<int>(use.crucial_channels.size()) * r.windows, r.windows, r.windows == 1 ? "" : "s");
-      if (!unmapped.empty()) {
+      if (!hidden.empty()) {
         std::string list;
-        for (const std::string& b : unmapped) list += (list.empty() ? "" : " ") + b;
-        std::printf("  rig %s: not seen (left out of the vote): %s\n", input.map_name().c_str(), list.c_str());
+        for (const std::string& b : hidden) list += (list.empty() ? "" : " ") + b;
+        std::printf("  rig %s: crucial joints it does not show (left out of the vote): %s\n", input.map_name().c_str(),
+                    list.c_str());
       }
     }
   }

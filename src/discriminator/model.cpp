@@ -14,7 +14,16 @@ int Model::first_set(int style) const {
   return it == template_style.end() ? -1 : static_cast<int>(it - template_style.begin());
 }
 
-Model without_bones(const Model& model, const std::vector<std::string>& hidden) {
+Model without_bones(const Model& model, const std::vector<std::string>& hidden,
+                    const std::vector<std::string>& hidden_if_any_left) {
+  if (!hidden_if_any_left.empty()) {
+    std::vector<std::string> all = hidden;
+    all.insert(all.end(), hidden_if_any_left.begin(), hidden_if_any_left.end());
+    try {
+      return without_bones(model, all);
+    } catch (const Error&) {  // nothing would be left: vote on the static ones too
+    }
+  }
   const auto is_hidden = [&](const std::string& joint) {
     return std::find(hidden.begin(), hidden.end(), joint) != hidden.end();
   };

@@ -85,9 +85,10 @@ PipelineResult run_pipeline(const PipelineSettings& settings) {
   result.input = result.read.model;
   result.styles = disc.styles;
   result.rule = settings.rule;
-  const std::vector<std::string> unmapped = result.read.unmapped_bones();
-  result.recognition = discriminator::recognize(unmapped.empty() ? disc : discriminator::without_bones(disc, unmapped),
-                                                result.input, settings.threads);
+  const bool hidden = !result.read.hidden_bones().empty();
+  result.recognition = discriminator::recognize(
+      !hidden ? disc : discriminator::without_bones(disc, result.read.unmapped_bones(), result.read.static_bones),
+      result.input, settings.threads);
   result.accepted = result.recognition.accepted(settings.rule);
   result.nearest_style = disc.styles[static_cast<std::size_t>(result.recognition.style(settings.rule))];
   result.forced_style = settings.style;
@@ -116,6 +117,7 @@ std::string result_json(const PipelineResult& result, const std::string& output_
   out["votes"] = votes;
   out["rig"] = result.read.retargeter ? nlohmann::json(result.read.map_name()) : nlohmann::json(nullptr);
   out["unmapped_bones"] = result.read.unmapped_bones();
+  out["static_bones"] = result.read.static_bones;
   out["frames_read"] = result.read.frames_read;
   out["frames_dropped"] = result.read.frames_dropped;
   out["fps"] = result.input.fps();

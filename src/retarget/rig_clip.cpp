@@ -11,6 +11,12 @@ std::vector<std::string> RigClip::unmapped_bones() const {
   return retargeter ? retargeter->unmapped_bones() : std::vector<std::string>{};
 }
 
+std::vector<std::string> RigClip::hidden_bones() const {
+  std::vector<std::string> out = unmapped_bones();
+  out.insert(out.end(), static_bones.begin(), static_bones.end());
+  return out;
+}
+
 std::string RigClip::map_name() const { return retargeter ? retargeter->map().name : std::string(); }
 
 bool has_model_channels(const Clip& clip, const Skeleton& model) {
@@ -56,6 +62,21 @@ RigClip for_model(Clip clip, const std::string& file, std::shared_ptr<const Skel
     out.retargeter = std::make_shared<const Retargeter>(model, clip.skeleton(), std::move(map), settings);
     for (const std::string& n : out.retargeter->notes()) out.notes.push_back(n);
     out.model = out.retargeter->to_model(clip);
+    if (clip.frames() >= 2)
+      for (const MapEntry& e : out.retargeter->map().entries) {
+        const Bone& joint = clip.skeleton()->bone(clip.skeleton()->find_bone(e.joint));
+        const int b = model->find_bone(e.bone);
+        bool rotates = false, moves = false;
+        for (std::size_t d = 0; d < joint.dofs.size(); ++d) {
+          if (!is_rotation(joint.dofs[d])) continue;
+          rotates = true;
+          const int c = joint.first_channel + static_cast<int>(d);
+          for (int f = 1; f < clip.frames() && !moves; ++f) moves = clip.at(f, c) != clip.at(0, c);
+        }
+        bool model_rotates = false;
+        for (Dof d : model->bone(b).dofs) model_rotates = model_rotates || is_rotation(d);
+        if (rotates && !moves && model_rotates && b > 0) out.static_bones.push_back(e.bone);
+      }
     out.rig = std::move(clip);
   } catch (const Error& e) {
     if (!e.file().empty()) throw;

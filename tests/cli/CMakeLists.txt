@@ -225,7 +225,8 @@ function(cli_cmu6_test name)
   set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_cmu6" LABELS "cli")
 endfunction()
 # The model holds its training skeleton: the rigs need no --asf.
-cli_cmu6_test(recognize_xia_walk 0 "\"nearest_style\":\"walk\".*\"rig\":\"cmu-bvh\"" EMPTY
+# The Xia files hold no head, finger or thumb motion: those bones leave the vote (static_bones).
+cli_cmu6_test(recognize_xia_walk 0 "\"nearest_style\":\"(walk|slow walk)\".*\"rig\":\"cmu-bvh\".*\"static_bones\":..head.,.lfingers.,.lthumb.,.rfingers.,.rthumb..," EMPTY
               -- ${MG} recognize ${FIX}/cmu6.disc ${RIGS}/xia-neutral_01_000.bvh --json)
 cli_cmu6_test(recognize_xia_run 0 "\"style\":\"(run|run/jog)\"" EMPTY -- ${MG} recognize ${FIX}/cmu6.disc ${RIGS}/xia-angry_13_000.bvh --json)
 cli_cmu6_test(recognize_pymo_walk 0 "\"nearest_style\":\"(walk|slow walk)\".*\"rig\":\"pymo-23\".*\"unmapped_bones\":\\[\"lowerback\",\"thorax\",\"lowerneck\",\"upperneck\"\\]" EMPTY

@@ -69,8 +69,11 @@ struct Model {
 // leave the vote, and so do the hidden crucial joints; templates, distances
 // and the calibrated rule's limit are kept (its distances are means per
 // crucial DOF, so they stay comparable). Throws Error naming the hidden
-// bones when no crucial DOF is left.
-Model without_bones(const Model& model, const std::vector<std::string>& hidden);
+// bones when no crucial DOF is left. `hidden_if_any_left` (e.g. bones that
+// do not move in the clip) leave the vote too, unless that would leave no
+// crucial DOF.
+Model without_bones(const Model& model, const std::vector<std::string>& hidden,
+                    const std::vector<std::string>& hidden_if_any_left = {});
 
 // Feature clip of a raw clip as the model sees it (normalised); resampled to
 // the model's rate when it differs.

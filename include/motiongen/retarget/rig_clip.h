@@ -33,9 +33,15 @@ struct RigClip {
   int frames_read = 0;
   int frames_dropped = 0;
   std::vector<std::string> notes;  // what was done that the user should know
+  // Mapped model bones whose rig joints hold the same rotation on every
+  // frame (joints the capture did not track: fingers, a fixed head); the
+  // clip shows nothing of them.
+  std::vector<std::string> static_bones;
   // Model bones with DOF the rig does not show (empty for an AMC).
   std::vector<std::string> unmapped_bones() const;
   std::string map_name() const;  // "" for an AMC
+  // What recognition cannot see: the unmapped and the static bones.
+  std::vector<std::string> hidden_bones() const;
 };
 
 // Whether a clip already carries every channel of the model's skeleton by
