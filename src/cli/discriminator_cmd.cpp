@@ -113,16 +113,21 @@ int run_recognize(const RecognizeArgs& a) {
     for (const std::string& note : input.notes)
       std::fprintf(stderr, "motiongen: note: %s: %s\n", file.c_str(), note.c_str());
     const std::vector<std::string> unmapped = input.unmapped_bones();
-    const discriminator::Model seen = input.hidden_bones().empty()
-                                          ? discriminator::Model()
-                                          : discriminator::without_bones(model, unmapped, input.static_bones);
-    const discriminator::Model& use = input.hidden_bones().empty() ? model : seen;
+    discriminator::Model seen;
+    discriminator::Recognition r;
+    const bool hides = !input.hidden_bones().empty();
+    try {
+      if (hides) seen = discriminator::without_bones(model, unmapped, input.static_bones);
+      r = discriminator::recognize(hides ? seen : model, input.model, a.threads);
+    } catch (const Error& e) {
+      if (!e.file().empty()) throw;
+      throw Error(e.reason(), file);
+    }
+    const discriminator::Model& use = hides ? seen : model;
     std::vector<std::string> hidden;  // the bones whose crucial DOF did not vote
     for (const std::string& j : model.crucial_joints)
       if (std::find(use.crucial_joints.begin(), use.crucial_joints.end(), j) == use.crucial_joints.end())
         hidden.push_back(j);
-    const Clip& clip = input.model;
-    const discriminator::Recognition r = discriminator::recognize(use, clip, a.threads);
     const bool accepted = r.accepted(rule);
     const std::string best = model.styles[static_cast<std::size_t>(r.style(rule))];
     if (a.json) {

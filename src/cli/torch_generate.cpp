@@ -112,8 +112,10 @@ int run_generate(const GenerateArgs& a) {
 int run_repair(const RepairArgs& a) {
   check_motion_output(a.out);
   const generator::Model model = generator::Model::load(a.model);
-  const retarget::RigClip in =
-      pipeline::load_user_clip(a.in, a.asf, a.input.input_fps, rig_options(a.input), model.skeleton());
+  // The frames of the file as given: no leading rest frame is dropped (--frames counts the file's frames).
+  retarget::RigOptions rig = rig_options(a.input);
+  rig.drop_rest_frame = false;
+  const retarget::RigClip in = pipeline::load_user_clip(a.in, a.asf, a.input.input_fps, rig, model.skeleton());
   for (const std::string& note : in.notes)
     std::fprintf(stderr, "motiongen: note: %s: %s\n", a.in.c_str(), note.c_str());
   const Clip& clip = in.model;
@@ -151,14 +153,17 @@ int run_repair(const RepairArgs& a) {
       break;
   }
   if (in.retargeter && extension_of(a.out) == "bvh") {
-    // In the rig: the repaired frames carried back, every other frame as read.
-    Clip rig = in.rig;
-    for (int f = first - 1; f <= last - 1 && f < rig.frames(); ++f) {
-      const std::vector<float> hold(rig.row(f), rig.row(f) + rig.channels());
-      const Clip back = in.retargeter->to_rig(frame_range(out, f, 1), &hold);
-      std::copy(back.row(0), back.row(0) + back.channels(), rig.row(f));
+    // In the rig: the repaired frames carried back, each joint keeping what
+    // its frame as read held beyond the model (so joints the repair did not
+    // touch come back as they were); every other frame as read.
+    Clip out_rig = in.rig;
+    for (int f = first - 1; f <= last - 1 && f < out_rig.frames(); ++f) {
+      const std::vector<float> hold(in.rig.row(f), in.rig.row(f) + in.rig.channels());
+      const std::vector<float> hold_model(in.model.row(f), in.model.row(f) + in.model.channels());
+      const Clip back = in.retargeter->to_rig(frame_range(out, f, 1), &hold, &hold_model);
+      std::copy(back.row(0), back.row(0) + back.channels(), out_rig.row(f));
     }
-    write_file_atomic(a.out, write_bvh(rig));
+    write_file_atomic(a.out, write_bvh(out_rig));
   } else {
     write_motion(out, a.out, !in.retargeter);
   }

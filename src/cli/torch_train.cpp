@@ -1,5 +1,6 @@
 // `motiongen generator train` (torch module): a style's clips from the
 // manifest, the arch's preset with the options given, one model file.
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -69,7 +70,10 @@ int run_generator_train(const TrainArgs& a) {
   f.with_bvh = true;  // rows of other rigs, carried onto the AMC rows' skeleton
   std::vector<DatasetClip> rows = load_dataset(m, root, f);
   retarget::onto_model(rows);
-  for (auto& c : rows) clips.push_back({trial_id(*c.row), std::move(c.clip)});
+  for (auto& c : rows) {  // a rig's clip at another rate: resampled to the first clip's
+    if (std::abs(c.clip.fps() - rows.front().clip.fps()) > 1e-6) c.clip = resample(c.clip, rows.front().clip.fps());
+    clips.push_back({trial_id(*c.row), std::move(c.clip)});
+  }
   if (clips.empty()) throw Error("no AMC or BVH clip of style '" + a.style + "' matches", a.manifest);
   const generator::Settings s = train_settings(a);
   generator::keep_training_buffers_resident();

@@ -77,7 +77,8 @@ Gait estimate_gait(const Clip& clip) {
     path += std::hypot(d.x, d.z);
   }
   const double stride_length = path / (n / clip.fps()) / g.stride_hz;
-  if (std::sqrt(var / n) < 8.0 || stride_length < 0.5 * leg) {
+  const double degree = clip.angle_unit() == AngleUnit::radians ? deg2rad(1.0) : 1.0;
+  if (std::sqrt(var / n) < 8.0 * degree || stride_length < 0.5 * leg) {
     g.found = false;
     return g;
   }

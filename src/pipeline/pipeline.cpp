@@ -85,10 +85,15 @@ PipelineResult run_pipeline(const PipelineSettings& settings) {
   result.input = result.read.model;
   result.styles = disc.styles;
   result.rule = settings.rule;
-  const bool hidden = !result.read.hidden_bones().empty();
-  result.recognition = discriminator::recognize(
-      !hidden ? disc : discriminator::without_bones(disc, result.read.unmapped_bones(), result.read.static_bones),
-      result.input, settings.threads);
+  try {
+    const bool hides = !result.read.hidden_bones().empty();
+    result.recognition = discriminator::recognize(
+        !hides ? disc : discriminator::without_bones(disc, result.read.unmapped_bones(), result.read.static_bones),
+        result.input, settings.threads);
+  } catch (const Error& e) {
+    if (!e.file().empty()) throw;
+    throw Error(e.reason(), settings.clip);
+  }
   result.accepted = result.recognition.accepted(settings.rule);
   result.nearest_style = disc.styles[static_cast<std::size_t>(result.recognition.style(settings.rule))];
   result.forced_style = settings.style;

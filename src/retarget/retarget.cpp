@@ -58,6 +58,14 @@ Rest rest_pose(const Skeleton& sk, const SkeletonKin& kin, const std::vector<flo
       r.end[b] = bone.end_site ? r.start[b] + r.world[b] * *bone.end_site : r.start[b];
     }
   }
+  // A BVH joint whose End Site is at the joint (or that has none) ends at its
+  // first child joint (Mixamo's `HeadTop_End`, `LeftToe_End`).
+  if (!kin.acclaim)
+    for (std::size_t b = 0; b < n; ++b) {
+      const Bone& bone = sk.bone(static_cast<int>(b));
+      if (norm(r.end[b] - r.start[b]) == 0 && !bone.children.empty())
+        r.end[b] = r.start[static_cast<std::size_t>(bone.children.front())];
+    }
   return r;
 }
 
@@ -112,7 +120,10 @@ Retargeter::Retargeter(std::shared_ptr<const Skeleton> model, std::shared_ptr<co
     std::vector<std::string> missing;
     for (const std::string& bone : required_bones()) {
       const int b = ms.find_bone(bone);
-      if (b >= 0 && s.joint_of[static_cast<std::size_t>(b)] < 0) missing.push_back(bone);
+      if (b < 0)
+        throw Error("the model's skeleton has no bone " + text::quote(bone) +
+                    " (retargeting needs the root, legs, arms and head of an ASF named as CMU's)");
+      if (s.joint_of[static_cast<std::size_t>(b)] < 0) missing.push_back(bone);
     }
     if (!missing.empty()) {
       std::string list;
@@ -140,13 +151,28 @@ Retargeter::Retargeter(std::shared_ptr<const Skeleton> model, std::shared_ptr<co
     }
   }
   const int root_joint = s.joint_of[0];
+  {
+    bool moves = false;
+    for (int t : s.rk.bones[static_cast<std::size_t>(root_joint)].tchan) moves = moves || t >= 0;
+    if (!moves)
+      s.notes.push_back("the rig's root joint " + text::quote(rs.bone(root_joint).name) +
+                        " has no position channels: the root's translation is not carried");
+  }
   for (int x = root_joint; x >= 0; x = rs.bone(x).parent) s.root_chain.insert(s.root_chain.begin(), x);
   s.carrier_of.assign(static_cast<std::size_t>(rs.bone_count()), -1);
   for (int b = 0; b < ms.bone_count(); ++b) {
     const int j = s.joint_of[static_cast<std::size_t>(b)];
     if (j < 0) continue;
     int& c = s.carrier_of[static_cast<std::size_t>(j)];
-    if (c < 0 || s.mk.bones[static_cast<std::size_t>(b)].depth > s.mk.bones[static_cast<std::size_t>(c)].depth) c = b;
+    // The deepest bone on the joint that rotates (a bone without DOF only when none does).
+    const BoneKin& kb = s.mk.bones[static_cast<std::size_t>(b)];
+    if (c < 0) {
+      c = b;
+      continue;
+    }
+    const BoneKin& kc = s.mk.bones[static_cast<std::size_t>(c)];
+    if ((kb.rotations > 0 && kc.rotations == 0) || ((kb.rotations > 0) == (kc.rotations > 0) && kb.depth > kc.depth))
+      c = b;
   }
   for (int b = 1; b < ms.bone_count(); ++b)
     if (s.joint_of[static_cast<std::size_t>(b)] < 0 && s.mk.bones[static_cast<std::size_t>(b)].rotations > 0)

@@ -66,16 +66,15 @@ RigClip for_model(Clip clip, const std::string& file, std::shared_ptr<const Skel
       for (const MapEntry& e : out.retargeter->map().entries) {
         const Bone& joint = clip.skeleton()->bone(clip.skeleton()->find_bone(e.joint));
         const int b = model->find_bone(e.bone);
-        bool rotates = false, moves = false;
+        bool moves = false;  // a joint without rotation channels never moves
         for (std::size_t d = 0; d < joint.dofs.size(); ++d) {
           if (!is_rotation(joint.dofs[d])) continue;
-          rotates = true;
           const int c = joint.first_channel + static_cast<int>(d);
           for (int f = 1; f < clip.frames() && !moves; ++f) moves = clip.at(f, c) != clip.at(0, c);
         }
         bool model_rotates = false;
         for (Dof d : model->bone(b).dofs) model_rotates = model_rotates || is_rotation(d);
-        if (rotates && !moves && model_rotates && b > 0) out.static_bones.push_back(e.bone);
+        if (!moves && model_rotates && b > 0) out.static_bones.push_back(e.bone);
       }
     out.rig = std::move(clip);
   } catch (const Error& e) {
@@ -94,7 +93,9 @@ void onto_model(std::vector<DatasetClip>& clips, std::shared_ptr<const Skeleton>
       }
   for (DatasetClip& c : clips) {
     if (model && has_model_channels(c.clip, *model)) continue;
-    if (c.clip.skeleton()->convention() == Convention::acclaim && !model) continue;
+    if (!model)
+      throw Error("a manifest's BVH rows are carried onto the skeleton of its AMC rows, and it lists none of those",
+                  c.row ? c.row->path : std::string());
     RigOptions o = options;
     o.drop_rest_frame = true;
     c.clip = for_model(std::move(c.clip), c.row ? c.row->path : std::string(), model, o).model;

@@ -220,10 +220,27 @@ RigMap parse_map(const std::string& text_in, const std::string& path, const Skel
     if (tokens.size() != 2)
       throw Error("expected 'MODEL_BONE RIG_JOINT' (two names), found " + std::to_string(tokens.size()) + " fields",
                   path, line_no);
-    if (rig.find_bone(tokens[1]) < 0)
-      throw Error(
-          "the rig has no joint " + text::quote(tokens[1]) + " (for the model bone " + text::quote(tokens[0]) + ")",
-          path, line_no);
+    if (rig.find_bone(tokens[1]) < 0) {
+      // Else the one joint named so without case, or after a prefix ending in ':'
+      // (a map written for `Hips` fits a `mixamorig:Hips` rig).
+      const std::string want = lower(tokens[1]);
+      std::string found;
+      int matches = 0;
+      for (const Bone& b : rig.bones()) {
+        const std::string n = lower(b.name);
+        const bool after_prefix = n.size() > want.size() && n.compare(n.size() - want.size(), want.size(), want) == 0 &&
+                                  n[n.size() - want.size() - 1] == ':';
+        if (n == want || after_prefix) {
+          found = b.name;
+          ++matches;
+        }
+      }
+      if (matches != 1)
+        throw Error(
+            "the rig has no joint " + text::quote(tokens[1]) + " (for the model bone " + text::quote(tokens[0]) + ")",
+            path, line_no);
+      tokens[1] = found;
+    }
     if (!seen.insert(tokens[0]).second)
       throw Error("the model bone " + text::quote(tokens[0]) + " is mapped twice", path, line_no);
     m.entries.push_back({tokens[0], tokens[1], line_no});

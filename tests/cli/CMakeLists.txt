@@ -242,8 +242,8 @@ cli_test(recognize_rig_old_model 2 - "xia-rest\\.bvh: the model holds no skeleto
 add_test(NAME cli.generate_rig_seed COMMAND ${EXPECT} 0 "\"frames_generated\":60.*\"frames_read\":327.*\"frames_written\":387.*\"rig\":\"cmu-bvh\"" EMPTY
          -- ${MG} generate ${FIX}/walk.gen --seed-clip ${RIGS}/xia-neutral_01_000.bvh --frames 60 -o ${FIX}/xia_gen.bvh --json)
 set_tests_properties(cli.generate_rig_seed PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen" LABELS "cli")
-add_test(NAME cli.repair_rig COMMAND ${EXPECT} 0 "^frames: +327$" EMPTY
-         -- sh -c "${MG} repair ${FIX}/walk.gen ${RIGS}/xia-neutral_01_000.bvh --missing LeftArm,lradius --frames 100-120 -o ${FIX}/xia_rep.bvh >/dev/null && ${MG} info ${FIX}/xia_rep.bvh | grep '^frames:'")
+add_test(NAME cli.repair_rig COMMAND ${EXPECT} 0 "^outside the repair: equal" EMPTY
+         -- sh -c "${MG} repair ${FIX}/walk.gen ${RIGS}/xia-neutral_01_000.bvh --missing LeftArm,lradius --frames 100-120 -o ${FIX}/xia_rep.bvh >/dev/null && python3 ${CMAKE_CURRENT_SOURCE_DIR}/bvh_same_except.py ${RIGS}/xia-neutral_01_000.bvh ${FIX}/xia_rep.bvh 100-120 LeftArm,LeftForeArm 0.002")
 set_tests_properties(cli.repair_rig PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen" LABELS "cli")
 # run on the PyMO walk (another rig) and on the 30-fps PFNN clip: continued in their own rigs and rates.
 add_test(NAME cli.run_pymo_in_its_rig COMMAND ${EXPECT} 0 "^23 joints, 1304 frames, 120 fps$" -

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "motiongen/mocap/bvh.h"
+#include "motiongen/mocap/convert.h"
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/fk.h"
 #include "motiongen/mocap/motion_file.h"
@@ -215,6 +216,14 @@ TEST(Retarget, MapsThatDoNotFitTheModelAreErrors) {
             "'lradius'");
   EXPECT_NE(error_of("root Hips\nhead Head\n").find("places no rig joint for the model bones lfemur, ltibia"),
             std::string::npos);
+  // A model skeleton without the bones retargeting needs (here: a rig's own ASF).
+  try {
+    // (its bones are named after the joints: "root", "LeftUpLeg", ...; the map names CMU bones)
+    Retargeter(bvh_to_acclaim(rig).skeleton(), rig.skeleton(), parse_map(base, "m.map", *rig.skeleton()));
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "m.map:2: the model's skeleton has no bone 'lfemur'");
+  }
 }
 
 }  // namespace

@@ -138,3 +138,20 @@ TEST(RigMap, AMixamoRigUnderAnotherRootJointAndInOtherCaseIsDetected) {
 
 }  // namespace
 }  // namespace motiongen::retarget
+
+namespace motiongen::retarget {
+namespace {
+
+TEST(RigMap, AMapFileFindsJointsWithoutCaseOrPrefix) {
+  const Clip clip = parse_bvh(test_rigs::mixamo_bvh("mixamorig:", 1));
+  const RigMap m = parse_map("root hips\nlfemur LeftUpLeg\n", "m.map", *clip.skeleton());
+  EXPECT_EQ(m.entries[0].joint, "mixamorig:Hips");
+  EXPECT_EQ(m.entries[1].joint, "mixamorig:LeftUpLeg");
+  // The printed built-in map works on a prefixed rig as it is.
+  const RigMap printed = parse_map(map_text(builtin_maps()[1]), "mixamo.map", *clip.skeleton());
+  EXPECT_EQ(builtin_maps()[1].name, "mixamo");
+  EXPECT_EQ(printed.entries.size(), builtin_maps()[1].entries.size());
+}
+
+}  // namespace
+}  // namespace motiongen::retarget

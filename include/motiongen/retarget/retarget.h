@@ -82,10 +82,12 @@ class Retargeter {
   const std::vector<std::string>& unmapped_bones() const;
   // Rig joints with rotation channels no model bone is carried by.
   const std::vector<std::string>& ignored_joints() const;
-  int up_axis() const;              // the rig's: 0 x, 1 y, 2 z
-  double scale() const;             // rig length -> model length
-  double rig_leg_length() const;    // in rig units
-  std::string units_guess() const;  // "centimetres", "metres", "inches", "CMU ASF units" or "unknown"
+  int up_axis() const;            // the rig's: 0 x, 1 y, 2 z
+  double scale() const;           // rig length -> model length
+  double rig_leg_length() const;  // in rig units
+  // From the rig's leg length: "metres", "centimetres", "millimetres",
+  // "inches", "CMU ASF units (1/0.45 inch)" or "unknown".
+  std::string units_guess() const;
   // What the user should know (position channels below the root ignored, a
   // leg length that could not be measured, ...).
   const std::vector<std::string>& notes() const;

@@ -9,7 +9,8 @@
 //               joint per ASF bone;
 //  - "mixamo":  Mixamo's rig (`Hips`, `Spine`, `Spine1`, `Spine2`, `Neck`,
 //               `Head`, `LeftUpLeg`, ...), with or without a `mixamorig:`
-//               prefix (any prefix ending in ':' is recognised);
+//               prefix (detection reads any prefix off the joint named as
+//               the map's root; joints without it keep their names);
 //  - "pymo-23": the 23-joint rig of PyMO's demo data (`Hips`, `Spine`,
 //               `Head`, `LeftShoulder`, ..., `LeftHand_End`, ...).
 // Several model bones may share one rig joint (Mixamo's `LeftHand` carries
@@ -19,8 +20,11 @@
 // their DOF out, generation keeps them at rest.
 //
 // A map file (`--map FILE`) has one `MODEL_BONE RIG_JOINT` pair per line,
-// separated by white space; `#` starts a comment; a model bone listed twice
-// or a joint the rig does not have is an error naming FILE:LINE.
+// separated by white space; `#` starts a comment; a rig joint is found by
+// its exact name, else by the one name equal to it without case or after a
+// prefix ending in ':' (so `--print-map mixamo` fits a `mixamorig:` rig); a
+// model bone listed twice or a joint the rig does not have is an error
+// naming FILE:LINE.
 #pragma once
 
 #include <optional>
