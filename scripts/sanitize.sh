@@ -36,7 +36,9 @@ case $mode in
       -DMOTIONGEN_WITH_GENERATOR=$generator -DMOTIONGEN_BUILD_BENCH=OFF "${launcher[@]}" $data >/dev/null
     if [ "$full" = "--full" ]; then
       targets=(all)
-      select=()
+      # cli.reproduce_tiny, a whole reproduction (4 minutes in Release), takes
+      # over 50 minutes under ASan; each command it runs has tests of its own.
+      select=(-E '^cli[.]reproduce_tiny$')
     else
       targets=(motiongen mocap_tests retarget_tests dtw_tests features_tests discriminator_tests)
       select=(-R '^(mocap|retarget|dtw|features|discriminator|cli)[.]')
