@@ -5,22 +5,9 @@
 set -euo pipefail
 mg=$1 data=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-"$mg" view "$data/cmu/35/35_01.amc" "$data/cmu/09/09_01.amc" --label original --label "second clip" --port 0 >"$work/server.out" 2>&1 &
-server=$!
-trap 'kill $server 2>/dev/null || true' EXIT
-url=""
-for _ in $(seq 100); do
-  url=$(grep -o 'http://127.0.0.1:[0-9]*/' "$work/server.out" || true)
-  [ -n "$url" ] && break
-  sleep 0.1
-done
-[ -n "$url" ] || { echo "FAIL: the viewer did not start"; cat "$work/server.out"; exit 1; }
-dump() {
-  timeout 60 chromium --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update \
-    --disable-sync --no-first-run --disable-quic --user-data-dir="$work/profile-$1" --window-size=1000,700 \
-    --virtual-time-budget="$1" --dump-dom "$url" 2>/dev/null
-}
-late=$(dump 3000)
+here=$(cd "$(dirname "$0")" && pwd)
+late=$("$here/view_page.sh" "$mg" "$work" 3000 "$data/cmu/35/35_01.amc" "$data/cmu/09/09_01.amc" --label original \
+  --label "second clip")
 body=$(grep -o '<body[^>]*>' <<<"$late")
 echo "$body"
 grep -q 'data-clips="2"' <<<"$body" || { echo "FAIL: two clips expected"; exit 1; }

@@ -41,19 +41,7 @@ assert abs(b["fps"] - 120) < 0.5, b
 print("blender: %d bones named as the Xia rig's joints, %d frames at %g fps" % (b["bones"], b["frames"], b["fps"]))
 PY
 if command -v chromium >/dev/null; then
-  "$mg" view "$work/xia_cont.bvh" --label continued --port 0 >"$work/server.out" 2>&1 &
-  server=$!
-  trap 'kill $server 2>/dev/null || true' EXIT
-  url=""
-  for _ in $(seq 100); do
-    url=$(grep -o 'http://127.0.0.1:[0-9]*/' "$work/server.out" || true)
-    [ -n "$url" ] && break
-    sleep 0.1
-  done
-  [ -n "$url" ] || { echo "FAIL: the viewer did not start"; cat "$work/server.out"; exit 1; }
-  page=$(timeout 60 chromium --headless --no-sandbox --disable-gpu --disable-background-networking \
-    --disable-component-update --disable-sync --no-first-run --disable-quic --user-data-dir="$work/profile" \
-    --window-size=1000,700 --virtual-time-budget=3000 --dump-dom "$url" 2>/dev/null)
+  page=$("$here/../cli/view_page.sh" "$mg" "$work" 3000 "$work/xia_cont.bvh" --label continued)
   grep -q 'data-nonblank="true"' <<<"$page" || { echo "FAIL: the viewer's canvas is blank"; exit 1; }
   grep -q 'id="frame">frame [0-9]* / 567<' <<<"$page" || { echo "FAIL: the viewer's frame counter"; exit 1; }
   echo "viewer: draws the continued Xia walk (567 frames)"
