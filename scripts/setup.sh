@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   # libraries
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
-  libcpp-httplib-dev libssl-dev libtbb-dev libsvm-dev libtorch-dev libopenblas0-openmp
+  libcpp-httplib-dev libssl-dev libtbb-dev libsvm-dev libeigen3-dev libtorch-dev libopenblas0-openmp
   # fuzzing (libFuzzer), sanitizers (TSan with libomp)
   clang libclang-rt-14-dev libomp-14-dev
   # formatting rule (scripts/format.sh)

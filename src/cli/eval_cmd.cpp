@@ -19,6 +19,7 @@ struct EvalArgs {
   std::string manifest, dataset, out, method = "paper", features = "euler", short_crop = "auto",
                                       crucial_by = "training";
   eval::DiscriminatorProtocolSettings protocol;
+  bool auto_given = false, grid_flag_given = false;
 };
 
 int run_eval(EvalArgs& a) {
@@ -29,6 +30,7 @@ int run_eval(EvalArgs& a) {
   s.method = enum_from_name(template_methods(), a.method);
   s.features = features::kind_from_name(a.features);
   s.crucial_by = enum_from_name(crucial_rankings(), a.crucial_by);
+  if (a.grid_flag_given && !a.auto_given) a.protocol.auto_grid = "off";  // explicit settings fix them
   auto log = [](const std::string& msg) { std::fprintf(stderr, "%s\n", msg.c_str()); };
   const eval::DiscriminatorProtocolResult result = eval::run_discriminator_protocol(m, a.protocol, log);
   const bool figures = eval::write_discriminator_protocol(result, a.out);
@@ -113,6 +115,12 @@ void add_eval(CLI::App& app, Registry& registry) {
   ed->add_option("--out", a->out, "output folder")->required();
   eval::DiscriminatorProtocolSettings& protocol = a->protocol;
   discriminator::Settings& disc = protocol.discriminator;
+  ed->add_option("--auto", protocol.auto_grid,
+                 "full (default) or quick: choose every setting and the method inside each training split (nested); "
+                 "off: evaluate the settings given (implied by --template/--features/--templates/--window/--stride/"
+                 "--band/--root-motion/--short-crop)")
+      ->check(CLI::IsMember({"full", "quick", "off"}))
+      ->each([a](const std::string&) { a->auto_given = true; });
   ed->add_option("--seed", protocol.seed, "seed of the random splits (default " + number_text(protocol.seed) + ")");
   ed->add_option("--repeats", protocol.repeats,
                  "random splits for CMU (default " + number_text(protocol.repeats) + ")");
@@ -139,7 +147,12 @@ void add_eval(CLI::App& app, Registry& registry) {
       "--min-crucial", disc.min_crucial_joints,
       "joints taken when too few reach the threshold (default " + number_text(disc.min_crucial_joints) + ")");
   ed->add_option("--threads", disc.threads, "threads (default: all cores)");
-  registry.commands.emplace_back(ed, [a] { return run_eval(*a); });
+  registry.commands.emplace_back(ed, [a, ed] {
+    for (const char* fixed : {"--template", "--features", "--templates", "--window", "--stride", "--band",
+                              "--root-motion", "--short-crop"})
+      if (ed->count(fixed) > 0) a->grid_flag_given = true;
+    return run_eval(*a);
+  });
   auto g = std::make_shared<GenEvalArgs>();
   CLI::App* eg = group->add_subcommand("generator", "Rollout error of a generator model next to four baselines");
   eg->add_option("MODEL", g->model, "generator model")->required();

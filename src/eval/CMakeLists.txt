@@ -5,8 +5,8 @@ find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
 # (the torch module passes a model in as a predictor).
 motiongen_library(motiongen_eval_cmu SOURCES cmu_mocap.cpp benchmark_model_settings.cpp protocols.cpp PUBLIC motiongen_mocap PRIVATE nlohmann_json::nlohmann_json)
 motiongen_library(motiongen_eval
-  SOURCES discriminator_eval.cpp discriminator_protocol.cpp svm_baseline.cpp plots.cpp report.cpp repair_baselines.cpp
-  PUBLIC motiongen_discriminator motiongen_eval_cmu
+  SOURCES discriminator_eval.cpp discriminator_protocol.cpp nested_eval.cpp nested_report.cpp svm_baseline.cpp plots.cpp report.cpp repair_baselines.cpp
+  PUBLIC motiongen_discriminator motiongen_recognition motiongen_eval_cmu
   PRIVATE motiongen_retarget nlohmann_json::nlohmann_json ${LIBSVM_LIBRARY})
 target_include_directories(motiongen_eval PRIVATE ${LIBSVM_INCLUDE})
 if(TARGET motiongen_generator)

@@ -21,27 +21,42 @@ bool contains(const std::vector<std::string>& list, const std::string& item) {
   return std::find(list.begin(), list.end(), item) != list.end();
 }
 
+// The styles performed by enough subjects for leave-one-subject-out, their
+// clips and subjects; no styles when fewer than kCmuMinStylesForLoso qualify.
+struct LosoData {
+  std::vector<std::string> styles;
+  std::vector<DatasetClip> clips;
+  std::vector<Split> splits;
+};
+LosoData loso_data(const std::vector<DatasetClip>& known, const std::vector<std::string>& styles) {
+  std::map<std::string, std::set<std::string>> subjects_of;
+  for (const auto& c : known) subjects_of[c.row->style].insert(c.row->subject);
+  LosoData d;
+  for (const std::string& style : styles)
+    if (subjects_of[style].size() >= kCmuMinSubjectsForLoso) d.styles.push_back(style);
+  if (d.styles.size() < kCmuMinStylesForLoso) {
+    d.styles.clear();
+    return d;
+  }
+  std::set<std::string> subjects;
+  for (const auto& c : known)
+    if (contains(d.styles, c.row->style)) {
+      d.clips.push_back(c);
+      subjects.insert(c.row->subject);
+    }
+  d.splits = leave_one_subject_out(d.clips, {subjects.begin(), subjects.end()});
+  return d;
+}
+
 // Leave-one-subject-out on the known styles performed by enough subjects; none
 // when fewer than kCmuMinStylesForLoso styles qualify.
 std::optional<DiscriminatorReport> leave_one_subject_out_report(const std::vector<DatasetClip>& known,
                                                                 const std::vector<std::string>& styles,
                                                                 const discriminator::Settings& settings,
                                                                 const Log& log) {
-  std::map<std::string, std::set<std::string>> subjects_of;
-  for (const auto& c : known) subjects_of[c.row->style].insert(c.row->subject);
-  std::vector<std::string> multi;
-  for (const std::string& style : styles)
-    if (subjects_of[style].size() >= kCmuMinSubjectsForLoso) multi.push_back(style);
-  if (multi.size() < kCmuMinStylesForLoso) return std::nullopt;
-  std::vector<DatasetClip> subset;
-  std::set<std::string> subjects;
-  for (const auto& c : known)
-    if (contains(multi, c.row->style)) {
-      subset.push_back(c);
-      subjects.insert(c.row->subject);
-    }
-  const auto splits = leave_one_subject_out(subset, {subjects.begin(), subjects.end()});
-  DiscriminatorReport loso = evaluate_discriminator(subset, {}, multi, splits, settings, log);
+  const LosoData d = loso_data(known, styles);
+  if (d.styles.empty()) return std::nullopt;
+  DiscriminatorReport loso = evaluate_discriminator(d.clips, {}, d.styles, d.splits, settings, log);
   loso.dataset = dataset_name(Dataset::cmu);
   return loso;
 }
@@ -66,6 +81,28 @@ DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest,
                                         : leave_one_subject_out(known, hdm05_actors());
   DiscriminatorProtocolResult result;
   DiscriminatorReport& report = result.report;
+  report.dataset = dataset_name(dataset);
+  report.styles = styles;
+  if (settings.auto_grid != "off") {
+    NestedSettings ns;
+    ns.grid = settings.auto_grid;
+    ns.base = settings.discriminator;
+    ns.threads = settings.discriminator.threads;
+    ns.target_false_reject = settings.discriminator.target_false_reject;
+    ns.seed = settings.seed;
+    result.nested = evaluate_nested(known, unknown, styles, splits, ns, log);
+    result.nested->dataset = dataset_name(dataset);
+    if (dataset == Dataset::hdm05) nested_open_set(known, styles, hdm05_actors(), ns, *result.nested, log);
+    if (dataset == Dataset::cmu) {
+      const LosoData d = loso_data(known, styles);
+      if (!d.styles.empty()) {
+        if (log) log("leave one subject out (" + std::to_string(d.splits.size()) + " subjects)");
+        result.nested_leave_one_subject_out = evaluate_nested(d.clips, {}, d.styles, d.splits, ns, log);
+        result.nested_leave_one_subject_out->dataset = dataset_name(dataset);
+      }
+    }
+    return result;
+  }
   report = evaluate_discriminator(known, unknown, styles, splits, settings.discriminator, log);
   report.dataset = dataset_name(dataset);
   if (dataset == Dataset::hdm05)
@@ -82,6 +119,16 @@ DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest,
 }
 
 std::string DiscriminatorProtocolResult::summary_json() const {
+  if (nested) {
+    nlohmann::json summary;
+    summary["dataset"] = report.dataset;
+    summary["styles"] = report.styles;
+    summary["what_the_splits_measure"] = what_the_splits_measure(dataset_from_name(report.dataset));
+    summary["nested"] = nlohmann::json::parse(nested_json(*nested));
+    if (nested_leave_one_subject_out)
+      summary["nested_leave_one_subject_out"] = nlohmann::json::parse(nested_json(*nested_leave_one_subject_out));
+    return summary.dump(2) + "\n";
+  }
   nlohmann::json summary = nlohmann::json::parse(report_json(report));
   summary["what_the_splits_measure"] = what_the_splits_measure(dataset_from_name(report.dataset));
   if (leave_one_subject_out)
@@ -134,7 +181,43 @@ std::string crucial_joints_csv(const discriminator::Model& model) {
   return table;
 }
 
+namespace {
+
+// The nested protocol's files: summary.json, the candidate tables and each
+// method's confusion matrix.
+bool write_nested(const DiscriminatorProtocolResult& result, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir + "/summary.json", result.summary_json());
+  bool figures = true;
+  auto write = [&](const NestedReport& r, const std::string& suffix) {
+    write_file_atomic(dir + "/candidates" + suffix + ".csv", nested_candidates_csv(r));
+    std::vector<std::string> columns = r.styles;
+    columns.push_back("rejected");
+    for (const NestedMethod& m : r.methods) {
+      std::string csv = "true\\recognised";
+      for (const std::string& c : r.styles) csv += "," + csv_cell(c);
+      csv += ",rejected\n";
+      for (std::size_t s = 0; s < r.styles.size(); ++s) {
+        csv += csv_cell(r.styles[s]);
+        for (int v : m.confusion[s]) csv += "," + std::to_string(v);
+        csv += "\n";
+      }
+      const std::string base = dir + "/confusion_" + m.name + suffix;
+      write_file_atomic(base + ".csv", csv);
+      figures = plot_confusion(base + ".png", r.styles, columns, m.confusion,
+                               r.dataset + suffix + ": " + m.name + " (rows sum to 1)") &&
+                figures;
+    }
+  };
+  write(*result.nested, "");
+  if (result.nested_leave_one_subject_out) write(*result.nested_leave_one_subject_out, "_loso");
+  return figures;
+}
+
+}  // namespace
+
 bool write_discriminator_protocol(const DiscriminatorProtocolResult& result, const std::string& dir) {
+  if (result.nested) return write_nested(result, dir);
   const DiscriminatorReport& report = result.report;
   std::filesystem::create_directories(dir);
   write_file_atomic(dir + "/summary.json", result.summary_json());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "motiongen/eval/discriminator_eval.h"
+#include "motiongen/eval/nested_eval.h"
 #include "motiongen/eval/protocols.h"
 #include "motiongen/mocap/manifest.h"
 
@@ -17,6 +18,12 @@ struct DiscriminatorProtocolSettings {
   int repeats = kCmuRandomSplits;  // CMU: random splits by trial
   unsigned seed = 1;               // ... and their seed
   discriminator::Settings discriminator;
+  // "full" or "quick" (recognition::named_grid): the nested protocol, every
+  // setting and the method chosen inside each outer training split, with
+  // `discriminator` as the base of what the grid does not vary; "off": the
+  // protocol for `discriminator` as given (its figures are only as honest as
+  // the way the settings were picked).
+  std::string auto_grid = "full";
 };
 
 struct DiscriminatorProtocolResult {
@@ -25,6 +32,10 @@ struct DiscriminatorProtocolResult {
   DiscriminatorReport report;
   // CMU: leave-one-subject-out on the styles with two or more subjects.
   std::optional<DiscriminatorReport> leave_one_subject_out;
+  // The nested protocol (auto_grid != "off"; `report` is then left empty):
+  // the main splits (HDM05 with the open-set runs) and CMU's
+  // leave-one-subject-out.
+  std::optional<NestedReport> nested, nested_leave_one_subject_out;
   std::string summary_json() const;  // summary.json (2-space indented, with a final newline)
 };
 
