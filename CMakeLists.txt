@@ -92,6 +92,7 @@ if(MOTIONGEN_WITH_DATA)
   add_subdirectory(src/data)
 endif()
 if(MOTIONGEN_WITH_EVAL)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   add_subdirectory(src/recognition)  # methods beside the voter, one rejection rule, model selection
   add_subdirectory(src/eval)
 endif()

@@ -109,7 +109,8 @@ NestedReport evaluate_nested(const std::vector<DatasetClip>& known, const std::v
   const int S = static_cast<int>(styles.size());
   std::map<std::string, int> sidx;
   for (int i = 0; i < S; ++i) sidx[styles[static_cast<std::size_t>(i)]] = i;
-  const std::vector<recognition::MethodSpec> grid = recognition::named_grid(settings.grid, settings.base);
+  const std::vector<recognition::MethodSpec> grid =
+      settings.candidates.empty() ? recognition::named_grid(settings.grid, settings.base) : settings.candidates;
   for (const auto& g : grid) rep.grid.push_back(g.label());
   auto new_method = [&](const std::string& name) {
     NestedMethod m;
@@ -121,7 +122,7 @@ NestedReport evaluate_nested(const std::vector<DatasetClip>& known, const std::v
   for (MethodKind k : kinds())
     if (std::any_of(grid.begin(), grid.end(), [&](const auto& g) { return g.kind == k; }))
       rep.methods.push_back(new_method(recognition::method_kind_name(k)));
-  rep.methods.push_back(new_method("svm"));
+  if (settings.svm_baseline) rep.methods.push_back(new_method("svm"));
   for (const Split& sp : splits) {
     const std::vector<discriminator::TrainingClip> train = training_clips(known, sp.train);
     const std::vector<std::string> present = present_styles(train, styles);
@@ -141,7 +142,8 @@ NestedReport evaluate_nested(const std::vector<DatasetClip>& known, const std::v
         grid, train, present, folds, settings.target_false_reject, settings.threads,
         [&](const std::string& s) {
           if (log) log("  " + s);
-        });
+        },
+        settings.trainer);
     NestedFold nf;
     nf.split = sp.name;
     nf.inner_rule = folds.rule;
@@ -162,7 +164,7 @@ NestedReport evaluate_nested(const std::vector<DatasetClip>& known, const std::v
       if (idx < 0) continue;
       const recognition::CandidateScore& c = sel.candidates[static_cast<std::size_t>(idx)];
       const auto t1 = std::chrono::steady_clock::now();
-      const auto method = recognition::train_method(c.spec, train, present, settings.threads);
+      const auto method = recognition::train_with(settings.trainer, c.spec, train, present, settings.threads);
       m.train_seconds.push_back(seconds_since(t1));
       m.chosen.push_back(c.spec.label());
       const recognition::RejectionLimits limits =
@@ -175,7 +177,7 @@ NestedReport evaluate_nested(const std::vector<DatasetClip>& known, const std::v
         score_outer(*method, limits, known, test, unknown_here, sidx, S, a);
       }
     }
-    {  // RBF-SVM on the default features (closed set).
+    if (settings.svm_baseline) {  // RBF-SVM on the default features (closed set).
       NestedMethod& m = rep.methods.back();
       recognition::MethodSpec base;
       base.settings = settings.base;
@@ -241,8 +243,9 @@ void nested_open_set(const std::vector<DatasetClip>& known, const std::vector<st
     const std::vector<discriminator::TrainingClip> train = training_clips(known, tr);
     const recognition::InnerFolds folds = recognition::inner_folds(train, rest, settings.seed);
     const recognition::Selection sel =
-        recognition::select_method({spec}, train, rest, folds, settings.target_false_reject, settings.threads);
-    const auto method = recognition::train_method(sel.winner().spec, train, rest, settings.threads);
+        recognition::select_method({spec}, train, rest, folds, settings.target_false_reject, settings.threads, {},
+                                   settings.trainer);
+    const auto method = recognition::train_with(settings.trainer, sel.winner().spec, train, rest, settings.threads);
     NestedOpenSet run;
     run.left_out = left;
     run.held_out_subject = subject;

@@ -1,6 +1,5 @@
 # --- recognition: methods beside the paper's voter (k-NN DTW, MiniRocket), one
 # rejection rule for all, model selection by inner cross-validation ---
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 motiongen_library(motiongen_recognition
   SOURCES minirocket.cpp ridge.cpp method.cpp voter_method.cpp knn_dtw.cpp minirocket_method.cpp limits.cpp selection.cpp
   PUBLIC motiongen_discriminator

@@ -89,6 +89,12 @@ void summarise(CandidateScore& c, const std::vector<int>& truth, int styles, dou
 
 }  // namespace
 
+std::unique_ptr<Method> train_with(const Trainer& trainer, const MethodSpec& spec,
+                                   const std::vector<discriminator::TrainingClip>& clips,
+                                   const std::vector<std::string>& styles, int threads) {
+  return trainer ? trainer(spec, clips, styles, threads) : train_method(spec, clips, styles, threads);
+}
+
 int Selection::best_of(MethodKind kind) const {
   int best = -1;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -100,7 +106,7 @@ int Selection::best_of(MethodKind kind) const {
 
 Selection select_method(const std::vector<MethodSpec>& grid, const std::vector<discriminator::TrainingClip>& clips,
                         const std::vector<std::string>& styles, const InnerFolds& folds, double target_false_reject,
-                        int threads, const Progress& progress) {
+                        int threads, const Progress& progress, const Trainer& trainer) {
   if (grid.empty()) throw Error("no candidates to choose from");
   if (folds.folds.empty()) throw Error("no inner folds to choose settings on");
   Selection sel;
@@ -130,7 +136,7 @@ Selection select_method(const std::vector<MethodSpec>& grid, const std::vector<d
       for (const std::string& s : styles)
         if (std::any_of(train.begin(), train.end(), [&](const auto& t) { return t.style == s; })) present.push_back(s);
       if (present.size() < 2) continue;
-      const auto method = train_method(c.spec, train, present, threads);
+      const auto method = train_with(trainer, c.spec, train, present, threads);
       for (int v : fold.validation) {
         if (sel.truth[static_cast<std::size_t>(v)] < 0) continue;
         const Scores s = method->score(clips[static_cast<std::size_t>(v)].clip);

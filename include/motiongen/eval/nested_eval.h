@@ -21,6 +21,9 @@ struct NestedSettings {
   double target_false_reject = 0.05;
   int threads = 0;                   // <= 0: all cores
   unsigned seed = 1;                 // inner trial folds
+  std::vector<recognition::MethodSpec> candidates;  // non-empty: this grid instead of the named one
+  recognition::Trainer trainer;                     // empty: recognition::train_method
+  bool svm_baseline = true;                         // the RBF-SVM row
 };
 
 // One outer split's selection.

@@ -52,14 +52,19 @@ struct Selection {
 };
 
 using Progress = std::function<void(const std::string&)>;
+// How a candidate is trained (empty: train_method).
+using Trainer = std::function<std::unique_ptr<Method>(const MethodSpec&, const std::vector<discriminator::TrainingClip>&,
+                                                      const std::vector<std::string>&, int threads)>;
+std::unique_ptr<Method> train_with(const Trainer& trainer, const MethodSpec& spec,
+                                   const std::vector<discriminator::TrainingClip>& clips,
+                                   const std::vector<std::string>& styles, int threads);
 
 // An ensemble candidate without members stands for "the best voter with the
 // best candidate of another kind" (its out-of-fold scores are combined from
-// theirs; no training of its own). `score_only`: candidate indices to
-// evaluate (empty: all); the others keep no scores and cannot win.
+// theirs; no training of its own).
 Selection select_method(const std::vector<MethodSpec>& grid, const std::vector<discriminator::TrainingClip>& clips,
                         const std::vector<std::string>& styles, const InnerFolds& folds, double target_false_reject,
-                        int threads, const Progress& progress = {});
+                        int threads, const Progress& progress = {}, const Trainer& trainer = {});
 
 // The named grids: "full" (about 20 candidates over the kinds, features,
 // windows and bands) and "quick" (4: the default voter, MiniRocket, 1-NN-DTW

@@ -1,0 +1,65 @@
+// Every method trained on synthetic styles names new clips of them; scores
+// are deterministic; the ensemble's combination.
+#include "motiongen/recognition/method.h"
+
+#include <gtest/gtest.h>
+
+#include "discriminator/test_clips.h"
+
+namespace motiongen::recognition {
+namespace {
+
+TEST(Methods, EveryKindNamesNewClipsOfTwoSyntheticStyles) {
+  MOTIONGEN_REQUIRE_DATA();
+  const auto sk = discriminator::cmu_skeleton();
+  std::mt19937 rng(3);
+  const auto train = discriminator::slow_and_fast(sk, 4, rng);
+  const std::vector<std::string> styles{"slow", "fast"};
+  for (MethodKind kind : {MethodKind::paper, MethodKind::voter, MethodKind::knn_dtw, MethodKind::minirocket}) {
+    MethodSpec spec;
+    spec.kind = kind;
+    spec.settings.templates_per_style = 1;
+    spec.settings.calibration_folds = 2;
+    const auto m = train_method(spec, train, styles, 1);
+    ASSERT_EQ(m->styles(), styles);
+    for (int k = 0; k < 3; ++k) {
+      const Scores slow = m->score(discriminator::synthetic(sk, 120, 30, rng));
+      const Scores fast = m->score(discriminator::synthetic(sk, 40, 30, rng));
+      ASSERT_EQ(slow.score.size(), 2u);
+      EXPECT_EQ(slow.style, 0) << spec.label();
+      EXPECT_EQ(fast.style, 1) << spec.label();
+    }
+  }
+}
+
+TEST(Methods, MiniRocketIsDeterministicGivenItsSeed) {
+  MOTIONGEN_REQUIRE_DATA();
+  const auto sk = discriminator::cmu_skeleton();
+  std::mt19937 rng(4);
+  const auto train = discriminator::slow_and_fast(sk, 3, rng);
+  const Clip probe = discriminator::synthetic(sk, 80, 30, rng);
+  MethodSpec spec;
+  spec.kind = MethodKind::minirocket;
+  const Scores a = train_method(spec, train, {"slow", "fast"}, 2)->score(probe);
+  const Scores b = train_method(spec, train, {"slow", "fast"}, 1)->score(probe);
+  EXPECT_EQ(a.score, b.score);
+  spec.minirocket.seed = 9;
+  EXPECT_NE(train_method(spec, train, {"slow", "fast"}, 1)->score(probe).score, a.score);
+}
+
+TEST(Methods, EnsembleStandardisesEachMemberAcrossStyles) {
+  const Scores s = combine_scores({scores_from({0.0, 10.0, 20.0}), scores_from({3.0, 2.0, 1.0})});
+  EXPECT_NEAR(s.score[0], 0.0, 1e-12);
+  EXPECT_NEAR(s.score[2], 0.0, 1e-12);
+  EXPECT_NEAR(s.score[1], 0.0, 1e-12);
+  const Scores t = combine_scores({scores_from({0.0, 10.0, 20.0}), scores_from({1.0, 2.0, 30.0})});
+  EXPECT_EQ(t.style, 2);
+  MethodSpec lonely;
+  lonely.kind = MethodKind::ensemble;
+  EXPECT_THROW(lonely.validate(), std::exception);
+  EXPECT_EQ(method_kind_from_name("minirocket"), MethodKind::minirocket);
+  EXPECT_THROW(method_kind_from_name("svm2"), std::exception);
+}
+
+}  // namespace
+}  // namespace motiongen::recognition
