@@ -9,7 +9,7 @@ target_link_libraries(dtw_bench PRIVATE motiongen_dtw)
 target_compile_options(dtw_bench PRIVATE ${MOTIONGEN_WARNINGS})
 
 add_executable(recognize_bench recognize_bench.cpp)
-target_link_libraries(recognize_bench PRIVATE motiongen_discriminator motiongen_eval_cmu)
+target_link_libraries(recognize_bench PRIVATE motiongen_recognition motiongen_eval_cmu)
 target_compile_options(recognize_bench PRIVATE ${MOTIONGEN_WARNINGS})
 target_compile_definitions(recognize_bench PRIVATE MOTIONGEN_DATA_DIR="${MOTIONGEN_DATA_DIR}")
 

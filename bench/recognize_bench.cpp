@@ -1,7 +1,10 @@
 // Time to recognise one 480-frame clip against all templates of a CMU model
 // (6 styles), one thread: feature extraction, normalisation, windows and the
 // DTW votes, for the paper's configuration (1-s windows, one template per
-// style) and our default (2-s windows, template sets). Goal: <= 1 ms.
+// style) and our default (2-s windows, template sets). Goal: <= 1 ms. Then
+// one row per recognition method (recognition/method.h, Euler features,
+// 2-s windows): its training time on every CMU clip of the six styles and
+// the time to score the same clip. Goal for the method --auto picks: <= 5 ms.
 //
 // usage: recognize_bench [DATA_DIR] [--reps N] [--only CONFIG/FEATURES, e.g. default/euler]
 #include <chrono>
@@ -12,6 +15,7 @@
 #include "motiongen/eval/protocols.h"
 #include "motiongen/mocap/dataset.h"
 #include "motiongen/mocap/manifest.h"
+#include "motiongen/recognition/method.h"
 
 using namespace motiongen;
 
@@ -94,5 +98,41 @@ int main(int argc, char** argv) {
                     features, shortest_long->frames(), model.diagnostics.short_clips.c_str(), best_short * 1e3);
       }
     }
-  return 0;
+  // One row per method.
+  const Clip* longest = &clips[0].clip;
+  for (const auto& c : clips)
+    if (c.clip.frames() > longest->frames()) longest = &c.clip;
+  const Clip clip(longest->skeleton(), longest->channel_names(), longest->fps(),
+                  std::vector<float>(longest->row(0), longest->row(480)), longest->angle_unit());
+  using recognition::MethodKind;
+  long sink = 0;
+  for (MethodKind kind :
+       {MethodKind::paper, MethodKind::voter, MethodKind::knn_dtw, MethodKind::minirocket, MethodKind::ensemble}) {
+    const std::string name = recognition::method_kind_name(kind);
+    if (!only.empty() && only != "method/" + name) continue;
+    recognition::MethodSpec spec;
+    spec.kind = kind;
+    spec.settings.threads = 1;
+    if (kind == MethodKind::ensemble) {
+      recognition::MethodSpec a = spec, b = spec;
+      a.kind = MethodKind::voter;
+      b.kind = MethodKind::minirocket;
+      spec.members = {a, b};
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto method = recognition::train_method(spec, train, f.styles, 1);
+    const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double best = 1e30;
+    int named = 0;
+    const int method_reps = std::max(1, kind == MethodKind::knn_dtw ? reps / 20 : reps / 4);
+    for (int r = 0; r < method_reps; ++r) {
+      const auto t1 = std::chrono::steady_clock::now();
+      named += method->score(clip).style;
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+    }
+    std::printf("method %-10s %-55s: training %.2f s (%zu clips), 480-frame clip %.3f ms (best of %d, one thread)\n",
+                name.c_str(), spec.label().c_str(), train_s, train.size(), best * 1e3, method_reps);
+    sink += named;
+  }
+  return sink < 0;
 }

@@ -148,8 +148,8 @@ void add_eval(CLI::App& app, Registry& registry) {
       "joints taken when too few reach the threshold (default " + number_text(disc.min_crucial_joints) + ")");
   ed->add_option("--threads", disc.threads, "threads (default: all cores)");
   registry.commands.emplace_back(ed, [a, ed] {
-    for (const char* fixed : {"--template", "--features", "--templates", "--window", "--stride", "--band",
-                              "--root-motion", "--short-crop"})
+    for (const char* fixed :
+         {"--template", "--features", "--templates", "--window", "--stride", "--band", "--root-motion", "--short-crop"})
       if (ed->count(fixed) > 0) a->grid_flag_given = true;
     return run_eval(*a);
   });

@@ -72,8 +72,8 @@ void score_outer(const recognition::Method& method, const recognition::Rejection
     closed += named == truth ? 1 : 0;
     right += accepted && named == truth ? 1 : 0;
     rejected += accepted ? 0 : 1;
-    ++m.confusion[static_cast<std::size_t>(truth)][accepted ? static_cast<std::size_t>(named)
-                                                            : static_cast<std::size_t>(S)];
+    ++m.confusion[static_cast<std::size_t>(truth)]
+                 [accepted ? static_cast<std::size_t>(named) : static_cast<std::size_t>(S)];
   }
   int unknown_rejected = 0;
   for (const DatasetClip& u : unknown) {
@@ -242,9 +242,8 @@ void nested_open_set(const std::vector<DatasetClip>& known, const std::vector<st
       if (s != left) rest.push_back(s);
     const std::vector<discriminator::TrainingClip> train = training_clips(known, tr);
     const recognition::InnerFolds folds = recognition::inner_folds(train, rest, settings.seed);
-    const recognition::Selection sel =
-        recognition::select_method({spec}, train, rest, folds, settings.target_false_reject, settings.threads, {},
-                                   settings.trainer);
+    const recognition::Selection sel = recognition::select_method(
+        {spec}, train, rest, folds, settings.target_false_reject, settings.threads, {}, settings.trainer);
     const auto method = recognition::train_with(settings.trainer, sel.winner().spec, train, rest, settings.threads);
     NestedOpenSet run;
     run.left_out = left;

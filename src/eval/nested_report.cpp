@@ -56,9 +56,11 @@ std::string nested_json(const NestedReport& r) {
                    {"inner_named_right", f.inner_accuracy[i]},
                    {"inner_accepted_and_right", f.inner_accepted_right[i]},
                    {"inner_seconds", f.inner_seconds[i]}});
-    folds.push_back(
-        {{"split", f.split}, {"inner_folds", f.inner_rule}, {"chosen", f.chosen}, {"limits", f.limits_basis},
-         {"candidates", c}});
+    folds.push_back({{"split", f.split},
+                     {"inner_folds", f.inner_rule},
+                     {"chosen", f.chosen},
+                     {"limits", f.limits_basis},
+                     {"candidates", c}});
   }
   j["outer_splits"] = folds;
   nlohmann::json methods = nlohmann::json::array();
@@ -115,9 +117,8 @@ std::string nested_candidates_csv(const NestedReport& r) {
   o << "split,candidate,inner_named_right,inner_accepted_and_right,inner_seconds,chosen\n";
   for (const NestedFold& f : r.folds)
     for (std::size_t i = 0; i < f.labels.size(); ++i)
-      o << '"' << f.split << "\",\"" << f.labels[i] << "\"," << f.inner_accuracy[i] << ','
-        << f.inner_accepted_right[i] << ',' << f.inner_seconds[i] << ',' << (f.labels[i] == f.chosen ? 1 : 0)
-        << '\n';
+      o << '"' << f.split << "\",\"" << f.labels[i] << "\"," << f.inner_accuracy[i] << ',' << f.inner_accepted_right[i]
+        << ',' << f.inner_seconds[i] << ',' << (f.labels[i] == f.chosen ? 1 : 0) << '\n';
   return o.str();
 }
 

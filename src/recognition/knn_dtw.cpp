@@ -47,7 +47,8 @@ class KnnDtw : public Method {
       for (auto& d : per_style) d.clear();
       for (std::size_t r = 0; r < refs_.size(); ++r) {
         double sum = 0;
-        for (int c = 0; c < channels_; ++c) sum += out[r * static_cast<std::size_t>(channels_) + static_cast<std::size_t>(c)];
+        for (int c = 0; c < channels_; ++c)
+          sum += out[r * static_cast<std::size_t>(channels_) + static_cast<std::size_t>(c)];
         // Per DOF and per cell of the longer sequence: windows of any length compare.
         const double cells = static_cast<double>(channels_) * std::max(v.frames, ref_length_[r]);
         per_style[static_cast<std::size_t>(ref_style_[r])].push_back(sum / cells);

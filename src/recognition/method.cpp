@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "motiongen/mocap/convert.h"
 #include "motiongen/mocap/error.h"
 #include "recognition/methods.h"
 
@@ -45,9 +46,12 @@ std::string MethodSpec::label() const {
   o << " " << features::kind_name(settings.features) << " w" << settings.window << "/" << settings.stride;
   if (kind == MethodKind::paper || kind == MethodKind::voter)
     o << " " << discriminator::method_name(settings.method) << " x" << settings.templates_per_style;
-  if (kind != MethodKind::minirocket) o << " band " << (settings.full_band ? "full" : std::to_string(settings.band_radius));
+  if (kind != MethodKind::minirocket)
+    o << " band " << (settings.full_band ? "full" : std::to_string(settings.band_radius));
   if (kind == MethodKind::knn_dtw) o << " k" << k;
+  if (kind == MethodKind::minirocket && resample_frames > 0) o << " resampled " << resample_frames;
   if (settings.root_motion) o << " +root";
+  if (mirror) o << " +mirrored";
   if (settings.center) o << " centred";
   return o.str();
 }
@@ -55,6 +59,8 @@ std::string MethodSpec::label() const {
 void MethodSpec::validate() const {
   settings.validate();
   if (kind == MethodKind::knn_dtw && k < 1) throw Error("k-NN DTW needs k >= 1");
+  if (resample_frames < 0 || resample_frames == 1)
+    throw Error("MiniRocket resamples windows to 0 (off) or >= 2 frames");
   if (kind == MethodKind::minirocket) {
     minirocket.validate();
     ridge.validate();
@@ -112,6 +118,15 @@ class Ensemble : public Method {
 std::unique_ptr<Method> train_method(const MethodSpec& spec, const std::vector<discriminator::TrainingClip>& clips,
                                      const std::vector<std::string>& styles, int threads) {
   spec.validate();
+  if (spec.mirror && spec.kind != MethodKind::ensemble) {
+    std::vector<discriminator::TrainingClip> both = clips;
+    for (const auto& c : clips) both.push_back({c.id, c.subject, c.style, mirror_left_right(c.clip)});
+    MethodSpec plain = spec;
+    plain.mirror = false;
+    std::unique_ptr<Method> m = train_method(plain, both, styles, threads);
+    m->spec_ = spec;
+    return m;
+  }
   switch (spec.kind) {
     case MethodKind::paper:
     case MethodKind::voter:

@@ -13,11 +13,11 @@ std::unique_ptr<Method> train_voter(const MethodSpec& spec, const std::vector<di
                                     const std::vector<std::string>& styles, int threads);
 std::unique_ptr<Method> train_knn_dtw(const MethodSpec& spec, const std::vector<discriminator::TrainingClip>& clips,
                                       const std::vector<std::string>& styles, int threads);
-std::unique_ptr<Method> train_minirocket(const MethodSpec& spec,
-                                         const std::vector<discriminator::TrainingClip>& clips,
+std::unique_ptr<Method> train_minirocket(const MethodSpec& spec, const std::vector<discriminator::TrainingClip>& clips,
                                          const std::vector<std::string>& styles, int threads);
 
-// A window's values channel-major (channels x frames).
-void channel_major(const ClipView& v, std::vector<float>& out);
+// A window's values channel-major (channels x frames); with frames > 0
+// each channel resampled linearly to that many frames.
+void channel_major(const ClipView& v, std::vector<float>& out, int frames = 0);
 
 }  // namespace motiongen::recognition

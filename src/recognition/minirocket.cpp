@@ -191,8 +191,7 @@ void minirocket_transform(const MiniRocket& m, const SeriesView& x, float* out, 
   for (std::size_t di = 0; di < m.dilations.size(); ++di) {
     const int d = m.dilations[di];
     for (int k = 0; k < kMiniRocketKernels; ++k, ++pair) {
-      convolve(x, d, kernels[static_cast<std::size_t>(k)], m.channel_subsets[static_cast<std::size_t>(pair)], sum,
-               c);
+      convolve(x, d, kernels[static_cast<std::size_t>(k)], m.channel_subsets[static_cast<std::size_t>(pair)], sum, c);
       const auto [lo, hi] = ppv_range(x.length, static_cast<int>(di), k, d);
       const float inv = 1.0f / static_cast<float>(hi - lo);
       for (int f = 0; f < m.features_per_dilation[di]; ++f, ++feature) {

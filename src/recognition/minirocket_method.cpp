@@ -23,8 +23,9 @@ class MiniRocketMethod : public Method {
     std::vector<float> series, scratch, feat(static_cast<std::size_t>(transform_.feature_count()));
     std::vector<double> d(styles_.size()), sum(styles_.size(), 0.0);
     for (const ClipView& v : views) {
-      channel_major(v, series);
-      minirocket_transform(transform_, {series.data(), v.channels, v.frames}, feat.data(), scratch);
+      channel_major(v, series, spec_.resample_frames);
+      minirocket_transform(transform_, {series.data(), v.channels, static_cast<int>(series.size()) / v.channels},
+                           feat.data(), scratch);
       ridge_.decision(feat.data(), d.data());
       for (std::size_t s = 0; s < d.size(); ++s) sum[s] += d[s];
     }
@@ -40,8 +41,7 @@ class MiniRocketMethod : public Method {
 
 }  // namespace
 
-std::unique_ptr<Method> train_minirocket(const MethodSpec& spec,
-                                         const std::vector<discriminator::TrainingClip>& clips,
+std::unique_ptr<Method> train_minirocket(const MethodSpec& spec, const std::vector<discriminator::TrainingClip>& clips,
                                          const std::vector<std::string>& styles, int threads) {
   FeatureSet fs = training_feature_set(spec, clips, styles);
   std::vector<std::vector<float>> series;
@@ -49,7 +49,7 @@ std::unique_ptr<Method> train_minirocket(const MethodSpec& spec,
   for (std::size_t i = 0; i < fs.clips.size(); ++i)
     for (const ClipView& v : windows(fs.clips[i], spec.settings.window, spec.settings.stride)) {
       series.emplace_back();
-      channel_major(v, series.back());
+      channel_major(v, series.back(), spec.resample_frames);
       label.push_back(fs.style[i]);
       group.push_back(static_cast<int>(i));
     }

@@ -62,7 +62,8 @@ Standardised standardise(const std::vector<float>& x, int p, const std::vector<i
 
 Mat targets(const std::vector<int>& labels, const std::vector<int>& rows, int classes) {
   Mat y = Mat::Constant(static_cast<Eigen::Index>(rows.size()), classes, -1.0);
-  for (std::size_t i = 0; i < rows.size(); ++i) y(static_cast<Eigen::Index>(i), labels[static_cast<std::size_t>(rows[i])]) = 1.0;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    y(static_cast<Eigen::Index>(i), labels[static_cast<std::size_t>(rows[i])]) = 1.0;
   return y;
 }
 
@@ -141,7 +142,7 @@ RidgeClassifier fit_ridge_cv(const std::vector<float>& x, int n, int p, const st
               (x[static_cast<std::size_t>(va[i]) * static_cast<std::size_t>(p) + static_cast<std::size_t>(j)] -
                s.mean(j)) *
               s.inv_norm(j);
-      const Mat m = zv * s.z.transpose() * eig.eigenvectors();          // nv x ntr
+      const Mat m = zv * s.z.transpose() * eig.eigenvectors();               // nv x ntr
       const Mat b = eig.eigenvectors().transpose() * (y.rowwise() - ymean);  // ntr x classes
       for (std::size_t a = 0; a < A; ++a) {
         const Eigen::VectorXd inv = (eig.eigenvalues().array().max(0.0) + settings.alphas[a]).inverse();

@@ -26,8 +26,8 @@ InnerFolds inner_folds(const std::vector<discriminator::TrainingClip>& clips, co
   for (const std::string& s : styles) {
     const std::size_t n = of_style[s].size();
     if (n < 2)
-      throw Error("style '" + s + "' has " + std::to_string(n) +
-                  " training clip" + (n == 1 ? "" : "s") + ": choosing settings by cross-validation needs at least 2");
+      throw Error("style '" + s + "' has " + std::to_string(n) + " training clip" + (n == 1 ? "" : "s") +
+                  ": choosing settings by cross-validation needs at least 2");
     if (subjects_of[s].size() < 2) by_subject = false;
   }
   InnerFolds out;
@@ -50,7 +50,8 @@ InnerFolds inner_folds(const std::vector<discriminator::TrainingClip>& clips, co
     for (const std::string& s : styles) {
       std::vector<int> idx = of_style[s];
       std::shuffle(idx.begin(), idx.end(), rng);
-      for (std::size_t k = 0; k < idx.size(); ++k) fold_of[static_cast<std::size_t>(idx[k])] = static_cast<int>(k) % folds;
+      for (std::size_t k = 0; k < idx.size(); ++k)
+        fold_of[static_cast<std::size_t>(idx[k])] = static_cast<int>(k) % folds;
     }
     out.rule = "by trial (" + std::to_string(folds) + " folds; a style is performed by fewer than 2 subjects)";
   }
@@ -151,8 +152,8 @@ Selection select_method(const std::vector<MethodSpec>& grid, const std::vector<d
       std::ostringstream o;
       o.precision(3);
       o << "candidate " << g + 1 << "/" << grid.size() << " " << c.spec.label() << ": " << c.accuracy * 100
-        << " % named right, " << c.accepted_right * 100 << " % accepted and right (" << folds.folds.size()
-        << " folds, " << static_cast<int>(c.seconds) << " s)";
+        << " % named right, " << c.accepted_right * 100 << " % accepted and right (" << folds.folds.size() << " folds, "
+        << static_cast<int>(c.seconds) << " s)";
       progress(o.str());
     }
     sel.candidates.push_back(std::move(c));
@@ -256,12 +257,24 @@ std::vector<MethodSpec> named_grid(const std::string& name, const discriminator:
         g.push_back(v);
       }
   for (Kind f : {Kind::euler, Kind::expmap})
-    for (bool root : {false, true}) {
+    for (auto [root, frames] : {std::pair{false, 0}, std::pair{true, 0}, std::pair{false, 120}}) {
       MethodSpec v = spec(MethodKind::minirocket, base);
       v.settings.features = f;
       v.settings.window = 240;
       v.settings.stride = 120;
       v.settings.root_motion = root;
+      v.resample_frames = frames;
+      g.push_back(v);
+    }
+  // Each kind's default with mirrored copies of the training clips.
+  for (Kind f : {Kind::euler, Kind::expmap})
+    for (MethodKind k : {MethodKind::voter, MethodKind::knn_dtw, MethodKind::minirocket}) {
+      MethodSpec v = spec(k, base);
+      v.settings.features = f;
+      v.settings.window = 240;
+      v.settings.stride = 120;
+      v.settings.band_radius = 3;
+      v.mirror = true;
       g.push_back(v);
     }
   g.push_back(spec(MethodKind::ensemble, base));

@@ -56,11 +56,24 @@ FeatureSet training_feature_set(const MethodSpec& spec, const std::vector<discri
   return f;
 }
 
-void channel_major(const ClipView& v, std::vector<float>& out) {
-  const auto F = static_cast<std::size_t>(v.frames), C = static_cast<std::size_t>(v.channels);
+void channel_major(const ClipView& v, std::vector<float>& out, int frames) {
+  const auto C = static_cast<std::size_t>(v.channels);
+  if (frames <= 0 || v.frames < 2) {
+    const auto F = static_cast<std::size_t>(v.frames);
+    out.resize(F * C);
+    for (std::size_t t = 0; t < F; ++t)
+      for (std::size_t c = 0; c < C; ++c) out[c * F + t] = v.at(static_cast<int>(t), static_cast<int>(c));
+    return;
+  }
+  const auto F = static_cast<std::size_t>(frames);
   out.resize(F * C);
-  for (std::size_t t = 0; t < F; ++t)
-    for (std::size_t c = 0; c < C; ++c) out[c * F + t] = v.at(static_cast<int>(t), static_cast<int>(c));
+  for (std::size_t t = 0; t < F; ++t) {
+    const double pos = F > 1 ? static_cast<double>(t) * (v.frames - 1) / static_cast<double>(F - 1) : 0.0;
+    const int lo = std::min(static_cast<int>(pos), v.frames - 2);
+    const float w = static_cast<float>(pos - lo);
+    for (std::size_t c = 0; c < C; ++c)
+      out[c * F + t] = (1 - w) * v.at(lo, static_cast<int>(c)) + w * v.at(lo + 1, static_cast<int>(c));
+  }
 }
 
 }  // namespace motiongen::recognition

@@ -54,11 +54,13 @@ TEST(Nested, ARiggedCandidateThatWinsOnlyOnTheTestFoldIsNeverChosen) {
   }
   // The rigged kind, scored on the outer test clips, would have been perfect.
   const auto& methods = r.methods;
-  const auto rigged_row = std::find_if(methods.begin(), methods.end(), [](const auto& m) { return m.name == "minirocket"; });
+  const auto rigged_row =
+      std::find_if(methods.begin(), methods.end(), [](const auto& m) { return m.name == "minirocket"; });
   ASSERT_NE(rigged_row, methods.end());
   for (double a : rigged_row->closed_set) EXPECT_DOUBLE_EQ(a, 1.0);
   // "auto" reports the honest method's outer figures.
-  const auto honest_row = std::find_if(methods.begin(), methods.end(), [](const auto& m) { return m.name == "knn_dtw"; });
+  const auto honest_row =
+      std::find_if(methods.begin(), methods.end(), [](const auto& m) { return m.name == "knn_dtw"; });
   EXPECT_EQ(methods[0].name, "auto");
   EXPECT_EQ(methods[0].closed_set, honest_row->closed_set);
   for (double a : methods[0].closed_set) EXPECT_LT(a, 1.0);

@@ -69,8 +69,7 @@ TEST(MiniRocket, BiasesAndFeaturesMatchTheReference) {
     const int length = static_cast<int>(series->size() / 3);
     minirocket_transform(m, {series->data(), 3, length}, out.data(), scratch);
     const auto expected = g[key].get<std::vector<double>>();
-    for (std::size_t i = 0; i < expected.size(); ++i)
-      EXPECT_NEAR(out[i], expected[i], 1e-6) << key << " feature " << i;
+    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(out[i], expected[i], 1e-6) << key << " feature " << i;
   }
 }
 

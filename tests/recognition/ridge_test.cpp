@@ -29,8 +29,8 @@ Data make(int n, int p, unsigned seed, double noise) {
     d.labels.push_back(label);
     d.groups.push_back(i / 2);  // pairs of samples share a group
     for (int j = 0; j < p; ++j)
-      d.x.push_back(static_cast<float>(centre[static_cast<std::size_t>(label)][static_cast<std::size_t>(j)] +
-                                       noise * g(rng)));
+      d.x.push_back(
+          static_cast<float>(centre[static_cast<std::size_t>(label)][static_cast<std::size_t>(j)] + noise * g(rng)));
   }
   return d;
 }

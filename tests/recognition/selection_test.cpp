@@ -84,8 +84,8 @@ TEST(Selection, NamedGrids) {
       EXPECT_NO_THROW(m.validate());
     }
   }
-  for (MethodKind k : {MethodKind::paper, MethodKind::voter, MethodKind::knn_dtw, MethodKind::minirocket,
-                       MethodKind::ensemble})
+  for (MethodKind k :
+       {MethodKind::paper, MethodKind::voter, MethodKind::knn_dtw, MethodKind::minirocket, MethodKind::ensemble})
     EXPECT_TRUE(std::any_of(full.begin(), full.end(), [&](const auto& m) { return m.kind == k; }));
   EXPECT_THROW(named_grid("huge", base), std::exception);
 }

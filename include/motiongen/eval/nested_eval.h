@@ -16,11 +16,11 @@
 namespace motiongen::eval {
 
 struct NestedSettings {
-  std::string grid = "full";        // recognition::named_grid
-  discriminator::Settings base;      // what the grid does not vary
+  std::string grid = "full";     // recognition::named_grid
+  discriminator::Settings base;  // what the grid does not vary
   double target_false_reject = 0.05;
-  int threads = 0;                   // <= 0: all cores
-  unsigned seed = 1;                 // inner trial folds
+  int threads = 0;                                  // <= 0: all cores
+  unsigned seed = 1;                                // inner trial folds
   std::vector<recognition::MethodSpec> candidates;  // non-empty: this grid instead of the named one
   recognition::Trainer trainer;                     // empty: recognition::train_method
   bool svm_baseline = true;                         // the RBF-SVM row
@@ -32,18 +32,18 @@ struct NestedFold {
   std::string inner_rule;
   std::vector<std::string> labels;  // per candidate
   std::vector<double> inner_accuracy, inner_accepted_right, inner_seconds;
-  std::string chosen;                // the overall winner's label
+  std::string chosen;  // the overall winner's label
   std::vector<std::string> limits_basis;
 };
 
 struct NestedMethod {
-  std::string name;                 // "auto", "paper", "voter", "knn_dtw", "minirocket", "ensemble", "svm"
-  std::vector<std::string> chosen;  // per split: the candidate's label
-  std::vector<double> accuracy;     // per split: accepted with the right style / known test clips
-  std::vector<double> closed_set;   // per split: named right, rejection ignored
-  std::vector<double> false_reject;    // per split: known test clips rejected
-  std::vector<double> unknown_reject;  // per split (unknown clips only): rejected at the limits used
-  std::vector<double> auroc;           // per split (unknown clips only): known vs unknown by margin
+  std::string name;                         // "auto", "paper", "voter", "knn_dtw", "minirocket", "ensemble", "svm"
+  std::vector<std::string> chosen;          // per split: the candidate's label
+  std::vector<double> accuracy;             // per split: accepted with the right style / known test clips
+  std::vector<double> closed_set;           // per split: named right, rejection ignored
+  std::vector<double> false_reject;         // per split: known test clips rejected
+  std::vector<double> unknown_reject;       // per split (unknown clips only): rejected at the limits used
+  std::vector<double> auroc;                // per split (unknown clips only): known vs unknown by margin
   std::vector<double> unknown_reject_at_5;  // per split: unknown rejected when 5 % of known test clips are
   std::vector<double> train_seconds;        // per split: training the chosen candidate on the outer side
   std::vector<std::vector<int>> confusion;  // [true][named], last column "rejected"
@@ -63,7 +63,7 @@ struct NestedReport {
   std::vector<NestedMethod> methods;  // methods[0] is "auto"
   std::vector<NestedOpenSet> open_set;
   std::vector<recognition::MethodSpec> chosen_specs;  // per split (not written)
-  double pooled_open_set_auroc = 0;  // every open-set run's margins together
+  double pooled_open_set_auroc = 0;                   // every open-set run's margins together
   double seconds = 0;
 };
 

@@ -16,7 +16,8 @@
 //  - minirocket: MiniRocket features of each window (minirocket.h), a ridge
 //                classifier with its penalty chosen by cross-validation over
 //                the training clips (ridge.h): score = the mean decision value
-//                over the clip's windows.
+//                over the clip's windows (optionally each resampled to a fixed
+//                number of frames).
 //  - ensemble:   members (the voter and another) whose scores are
 //                standardised across the styles per clip (mean 0, sd 1) and
 //                summed.
@@ -47,6 +48,13 @@ struct MethodSpec {
   discriminator::Settings settings;
   int k = 1;  // knn_dtw: nearest training windows per style
   MiniRocketSettings minirocket;
+  // minirocket: each window resampled (linearly) to this many frames before
+  // the transform, so that performers of another tempo compare; 0: as it is.
+  int resample_frames = 0;
+  // Also train on every training clip mirrored left for right (a performer
+  // who uses the other hand, or turns the other way, is then seen). The
+  // copy keeps its clip's trial id (folds keep the two together).
+  bool mirror = false;
   RidgeSettings ridge;
   std::vector<MethodSpec> members;  // ensemble only
   // A short readable name, e.g. "minirocket expmap w240/120 +root".
@@ -70,6 +78,8 @@ class Method {
   virtual Scores score(const Clip& clip) const = 0;
 
  protected:
+  friend std::unique_ptr<Method> train_method(const MethodSpec&, const std::vector<discriminator::TrainingClip>&,
+                                              const std::vector<std::string>&, int);
   Method(MethodSpec spec, std::vector<std::string> styles) : spec_(std::move(spec)), styles_(std::move(styles)) {}
   MethodSpec spec_;
   std::vector<std::string> styles_;

@@ -48,10 +48,10 @@ constexpr int kMiniRocketKernelLength = 9;
 const std::array<std::array<int, 3>, kMiniRocketKernels>& minirocket_kernels();
 
 struct MiniRocketSettings {
-  int features = 10000;              // rounded down to a multiple of 84 (9,996)
+  int features = 10000;  // rounded down to a multiple of 84 (9,996)
   int max_dilations_per_kernel = 32;
-  std::uint32_t seed = 1;            // channel subsets and the examples biases are taken from
-  void validate() const;             // throws Error
+  std::uint32_t seed = 1;  // channel subsets and the examples biases are taken from
+  void validate() const;   // throws Error
 };
 
 // The fitted transform.

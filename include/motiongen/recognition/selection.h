@@ -53,8 +53,8 @@ struct Selection {
 
 using Progress = std::function<void(const std::string&)>;
 // How a candidate is trained (empty: train_method).
-using Trainer = std::function<std::unique_ptr<Method>(const MethodSpec&, const std::vector<discriminator::TrainingClip>&,
-                                                      const std::vector<std::string>&, int threads)>;
+using Trainer = std::function<std::unique_ptr<Method>(
+    const MethodSpec&, const std::vector<discriminator::TrainingClip>&, const std::vector<std::string>&, int threads)>;
 std::unique_ptr<Method> train_with(const Trainer& trainer, const MethodSpec& spec,
                                    const std::vector<discriminator::TrainingClip>& clips,
                                    const std::vector<std::string>& styles, int threads);
@@ -66,8 +66,8 @@ Selection select_method(const std::vector<MethodSpec>& grid, const std::vector<d
                         const std::vector<std::string>& styles, const InnerFolds& folds, double target_false_reject,
                         int threads, const Progress& progress = {}, const Trainer& trainer = {});
 
-// The named grids: "full" (about 20 candidates over the kinds, features,
-// windows and bands) and "quick" (4: the default voter, MiniRocket, 1-NN-DTW
+// The named grids: "full" (30 candidates over the kinds, features,
+// windows, bands and mirrored training copies) and "quick" (4: the default voter, MiniRocket, 1-NN-DTW
 // and their ensemble). `base` supplies every setting a grid does not vary.
 std::vector<MethodSpec> named_grid(const std::string& name, const discriminator::Settings& base);
 const std::vector<std::string>& grid_names();  // full, quick
