@@ -217,7 +217,10 @@ std::vector<MethodSpec> named_grid(const std::string& name, const discriminator:
   std::vector<MethodSpec> g;
   if (name == "quick") {
     g.push_back(spec(MethodKind::voter, base));
-    g.push_back(spec(MethodKind::minirocket, base));
+    MethodSpec rocket = spec(MethodKind::minirocket, base);
+    rocket.settings.features = Kind::expmap;
+    rocket.resample_frames = 120;
+    g.push_back(rocket);
     g.push_back(spec(MethodKind::knn_dtw, base));
     g.push_back(spec(MethodKind::ensemble, base));
     return g;
@@ -246,35 +249,33 @@ std::vector<MethodSpec> named_grid(const std::string& name, const discriminator:
         g.push_back(v);
       }
   for (Kind f : {Kind::euler, Kind::expmap})
-    for (int k : {1, 3})
-      for (int band : {3, 12}) {
-        MethodSpec v = spec(MethodKind::knn_dtw, base);
-        v.settings.features = f;
-        v.settings.window = 240;
-        v.settings.stride = 120;
-        v.settings.band_radius = band;
-        v.k = k;
-        g.push_back(v);
-      }
-  for (Kind f : {Kind::euler, Kind::expmap})
-    for (auto [root, frames] : {std::pair{false, 0}, std::pair{true, 0}, std::pair{false, 120}}) {
-      MethodSpec v = spec(MethodKind::minirocket, base);
-      v.settings.features = f;
-      v.settings.window = 240;
-      v.settings.stride = 120;
-      v.settings.root_motion = root;
-      v.resample_frames = frames;
-      g.push_back(v);
-    }
-  // Each kind's default with mirrored copies of the training clips.
-  for (Kind f : {Kind::euler, Kind::expmap})
-    for (MethodKind k : {MethodKind::voter, MethodKind::knn_dtw, MethodKind::minirocket}) {
-      MethodSpec v = spec(k, base);
+    for (int k : {1, 3}) {
+      MethodSpec v = spec(MethodKind::knn_dtw, base);
       v.settings.features = f;
       v.settings.window = 240;
       v.settings.stride = 120;
       v.settings.band_radius = 3;
-      v.mirror = true;
+      v.k = k;
+      g.push_back(v);
+    }
+  // MiniRocket: windows as they are, with root motion, resampled to a fixed
+  // length (a clip shorter than a window is stretched to it: the tempo of a
+  // single action no longer counts), and resampled with mirrored copies.
+  struct Variant {
+    bool root;
+    int frames;
+    bool mirror;
+  };
+  for (Kind f : {Kind::euler, Kind::expmap})
+    for (const Variant& var : {Variant{false, 0, false}, Variant{true, 0, false}, Variant{false, 120, false},
+                               Variant{false, 120, true}, Variant{false, 60, true}}) {
+      MethodSpec v = spec(MethodKind::minirocket, base);
+      v.settings.features = f;
+      v.settings.window = 240;
+      v.settings.stride = 120;
+      v.settings.root_motion = var.root;
+      v.resample_frames = var.frames;
+      v.mirror = var.mirror;
       g.push_back(v);
     }
   g.push_back(spec(MethodKind::ensemble, base));

@@ -252,3 +252,8 @@ set_tests_properties(cli.run_pymo_in_its_rig PROPERTIES FIXTURES_REQUIRED "cli_f
 add_test(NAME cli.run_pfnn_at_its_rate COMMAND ${EXPECT} 0 "\"fps\":30.0.*\"frames_generated\":60.*\"frames_read\":60.*\"frames_written\":120" -
          -- sh -c "rm -rf ${FIX}/rigbank2 && mkdir -p ${FIX}/rigbank2 && cp ${FIX}/walk.gen ${FIX}/rigbank2/ && ${MG} run ${RIGS}/fairmotion-pfnn_hierarchy.bvh --discriminator ${FIX}/cmu6.disc --bank ${FIX}/rigbank2 --frames 60 --style walk -o ${FIX}/pfnn_cont.bvh --json")
 set_tests_properties(cli.run_pfnn_at_its_rate PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen;cli_cmu6" LABELS "cli")
+
+# The nested protocol end to end on a small HDM05 manifest (quick grid).
+add_test(NAME cli.eval_discriminator_nested
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nested_eval.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/nested)
+set_tests_properties(cli.eval_discriminator_nested PROPERTIES LABELS "cli" TIMEOUT ${long_timeout})

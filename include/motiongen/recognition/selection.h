@@ -66,8 +66,9 @@ Selection select_method(const std::vector<MethodSpec>& grid, const std::vector<d
                         const std::vector<std::string>& styles, const InnerFolds& folds, double target_false_reject,
                         int threads, const Progress& progress = {}, const Trainer& trainer = {});
 
-// The named grids: "full" (30 candidates over the kinds, features,
-// windows, bands and mirrored training copies) and "quick" (4: the default voter, MiniRocket, 1-NN-DTW
+// The named grids: "full" (24 candidates over the kinds, features,
+// windows, bands, resampling and mirrored training copies) and "quick" (4:
+// the default voter, MiniRocket on expmap resampled to 120 frames, 1-NN-DTW
 // and their ensemble). `base` supplies every setting a grid does not vary.
 std::vector<MethodSpec> named_grid(const std::string& name, const discriminator::Settings& base);
 const std::vector<std::string>& grid_names();  // full, quick
