@@ -40,16 +40,17 @@ case $mode in
       # over 50 minutes under ASan; each command it runs has tests of its own.
       select=(-E '^cli[.]reproduce_tiny$')
     else
-      targets=(motiongen mocap_tests retarget_tests dtw_tests features_tests discriminator_tests)
-      select=(-R '^(mocap|retarget|dtw|features|discriminator|cli)[.]')
+      targets=(motiongen mocap_tests retarget_tests dtw_tests features_tests discriminator_tests recognition_tests)
+      # The nested evaluation end to end (a minute in Release) runs in --full.
+      select=(-R '^(mocap|retarget|dtw|features|discriminator|recognition|cli)[.]' -E '^cli[.]eval_discriminator_nested$')
     fi
     ;;
   thread)
     build=$root/build-tsan
     CXX=clang++ cmake -S "$root" -B "$build" -G Ninja "${flags[@]}" -DMOTIONGEN_SANITIZE=thread \
       -DMOTIONGEN_WITH_GENERATOR=OFF -DMOTIONGEN_BUILD_BENCH=OFF "${launcher[@]}" $data >/dev/null
-    targets=(dtw_tests features_tests discriminator_tests eval_tests)
-    select=(-R '^(dtw|features|discriminator|eval)[.]')
+    targets=(dtw_tests features_tests discriminator_tests recognition_tests eval_tests)
+    select=(-R '^(dtw|features|discriminator|recognition|eval)[.]')
     ;;
   *) echo "sanitize: unknown mode '$mode' (address or thread)" >&2; exit 2 ;;
 esac

@@ -37,6 +37,8 @@ MethodKind method_kind_from_name(const std::string& s) {
 std::string MethodSpec::label() const {
   std::ostringstream o;
   o << method_kind_name(kind);
+  if (kind == MethodKind::ensemble && members.empty())
+    return "ensemble (the best voter + the best k-NN DTW or MiniRocket)";
   if (kind == MethodKind::ensemble) {
     o << " (";
     for (std::size_t i = 0; i < members.size(); ++i) o << (i ? " + " : "") << members[i].label();

@@ -236,18 +236,19 @@ std::vector<MethodSpec> named_grid(const std::string& name, const discriminator:
     p.settings.band_radius = 3;
     g.push_back(p);
   }
+  // The voter with Alg. 1 template sets (DBA with one template scored below
+  // them in the inner folds and costs four times as much to train).
   for (Kind f : {Kind::euler, Kind::expmap})
-    for (auto [tm, sets] : {std::pair{TemplateMethod::paper, 4}, std::pair{TemplateMethod::dba, 1}})
-      for (auto [w, band] : {std::pair{240, 3}, std::pair{300, 5}}) {
-        MethodSpec v = spec(MethodKind::voter, base);
-        v.settings.features = f;
-        v.settings.method = tm;
-        v.settings.templates_per_style = sets;
-        v.settings.window = w;
-        v.settings.stride = w / 2;
-        v.settings.band_radius = band;
-        g.push_back(v);
-      }
+    for (auto [w, band] : {std::pair{240, 3}, std::pair{300, 5}}) {
+      MethodSpec v = spec(MethodKind::voter, base);
+      v.settings.features = f;
+      v.settings.method = TemplateMethod::paper;
+      v.settings.templates_per_style = 4;
+      v.settings.window = w;
+      v.settings.stride = w / 2;
+      v.settings.band_radius = band;
+      g.push_back(v);
+    }
   for (Kind f : {Kind::euler, Kind::expmap})
     for (int k : {1, 3}) {
       MethodSpec v = spec(MethodKind::knn_dtw, base);

@@ -21,7 +21,7 @@ splits = n["outer_splits"]
 assert [f["split"] for f in splits] == ["hold out subject " + a for a in ("bd", "bk", "dg", "mm")], splits
 for f in splits:
     assert f["inner_folds"].startswith("by subject (3 subjects"), f["inner_folds"]
-    assert len(f["candidates"]) == 4 and f["chosen"] in n["grid"], f
+    assert len(f["candidates"]) == 4 and f["chosen"] in [c["candidate"] for c in f["candidates"]], f
     assert len(f["limits"]) == 10
 methods = [m["method"] for m in n["methods"]]
 assert methods[0] == "auto" and "svm" in methods and "minirocket" in methods, methods

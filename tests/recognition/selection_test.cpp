@@ -74,7 +74,7 @@ TEST(Selection, ChoosesTheCandidateRightMoreOftenOutOfFoldAndItsLimits) {
 TEST(Selection, NamedGrids) {
   const discriminator::Settings base;
   const auto full = named_grid("full", base), quick = named_grid("quick", base);
-  EXPECT_GE(full.size(), 20u);
+  EXPECT_GE(full.size(), 16u);
   EXPECT_LE(full.size(), 32u);
   EXPECT_EQ(quick.size(), 4u);
   std::set<std::string> labels;

@@ -66,7 +66,7 @@ Selection select_method(const std::vector<MethodSpec>& grid, const std::vector<d
                         const std::vector<std::string>& styles, const InnerFolds& folds, double target_false_reject,
                         int threads, const Progress& progress = {}, const Trainer& trainer = {});
 
-// The named grids: "full" (24 candidates over the kinds, features,
+// The named grids: "full" (20 candidates over the kinds, features,
 // windows, bands, resampling and mirrored training copies) and "quick" (4:
 // the default voter, MiniRocket on expmap resampled to 120 frames, 1-NN-DTW
 // and their ensemble). `base` supplies every setting a grid does not vary.
