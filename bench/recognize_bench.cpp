@@ -2,9 +2,11 @@
 // (6 styles), one thread: feature extraction, normalisation, windows and the
 // DTW votes, for the paper's configuration (1-s windows, one template per
 // style) and our default (2-s windows, template sets). Goal: <= 1 ms. Then
-// one row per recognition method (recognition/method.h, Euler features,
-// 2-s windows): its training time on every CMU clip of the six styles and
-// the time to score the same clip. Goal for the method --auto picks: <= 5 ms.
+// one row per recognition method (recognition/method.h, 2-s windows; Euler
+// features, MiniRocket on expmap resampled to 120 frames, the ensemble of the
+// voter with it): its training time on every CMU clip of the six styles and
+// the time to score the same clip. Goal for the method the nested runs pick:
+// <= 5 ms.
 //
 // usage: recognize_bench [DATA_DIR] [--reps N] [--only CONFIG/FEATURES, e.g. default/euler]
 #include <chrono>
@@ -113,11 +115,15 @@ int main(int argc, char** argv) {
     recognition::MethodSpec spec;
     spec.kind = kind;
     spec.settings.threads = 1;
+    recognition::MethodSpec rocket = spec;  // what the nested runs chose most: expmap, resampled to 120 frames
+    rocket.kind = MethodKind::minirocket;
+    rocket.settings.features = features::Kind::expmap;
+    rocket.resample_frames = 120;
+    if (kind == MethodKind::minirocket) spec = rocket;
     if (kind == MethodKind::ensemble) {
-      recognition::MethodSpec a = spec, b = spec;
+      recognition::MethodSpec a = spec;
       a.kind = MethodKind::voter;
-      b.kind = MethodKind::minirocket;
-      spec.members = {a, b};
+      spec.members = {a, rocket};
     }
     const auto t0 = std::chrono::steady_clock::now();
     const auto method = recognition::train_method(spec, train, f.styles, 1);

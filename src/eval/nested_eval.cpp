@@ -237,10 +237,11 @@ void nested_open_set(const std::vector<DatasetClip>& known, const std::vector<st
       else
         (row.subject == subject ? te : tr).push_back(static_cast<int>(i));
     }
-    std::vector<std::string> rest;
-    for (const std::string& s : styles)
-      if (s != left) rest.push_back(s);
     const std::vector<discriminator::TrainingClip> train = training_clips(known, tr);
+    std::vector<std::string> rest;  // the other styles the manifest has clips of
+    for (const std::string& s : present_styles(train, styles))
+      if (s != left) rest.push_back(s);
+    if (un.empty() || rest.size() < 2) continue;
     const recognition::InnerFolds folds = recognition::inner_folds(train, rest, settings.seed);
     const recognition::Selection sel = recognition::select_method(
         {spec}, train, rest, folds, settings.target_false_reject, settings.threads, {}, settings.trainer);
