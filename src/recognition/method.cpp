@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "motiongen/mocap/convert.h"
@@ -89,12 +90,22 @@ Scores combine_scores(const std::vector<Scores>& members) {
   std::vector<double> sum(S, 0.0);
   for (const Scores& m : members) {
     if (m.score.size() != S) throw Error("ensemble members disagree on the styles");
+    // Over the finite scores (a style a member could not score: -inf stays -inf).
     double mean = 0, var = 0;
-    for (double v : m.score) mean += v;
-    mean /= static_cast<double>(S);
-    for (double v : m.score) var += (v - mean) * (v - mean);
-    const double sd = S > 1 ? std::sqrt(var / static_cast<double>(S - 1)) : 1.0;
-    for (std::size_t s = 0; s < S; ++s) sum[s] += sd > 1e-12 ? (m.score[s] - mean) / sd : 0.0;
+    std::size_t n = 0;
+    for (double v : m.score)
+      if (std::isfinite(v)) {
+        mean += v;
+        ++n;
+      }
+    mean = n ? mean / static_cast<double>(n) : 0.0;
+    for (double v : m.score)
+      if (std::isfinite(v)) var += (v - mean) * (v - mean);
+    const double sd = n > 1 ? std::sqrt(var / static_cast<double>(n - 1)) : 1.0;
+    for (std::size_t s = 0; s < S; ++s) {
+      const double v = m.score[s];
+      sum[s] += !std::isfinite(v) ? -std::numeric_limits<double>::infinity() : sd > 1e-12 ? (v - mean) / sd : 0.0;
+    }
   }
   return scores_from(std::move(sum));
 }

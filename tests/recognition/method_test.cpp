@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "discriminator/test_clips.h"
 
 namespace motiongen::recognition {
@@ -54,6 +57,12 @@ TEST(Methods, EnsembleStandardisesEachMemberAcrossStyles) {
   EXPECT_NEAR(s.score[1], 0.0, 1e-12);
   const Scores t = combine_scores({scores_from({0.0, 10.0, 20.0}), scores_from({1.0, 2.0, 30.0})});
   EXPECT_EQ(t.style, 2);
+  // A style one member could not score stays last; the others still combine.
+  const Scores u = combine_scores({scores_from({0.0, 10.0, -std::numeric_limits<double>::infinity()}),
+                                   scores_from({1.0, 2.0, 3.0})});
+  EXPECT_EQ(u.style, 1);
+  EXPECT_TRUE(std::isinf(u.score[2]));
+  EXPECT_TRUE(std::isfinite(u.score[0]));
   MethodSpec lonely;
   lonely.kind = MethodKind::ensemble;
   EXPECT_THROW(lonely.validate(), std::exception);
