@@ -152,6 +152,7 @@ NestedReport evaluate_nested(const std::vector<DatasetClip>& known, const std::v
       nf.inner_accuracy.push_back(c.oof.empty() ? -1 : c.accuracy);
       nf.inner_accepted_right.push_back(c.oof.empty() ? -1 : c.accepted_right);
       nf.inner_seconds.push_back(c.seconds);
+      nf.inner_error.push_back(c.error);
     }
     nf.chosen = sel.winner().spec.label();
     nf.limits_basis = sel.limits.basis;

@@ -51,11 +51,14 @@ std::string nested_json(const NestedReport& r) {
   nlohmann::json folds = nlohmann::json::array();
   for (const NestedFold& f : r.folds) {
     nlohmann::json c = nlohmann::json::array();
-    for (std::size_t i = 0; i < f.labels.size(); ++i)
-      c.push_back({{"candidate", f.labels[i]},
-                   {"inner_named_right", f.inner_accuracy[i]},
-                   {"inner_accepted_and_right", f.inner_accepted_right[i]},
-                   {"inner_seconds", f.inner_seconds[i]}});
+    for (std::size_t i = 0; i < f.labels.size(); ++i) {
+      nlohmann::json row{{"candidate", f.labels[i]},
+                         {"inner_named_right", f.inner_accuracy[i]},
+                         {"inner_accepted_and_right", f.inner_accepted_right[i]},
+                         {"inner_seconds", f.inner_seconds[i]}};
+      if (!f.inner_error[i].empty()) row["left_out"] = f.inner_error[i];
+      c.push_back(row);
+    }
     folds.push_back({{"split", f.split},
                      {"inner_folds", f.inner_rule},
                      {"chosen", f.chosen},

@@ -129,24 +129,38 @@ Selection select_method(const std::vector<MethodSpec>& grid, const std::vector<d
     }
     const auto t0 = std::chrono::steady_clock::now();
     c.oof.assign(clips.size(), none);
-    for (const InnerFold& fold : folds.folds) {
-      std::vector<discriminator::TrainingClip> train;
-      for (int i : fold.train)
-        if (sel.truth[static_cast<std::size_t>(i)] >= 0) train.push_back(clips[static_cast<std::size_t>(i)]);
-      std::vector<std::string> present;
-      for (const std::string& s : styles)
-        if (std::any_of(train.begin(), train.end(), [&](const auto& t) { return t.style == s; })) present.push_back(s);
-      if (present.size() < 2) continue;
-      const auto method = train_with(trainer, c.spec, train, present, threads);
-      for (int v : fold.validation) {
-        if (sel.truth[static_cast<std::size_t>(v)] < 0) continue;
-        const Scores s = method->score(clips[static_cast<std::size_t>(v)].clip);
-        std::vector<double> full = none.score;
-        for (std::size_t k = 0; k < present.size(); ++k) full[static_cast<std::size_t>(sidx[present[k]])] = s.score[k];
-        c.oof[static_cast<std::size_t>(v)] = scores_from(std::move(full));
+    try {
+      for (const InnerFold& fold : folds.folds) {
+        std::vector<discriminator::TrainingClip> train;
+        for (int i : fold.train)
+          if (sel.truth[static_cast<std::size_t>(i)] >= 0) train.push_back(clips[static_cast<std::size_t>(i)]);
+        std::vector<std::string> present;
+        for (const std::string& s : styles)
+          if (std::any_of(train.begin(), train.end(), [&](const auto& t) { return t.style == s; }))
+            present.push_back(s);
+        if (present.size() < 2) continue;
+        const auto method = train_with(trainer, c.spec, train, present, threads);
+        for (int v : fold.validation) {
+          if (sel.truth[static_cast<std::size_t>(v)] < 0) continue;
+          const Scores s = method->score(clips[static_cast<std::size_t>(v)].clip);
+          std::vector<double> full = none.score;
+          for (std::size_t k = 0; k < present.size(); ++k)
+            full[static_cast<std::size_t>(sidx[present[k]])] = s.score[k];
+          c.oof[static_cast<std::size_t>(v)] = scores_from(std::move(full));
+        }
       }
+    } catch (const Error& e) {
+      c.oof.clear();
+      c.error = e.what();
     }
     c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!c.error.empty()) {
+      if (progress)
+        progress("candidate " + std::to_string(g + 1) + "/" + std::to_string(grid.size()) + " " + c.spec.label() +
+                 ": left out (" + c.error + ")");
+      sel.candidates.push_back(std::move(c));
+      continue;
+    }
     summarise(c, sel.truth, S, target_false_reject);
     if (progress) {
       std::ostringstream o;

@@ -30,9 +30,10 @@ struct NestedSettings {
 struct NestedFold {
   std::string split;
   std::string inner_rule;
-  std::vector<std::string> labels;  // per candidate
-  std::vector<double> inner_accuracy, inner_accepted_right, inner_seconds;
-  std::string chosen;  // the overall winner's label
+  std::vector<std::string> labels;                                          // per candidate
+  std::vector<double> inner_accuracy, inner_accepted_right, inner_seconds;  // -1: left out
+  std::vector<std::string> inner_error;  // why a candidate was left out ("" when scored)
+  std::string chosen;                    // the overall winner's label
   std::vector<std::string> limits_basis;
 };
 

@@ -38,6 +38,7 @@ struct CandidateScore {
   double accepted_right = 0;  // out-of-fold clips accepted and right under limits fitted on these scores
   double seconds = 0;         // training and scoring over the inner folds
   std::vector<Scores> oof;    // per training clip, from the fold that held it out
+  std::string error;          // why it could not be trained on some fold (then no scores: it cannot win)
 };
 
 struct Selection {
@@ -59,7 +60,9 @@ std::unique_ptr<Method> train_with(const Trainer& trainer, const MethodSpec& spe
                                    const std::vector<discriminator::TrainingClip>& clips,
                                    const std::vector<std::string>& styles, int threads);
 
-// An ensemble candidate without members stands for "the best voter with the
+// A candidate that cannot be trained on some inner fold (e.g. too few clips
+// for its own calibration) is left out with its error. An ensemble candidate
+// without members stands for "the best voter with the
 // best candidate of another kind" (its out-of-fold scores are combined from
 // theirs; no training of its own).
 Selection select_method(const std::vector<MethodSpec>& grid, const std::vector<discriminator::TrainingClip>& clips,
