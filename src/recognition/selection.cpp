@@ -23,14 +23,17 @@ InnerFolds inner_folds(const std::vector<discriminator::TrainingClip>& clips, co
     subjects_of[clips[i].style].insert(clips[i].subject);
   }
   bool by_subject = true;
+  std::vector<std::string> single;  // styles of one clip: trained on in every fold, never validated
   for (const std::string& s : styles) {
     const std::size_t n = of_style[s].size();
-    if (n < 2)
-      throw Error("style '" + s + "' has " + std::to_string(n) + " training clip" + (n == 1 ? "" : "s") +
-                  ": choosing settings by cross-validation needs at least 2");
+    if (n == 0) throw Error("style '" + s + "' has no training clip");
+    if (n == 1) single.push_back(s);
     if (subjects_of[s].size() < 2) by_subject = false;
   }
+  if (single.size() == styles.size())
+    throw Error("every style has a single training clip: choosing settings by cross-validation needs a style with 2");
   InnerFolds out;
+  constexpr int kAlwaysTrain = -2;
   std::vector<int> fold_of(clips.size(), -1);
   int folds = 0;
   if (by_subject) {
@@ -51,15 +54,19 @@ InnerFolds inner_folds(const std::vector<discriminator::TrainingClip>& clips, co
       std::vector<int> idx = of_style[s];
       std::shuffle(idx.begin(), idx.end(), rng);
       for (std::size_t k = 0; k < idx.size(); ++k)
-        fold_of[static_cast<std::size_t>(idx[k])] = static_cast<int>(k) % folds;
+        fold_of[static_cast<std::size_t>(idx[k])] = idx.size() == 1 ? kAlwaysTrain : static_cast<int>(k) % folds;
     }
     out.rule = "by trial (" + std::to_string(folds) + " folds; a style is performed by fewer than 2 subjects)";
+    for (const std::string& s : single)
+      out.rule += "; style '" + s + "' has a single clip: trained on in every fold, never validated";
   }
   for (int f = 0; f < folds; ++f) {
     InnerFold fold;
     for (std::size_t i = 0; i < clips.size(); ++i) {
-      if (fold_of[i] < 0) continue;  // a style outside `styles`
-      (fold_of[i] == f ? fold.validation : fold.train).push_back(static_cast<int>(i));
+      if (fold_of[i] == kAlwaysTrain)
+        fold.train.push_back(static_cast<int>(i));
+      else if (fold_of[i] >= 0)  // (-1: a style outside `styles`)
+        (fold_of[i] == f ? fold.validation : fold.train).push_back(static_cast<int>(i));
     }
     if (!fold.validation.empty() && !fold.train.empty()) out.folds.push_back(std::move(fold));
   }

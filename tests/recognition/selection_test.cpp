@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "recognition/fake_methods.h"
@@ -45,13 +46,23 @@ TEST(InnerFolds, BySubjectWhenEveryStyleHasTwoSubjectsElseByTrial) {
   for (int s : seen) EXPECT_EQ(s, 1);  // each clip validated once
 }
 
-TEST(InnerFolds, AStyleWithOneClipIsAnErrorNamingIt) {
+TEST(InnerFolds, AStyleWithOneClipTrainsInEveryFoldAndTheRuleSaysSo) {
+  const auto c = clips({{"walk", "1"}, {"walk", "2"}, {"walk", "3"}, {"hop", "1"}});
+  const InnerFolds f = inner_folds(c, {"walk", "hop"}, 1, 3);
+  EXPECT_NE(f.rule.find("style 'hop' has a single clip: trained on in every fold, never validated"), std::string::npos)
+      << f.rule;
+  ASSERT_EQ(f.folds.size(), 3u);
+  for (const InnerFold& fold : f.folds) {
+    EXPECT_NE(std::find(fold.train.begin(), fold.train.end(), 3), fold.train.end());
+    EXPECT_EQ(std::find(fold.validation.begin(), fold.validation.end(), 3), fold.validation.end());
+  }
   try {
-    inner_folds(clips({{"walk", "1"}, {"walk", "2"}, {"hop", "1"}}), {"walk", "hop"});
+    inner_folds(c, {"walk", "hop", "jog"});
     FAIL() << "no error";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("'hop' has 1 training clip"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'jog' has no training clip"), std::string::npos) << e.what();
   }
+  EXPECT_THROW(inner_folds(clips({{"a", "1"}, {"b", "2"}}), {"a", "b"}), std::exception);
 }
 
 TEST(Selection, ChoosesTheCandidateRightMoreOftenOutOfFoldAndItsLimits) {

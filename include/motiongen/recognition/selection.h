@@ -27,8 +27,10 @@ struct InnerFolds {
 // By subject (one fold per subject, at most max_subject_folds, subjects
 // dealt round-robin beyond that) when every style has clips of two or more
 // subjects; else by trial: trial_folds folds with each style's clips dealt
-// round-robin in a seeded order. Throws Error naming a style with fewer than
-// two clips (no fold could both train on it and validate it).
+// round-robin in a seeded order. A style with a single clip (no fold could
+// both train on it and validate it) is trained on in every fold and never
+// validated, and the rule says so. Throws Error naming a style without
+// clips, or when every style has a single clip.
 InnerFolds inner_folds(const std::vector<discriminator::TrainingClip>& clips, const std::vector<std::string>& styles,
                        unsigned seed = 1, int trial_folds = 5, int max_subject_folds = 10);
 
