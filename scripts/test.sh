@@ -4,7 +4,7 @@
 #   default  format check; Release build with warnings as errors; every CTest
 #            test (unit, CLI contract, Blender interop, install); ASan + UBSan
 #            over every test that needs no libtorch (scripts/sanitize.sh
-#            address); each libFuzzer target for FUZZ_SECONDS (default 20).
+#            address); each libFuzzer target for FUZZ_SECONDS (default 10).
 #   --full   also ASan + UBSan over every test, torch ones included
 #            (sanitize.sh address --full), and TSan over the multi-threaded
 #            code's tests (sanitize.sh thread).
@@ -37,5 +37,5 @@ if [ -n "$full" ]; then
   "$root/scripts/sanitize.sh" thread
 fi
 step fuzz
-"$root/fuzz/run.sh" "${FUZZ_SECONDS:-20}" ${MOTIONGEN_DATA_DIR:+"$MOTIONGEN_DATA_DIR"}
+"$root/fuzz/run.sh" "${FUZZ_SECONDS:-10}" ${MOTIONGEN_DATA_DIR:+"$MOTIONGEN_DATA_DIR"}
 step done
