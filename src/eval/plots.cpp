@@ -1,5 +1,6 @@
 #include "motiongen/eval/plots.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -33,10 +34,21 @@ bool run_gnuplot(const std::string& script, const std::string& png) {
   const std::size_t at = to_tmp.find(line);
   if (at == std::string::npos) return false;
   to_tmp.replace(at, line.size(), "set output " + quoted(tmp));
+  // A gnuplot that is missing or exits early closes the pipe: writing to it
+  // must fail (EPIPE), not kill the process with SIGPIPE.
+  // (Set after popen: gnuplot itself keeps the default.)
   std::FILE* pipe = ::popen("gnuplot 2>/dev/null", "w");
+  struct sigaction ignore {
+  }, previous{};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore, &previous);
+  bool ok = false;
+  if (pipe) {
+    const bool written = std::fwrite(to_tmp.data(), 1, to_tmp.size(), pipe) == to_tmp.size();
+    ok = ::pclose(pipe) == 0 && written && std::rename(tmp.c_str(), png.c_str()) == 0;
+  }
+  ::sigaction(SIGPIPE, &previous, nullptr);
   if (!pipe) return false;
-  const bool written = std::fwrite(to_tmp.data(), 1, to_tmp.size(), pipe) == to_tmp.size();
-  const bool ok = ::pclose(pipe) == 0 && written && std::rename(tmp.c_str(), png.c_str()) == 0;
   if (!ok) std::remove(tmp.c_str());
   return ok;
 }

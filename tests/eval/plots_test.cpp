@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -86,6 +88,25 @@ TEST(Plots, WithoutGnuplotTheDataAndScriptStay) {
   ::setenv("PATH", saved.c_str(), 1);
   EXPECT_FALSE(drawn);
   EXPECT_TRUE(std::filesystem::exists(dir / "c.tsv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "c.gp"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.png"));
+}
+
+TEST(Plots, AGnuplotThatExitsWithoutReadingIsAFailedFigureNotASignal) {
+  const test::TempDir dir;
+  std::filesystem::create_directories(dir / "bin");
+  {
+    std::ofstream fake(dir / "bin/gnuplot");
+    fake << "#!/bin/sh\nexec 0<&-\nsleep 0.2\nexit 1\n";  // closes its input at once
+  }
+  std::filesystem::permissions(dir / "bin/gnuplot", std::filesystem::perms::owner_all);
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  ::setenv("PATH", (dir / "bin" + ":" + saved).c_str(), 1);
+  // A script longer than a pipe's buffer: the write meets the closed pipe.
+  const bool drawn = plot_curves(dir / "c.png", {"a"}, {{1.0f}}, std::string(200000, 't'), "y");
+  ::setenv("PATH", saved.c_str(), 1);
+  EXPECT_FALSE(drawn);
   EXPECT_TRUE(std::filesystem::exists(dir / "c.gp"));
   EXPECT_FALSE(std::filesystem::exists(dir / "c.png"));
 }
