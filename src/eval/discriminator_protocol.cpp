@@ -152,16 +152,20 @@ std::string per_style_csv(const DiscriminatorReport& report) {
   return csv;
 }
 
-std::string confusion_csv(const DiscriminatorReport& report, const MethodScore& method) {
+std::string confusion_csv(const std::vector<std::string>& styles, const std::vector<std::vector<int>>& confusion) {
   std::string csv = "true\\recognised";
-  for (const std::string& c : report.styles) csv += "," + csv_cell(c);
+  for (const std::string& c : styles) csv += "," + csv_cell(c);
   csv += ",rejected\n";
-  for (std::size_t s = 0; s < report.styles.size(); ++s) {
-    csv += csv_cell(report.styles[s]);
-    for (int v : method.confusion[s]) csv += "," + std::to_string(v);
+  for (std::size_t s = 0; s < styles.size(); ++s) {
+    csv += csv_cell(styles[s]);
+    for (int v : confusion[s]) csv += "," + std::to_string(v);
     csv += "\n";
   }
   return csv;
+}
+
+std::string confusion_csv(const DiscriminatorReport& report, const MethodScore& method) {
+  return confusion_csv(report.styles, method.confusion);
 }
 
 std::string crucial_joints_csv(const discriminator::Model& model) {
@@ -194,16 +198,8 @@ bool write_nested(const DiscriminatorProtocolResult& result, const std::string& 
     std::vector<std::string> columns = r.styles;
     columns.push_back("rejected");
     for (const NestedMethod& m : r.methods) {
-      std::string csv = "true\\recognised";
-      for (const std::string& c : r.styles) csv += "," + csv_cell(c);
-      csv += ",rejected\n";
-      for (std::size_t s = 0; s < r.styles.size(); ++s) {
-        csv += csv_cell(r.styles[s]);
-        for (int v : m.confusion[s]) csv += "," + std::to_string(v);
-        csv += "\n";
-      }
       const std::string base = dir + "/confusion_" + m.name + suffix;
-      write_file_atomic(base + ".csv", csv);
+      write_file_atomic(base + ".csv", confusion_csv(r.styles, m.confusion));
       figures = plot_confusion(base + ".png", r.styles, columns, m.confusion,
                                r.dataset + suffix + ": " + m.name + " (rows sum to 1)") &&
                 figures;

@@ -47,6 +47,8 @@ DiscriminatorProtocolResult run_discriminator_protocol(const Manifest& manifest,
 std::string per_style_csv(const DiscriminatorReport& report);
 // One method's confusion matrix, the last column "rejected" (confusion_NAME.csv).
 std::string confusion_csv(const DiscriminatorReport& report, const MethodScore& method);
+// The same for any styles and [true][named + rejected] counts.
+std::string confusion_csv(const std::vector<std::string>& styles, const std::vector<std::vector<int>>& confusion);
 // Alg. 2's per-DOF accuracy and the crucial joints (like the paper's Table 2).
 std::string crucial_joints_csv(const discriminator::Model& model);
 
