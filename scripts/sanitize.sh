@@ -40,9 +40,11 @@ case $mode in
       # over 50 minutes under ASan; each command it runs has tests of its own.
       select=(-E '^cli[.]reproduce_tiny$')
     else
-      targets=(motiongen mocap_tests retarget_tests dtw_tests features_tests discriminator_tests recognition_tests)
-      # The nested evaluation end to end (a minute in Release) runs in --full.
-      select=(-R '^(mocap|retarget|dtw|features|discriminator|recognition|cli)[.]' -E '^cli[.]eval_discriminator_nested$')
+      targets=(motiongen mocap_tests retarget_tests dtw_tests features_tests discriminator_tests)
+      # The recognition tests and the nested evaluation end to end run in
+      # --full (and under TSan): building them under ASan would take CI past
+      # its time budget.
+      select=(-R '^(mocap|retarget|dtw|features|discriminator|cli)[.]' -E '^cli[.]eval_discriminator_nested$')
     fi
     ;;
   thread)
