@@ -8,6 +8,7 @@
 #include <numeric>
 #include <random>
 
+#include "eval/split_stats.h"
 #include "motiongen/dtw/dtw.h"
 #include "motiongen/eval/svm_baseline.h"
 #include "motiongen/mocap/error.h"
@@ -120,17 +121,6 @@ int nn_dtw_label(const discriminator::Model& model, const std::vector<Clip>& tra
     ++votes[static_cast<std::size_t>(label)];
   }
   return static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
-}
-
-double mean(const std::vector<double>& v) {
-  return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-double sd(const std::vector<double>& v) {
-  if (v.size() < 2) return 0;
-  const double m = mean(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
 }  // namespace

@@ -4,21 +4,12 @@
 #include <numeric>
 #include <sstream>
 
+#include "eval/split_stats.h"
 #include "motiongen/eval/nested_eval.h"
 
 namespace motiongen::eval {
 namespace {
 
-double mean(const std::vector<double>& v) {
-  return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-double sd(const std::vector<double>& v) {
-  if (v.size() < 2) return 0;
-  const double m = mean(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
 // Pooled share over splits: the confusion matrix's diagonal (accepted and right) over all clips.
 double pooled_accuracy(const NestedMethod& m) {
   double right = 0, all = 0;
