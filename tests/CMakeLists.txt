@@ -55,7 +55,7 @@ if(MOTIONGEN_WITH_GENERATOR)
 endif()
 motiongen_tests(data LIBS motiongen_data PkgConfig::HTTPLIB)
 # eval/: the torch-free protocols in one binary, the generator's in another.
-motiongen_tests(recognition LIBS motiongen_recognition Eigen3::Eigen)
+motiongen_tests(recognition LIBS motiongen_recognition Eigen3::Eigen nlohmann_json::nlohmann_json)
 motiongen_tests(eval LIBS motiongen_eval EXCLUDE "/generator_")
 if(MOTIONGEN_WITH_GENERATOR)
   motiongen_tests(eval_generator LIBS motiongen_eval_generator PATTERN eval/generator_*_test.cpp TIMEOUT 120)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "discriminator/settings_json.h"
 #include "mocap/cbor.h"
 #include "motiongen/discriminator/model_io.h"
 #include "motiongen/mocap/asf.h"
@@ -23,63 +24,11 @@ const ContainerKind kKind{"MOTIONGEN-DISC\n\0", 2, "discriminator model"};
 
 using nlohmann::json;
 
-json settings_json(const Settings& s) {
-  return {{"window", s.window},
-          {"stride", s.stride},
-          {"band_radius", s.band_radius},
-          {"full_band", s.full_band},
-          {"template", method_name(s.method)},
-          {"features", features::kind_name(s.features)},
-          {"crucial_threshold", s.crucial_threshold},
-          {"min_crucial_joints", s.min_crucial_joints},
-          {"dba_iterations", s.dba_iterations},
-          {"templates_per_style", s.templates_per_style},
-          {"center", s.center},
-          {"root_motion", s.root_motion},
-          {"max_clustered_windows", s.max_clustered_windows},
-          {"short_crop", s.short_crop},
-          {"short_crop_stride", s.short_crop_stride},
-          {"crucial_by", s.crucial_by == CrucialBy::out_of_fold ? "out-of-fold" : "training"},
-          {"calibration_folds", s.calibration_folds},
-          {"target_false_reject", s.target_false_reject}};
-}
-
-int setting_int(const json& j, const char* key) {
-  return json_int<int>(j.at(key), std::string("setting '") + key + "'");
-}
-int setting_int_or(const json& j, const char* key, int fallback) {
-  return json_int_or(j, key, fallback, std::string("setting '") + key + "'");
-}
-
-Settings settings_from(const json& j) {
-  Settings s;
-  s.window = setting_int(j, "window");
-  s.stride = setting_int(j, "stride");
-  s.band_radius = setting_int(j, "band_radius");
-  s.full_band = j.at("full_band").get<bool>();
-  s.method = j.at("template").get<std::string>() == "dba" ? TemplateMethod::dba : TemplateMethod::paper;
-  s.features = features::kind_from_name(j.at("features").get<std::string>());
-  s.crucial_threshold = j.at("crucial_threshold").get<double>();
-  s.min_crucial_joints = setting_int(j, "min_crucial_joints");
-  s.dba_iterations = setting_int(j, "dba_iterations");
-  s.templates_per_style = setting_int_or(j, "templates_per_style", 1);
-  s.center = j.value("center", false);
-  s.root_motion = j.value("root_motion", false);
-  s.max_clustered_windows = setting_int_or(j, "max_clustered_windows", 600);  // what files before the setting used
-  s.short_crop = setting_int_or(j, "short_crop", 0);                // files before the setting: whole short clips
-  s.short_crop_stride = setting_int_or(j, "short_crop_stride", 8);  // what files before the setting used
-  const std::string by = j.value("crucial_by", std::string("training"));
-  if (by != "training" && by != "out-of-fold") throw Error("unknown crucial_by " + text::quote(by));
-  s.crucial_by = by == "out-of-fold" ? CrucialBy::out_of_fold : CrucialBy::training;
-  s.calibration_folds = setting_int(j, "calibration_folds");
-  s.target_false_reject = j.at("target_false_reject").get<double>();
-  s.validate();
-  return s;
-}
-
 }  // namespace
 
-void save(const Model& m, const std::string& path) {
+void save(const Model& m, const std::string& path) { write_file_atomic(path, to_bytes(m, path)); }
+
+std::string to_bytes(const Model& m, const std::string& path) {
   // The version-1 rule (agreement, per-style distance limits) has no place in the current format.
   if (m.legacy_rule) throw Error("a version-1 discriminator model cannot be saved again: train a new one", path);
   json j;
@@ -106,8 +55,10 @@ void save(const Model& m, const std::string& path) {
   j["training_windows"] = m.diagnostics.training_windows;
   if (m.skeleton) j["skeleton_asf"] = write_asf(*m.skeleton);
   const std::vector<std::uint8_t> cbor = json::to_cbor(j);
-  write_container(path, kKind, std::string(cbor.begin(), cbor.end()));
+  return container_bytes(kKind, std::string(cbor.begin(), cbor.end()));
 }
+
+bool is_model_file(const std::string& path) { return has_magic(path, kKind); }
 
 Model load(const std::string& path) { return load_from_bytes(read_file(path), path); }
 
@@ -117,7 +68,7 @@ Model load_from_bytes(const std::string& bytes, const std::string& path) {
   Model m;
   try {
     const json j = cbor_document(payload);
-    m.settings = settings_from(j.at("settings"));
+    m.settings = settings_from_json(j.at("settings"));
     m.fps = j.at("fps").get<double>();
     m.styles = j.at("styles").get<std::vector<std::string>>();
     m.channels = j.at("channels").get<std::vector<std::string>>();

@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <cstring>
+#include <fstream>
 
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/io.h"
@@ -38,13 +39,23 @@ std::uint32_t crc(const std::string& data, std::size_t from) {
 
 }  // namespace
 
-void write_container(const std::string& path, const ContainerKind& kind, const std::string& payload) {
+std::string container_bytes(const ContainerKind& kind, const std::string& payload) {
   std::string out(kind.magic, kMagic);
   put_le(out, kind.version, 4);
   put_le(out, payload.size(), 8);
   put_le(out, crc(payload, 0), 4);
   out += payload;
-  write_file_atomic(path, out);
+  return out;
+}
+
+void write_container(const std::string& path, const ContainerKind& kind, const std::string& payload) {
+  write_file_atomic(path, container_bytes(kind, payload));
+}
+
+bool has_magic(const std::string& path, const ContainerKind& kind) {
+  std::ifstream in(path, std::ios::binary);
+  char head[kMagic] = {};
+  return in.read(head, kMagic) && std::memcmp(head, kind.magic, kMagic) == 0;
 }
 
 std::string read_container(const std::string& path, const ContainerKind& kind, std::uint32_t* version) {

@@ -2,5 +2,6 @@
 # rejection rule for all, model selection by inner cross-validation ---
 motiongen_library(motiongen_recognition
   SOURCES minirocket.cpp ridge.cpp method.cpp voter_method.cpp knn_dtw.cpp minirocket_method.cpp limits.cpp selection.cpp
+          method_io.cpp recognizer.cpp recognizer_io.cpp
   PUBLIC motiongen_discriminator
-  PRIVATE Eigen3::Eigen)
+  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)

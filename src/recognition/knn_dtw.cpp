@@ -4,8 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "mocap/cbor.h"
 #include "motiongen/dtw/dtw.h"
 #include "motiongen/mocap/error.h"
+#include "recognition/method_state.h"
 #include "recognition/methods.h"
 
 namespace motiongen::recognition {
@@ -23,6 +25,38 @@ class KnnDtw : public Method {
         ref_style_.push_back(features.style[i]);
       }
     channels_ = static_cast<int>(shell_.channels.size());
+  }
+  KnnDtw(MethodSpec spec, std::vector<std::string> styles, const nlohmann::json& state, int threads)
+      : Method(std::move(spec), std::move(styles)), shell_(shell_from(state.at("shell"), spec_)), threads_(threads) {
+    channels_ = static_cast<int>(shell_.channels.size());
+    const std::vector<float> all = floats_from(state.at("refs"), "reference windows");
+    ref_length_ = json_ints<int>(state.at("ref_length"), "reference window lengths");
+    ref_style_ = json_ints<int>(state.at("ref_style"), "reference window styles");
+    if (ref_length_.size() != ref_style_.size()) throw Error("reference windows and their styles disagree");
+    std::size_t at = 0;
+    std::vector<bool> seen(styles_.size(), false);
+    for (std::size_t r = 0; r < ref_length_.size(); ++r) {
+      const int st = ref_style_[r];
+      if (ref_length_[r] < 1 || st < 0 || static_cast<std::size_t>(st) >= styles_.size())
+        throw Error("a reference window has no frames or no style");
+      seen[static_cast<std::size_t>(st)] = true;
+      const std::size_t n = static_cast<std::size_t>(ref_length_[r]) * static_cast<std::size_t>(channels_);
+      if (all.size() - at < n) throw Error("reference windows shorter than their lengths");
+      refs_.emplace_back(all.begin() + static_cast<std::ptrdiff_t>(at),
+                         all.begin() + static_cast<std::ptrdiff_t>(at + n));
+      at += n;
+    }
+    if (at != all.size()) throw Error("reference windows longer than their lengths");
+    for (bool s : seen)
+      if (!s) throw Error("a style has no reference window");
+  }
+  void write_state(MethodState& out) const override {
+    out.j["shell"] = shell_json(shell_);
+    std::vector<float> all;
+    for (const auto& r : refs_) all.insert(all.end(), r.begin(), r.end());
+    out.j["refs"] = floats_json(all);
+    out.j["ref_length"] = ref_length_;
+    out.j["ref_style"] = ref_style_;
   }
 
   Scores score(const Clip& clip) const override {
@@ -77,6 +111,11 @@ class KnnDtw : public Method {
 };
 
 }  // namespace
+
+std::unique_ptr<Method> knn_dtw_from_state(const MethodSpec& spec, std::vector<std::string> styles,
+                                           const nlohmann::json& state, int threads) {
+  return std::make_unique<KnnDtw>(spec, std::move(styles), state, threads);
+}
 
 std::unique_ptr<Method> train_knn_dtw(const MethodSpec& spec, const std::vector<discriminator::TrainingClip>& clips,
                                       const std::vector<std::string>& styles, int threads) {

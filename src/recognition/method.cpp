@@ -8,6 +8,7 @@
 
 #include "motiongen/mocap/convert.h"
 #include "motiongen/mocap/error.h"
+#include "recognition/method_state.h"
 #include "recognition/methods.h"
 
 namespace motiongen::recognition {
@@ -121,12 +122,28 @@ class Ensemble : public Method {
     for (const auto& m : members_) s.push_back(m->score(clip));
     return combine_scores(s);
   }
+  void write_state(MethodState& out) const override {
+    out.j["members"] = nlohmann::json::array();
+    for (const auto& m : members_) out.j["members"].push_back(method_json(*m));
+  }
 
  private:
   std::vector<std::unique_ptr<Method>> members_;
 };
 
 }  // namespace
+
+std::unique_ptr<Method> ensemble_from_state(const MethodSpec& spec, std::vector<std::string> styles,
+                                            const nlohmann::json& state, int threads) {
+  std::vector<std::unique_ptr<Method>> members;
+  for (const nlohmann::json& m : state.at("members")) {
+    members.push_back(method_from_json(m, threads));
+    if (members.back()->styles() != styles) throw Error("an ensemble member has other styles");
+    if (members.back()->spec().kind == MethodKind::ensemble) throw Error("an ensemble member is an ensemble");
+  }
+  if (members.size() != spec.members.size()) throw Error("an ensemble's members disagree with its settings");
+  return std::make_unique<Ensemble>(spec, std::move(styles), std::move(members));
+}
 
 std::unique_ptr<Method> train_method(const MethodSpec& spec, const std::vector<discriminator::TrainingClip>& clips,
                                      const std::vector<std::string>& styles, int threads) {

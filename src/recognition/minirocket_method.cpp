@@ -1,7 +1,9 @@
 // MiniRocket features of each window and a ridge classifier over them.
 #include <algorithm>
 
+#include "mocap/cbor.h"
 #include "motiongen/mocap/error.h"
+#include "recognition/method_state.h"
 #include "recognition/methods.h"
 
 namespace motiongen::recognition {
@@ -32,6 +34,24 @@ class MiniRocketMethod : public Method {
     for (double& s : sum) s /= static_cast<double>(views.size());
     return scores_from(std::move(sum));
   }
+  void write_state(MethodState& out) const override {
+    out.j["shell"] = shell_json(shell_);
+    const MiniRocket& t = transform_;
+    out.j["transform"] = {{"length", t.length},
+                          {"channels", t.channels},
+                          {"dilations", t.dilations},
+                          {"features_per_dilation", t.features_per_dilation},
+                          {"channel_subsets", t.channel_subsets},
+                          {"biases", floats_json(t.biases)}};
+    const RidgeClassifier& r = ridge_;
+    out.j["ridge"] = {{"features", r.features},
+                      {"classes", r.classes},
+                      {"alpha", r.alpha},
+                      {"mean", floats_json(r.mean)},
+                      {"inv_norm", floats_json(r.inv_norm)},
+                      {"weights", floats_json(r.weights)},
+                      {"intercept", r.intercept}};
+  }
 
  private:
   discriminator::Model shell_;
@@ -40,6 +60,48 @@ class MiniRocketMethod : public Method {
 };
 
 }  // namespace
+
+std::unique_ptr<Method> minirocket_from_state(const MethodSpec& spec, std::vector<std::string> styles,
+                                              const nlohmann::json& state) {
+  discriminator::Model shell = shell_from(state.at("shell"), spec);
+  const nlohmann::json& tj = state.at("transform");
+  MiniRocket t;
+  t.length = json_int<int>(tj.at("length"), "MiniRocket length");
+  t.channels = json_int<int>(tj.at("channels"), "MiniRocket channels");
+  t.dilations = json_ints<int>(tj.at("dilations"), "MiniRocket dilations");
+  t.features_per_dilation = json_ints<int>(tj.at("features_per_dilation"), "MiniRocket features per dilation");
+  for (const nlohmann::json& subset : tj.at("channel_subsets"))
+    t.channel_subsets.push_back(json_ints<int>(subset, "MiniRocket channel subsets"));
+  t.biases = floats_from(tj.at("biases"), "MiniRocket biases");
+  const nlohmann::json& rj = state.at("ridge");
+  RidgeClassifier r;
+  r.features = json_int<int>(rj.at("features"), "ridge features");
+  r.classes = json_int<int>(rj.at("classes"), "ridge classes");
+  r.alpha = rj.at("alpha").get<double>();
+  r.mean = floats_from(rj.at("mean"), "ridge means");
+  r.inv_norm = floats_from(rj.at("inv_norm"), "ridge scales");
+  r.weights = floats_from(rj.at("weights"), "ridge weights");
+  r.intercept = rj.at("intercept").get<std::vector<float>>();
+  // Every size the transform and the classifier index by.
+  bool ok = t.channels == static_cast<int>(shell.channels.size()) && t.length >= 1 && !t.dilations.empty() &&
+            t.features_per_dilation.size() == t.dilations.size() &&
+            t.channel_subsets.size() == static_cast<std::size_t>(t.pairs());
+  long features = 0;
+  for (std::size_t i = 0; ok && i < t.dilations.size(); ++i) {
+    ok = t.dilations[i] >= 1 && t.features_per_dilation[i] >= 1;
+    features += static_cast<long>(t.features_per_dilation[i]) * kMiniRocketKernels;
+  }
+  for (const auto& subset : t.channel_subsets) {
+    ok = ok && !subset.empty();
+    for (int c : subset) ok = ok && c >= 0 && c < t.channels;
+  }
+  const auto F = static_cast<std::size_t>(r.features), C = static_cast<std::size_t>(r.classes);
+  ok = ok && features == static_cast<long>(t.biases.size()) && r.features == t.feature_count() &&
+       r.classes == static_cast<int>(styles.size()) && r.mean.size() == F && r.inv_norm.size() == F &&
+       r.weights.size() == F * C && r.intercept.size() == C;
+  if (!ok) throw Error("inconsistent MiniRocket state (sizes do not agree)");
+  return std::make_unique<MiniRocketMethod>(spec, std::move(styles), std::move(shell), std::move(t), std::move(r));
+}
 
 std::unique_ptr<Method> train_minirocket(const MethodSpec& spec, const std::vector<discriminator::TrainingClip>& clips,
                                          const std::vector<std::string>& styles, int threads) {

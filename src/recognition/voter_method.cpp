@@ -4,7 +4,10 @@
 #include <cmath>
 
 #include "discriminator/training_features.h"
+#include "motiongen/discriminator/model_io.h"
 #include "motiongen/discriminator/recognizer.h"
+#include "motiongen/mocap/error.h"
+#include "recognition/method_state.h"
 #include "recognition/methods.h"
 
 namespace motiongen::recognition {
@@ -28,6 +31,10 @@ class Voter : public Method {
     }
     return scores_from(std::move(s));
   }
+  void write_state(MethodState& out) const override {
+    const std::string bytes = discriminator::to_bytes(recognizer_.model());
+    out.j["model"] = nlohmann::json::binary(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
+  }
 
  private:
   discriminator::Recognizer recognizer_;
@@ -35,6 +42,15 @@ class Voter : public Method {
 };
 
 }  // namespace
+
+std::unique_ptr<Method> voter_from_state(const MethodSpec& spec, std::vector<std::string> styles,
+                                         const nlohmann::json& state, int threads) {
+  const auto& b = state.at("model").get_binary();
+  discriminator::Model model =
+      discriminator::load_from_bytes(std::string(b.begin(), b.end()), "the discriminator model it holds");
+  if (model.styles != styles) throw Error("its discriminator model has other styles");
+  return std::make_unique<Voter>(spec, std::move(styles), std::move(model), threads);
+}
 
 std::unique_ptr<Method> train_voter(const MethodSpec& spec, const std::vector<discriminator::TrainingClip>& clips,
                                     const std::vector<std::string>& styles, int threads) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "motiongen/mocap/error.h"
 #include "motiongen/recognition/method.h"
 #include "motiongen/recognition/selection.h"
 
@@ -29,6 +30,7 @@ class Fake : public Method {
     for (std::size_t i = 0; i < styles_.size(); ++i) s[i] = styles_[i] == named ? 1.0 : 0.0;
     return scores_from(std::move(s));
   }
+  void write_state(MethodState&) const override { throw Error("a test method is not saved"); }
 
  private:
   std::function<std::string(int)> answer_;

@@ -16,6 +16,10 @@ struct ContainerKind {
 };
 
 void write_container(const std::string& path, const ContainerKind& kind, const std::string& payload);
+// The bytes write_container writes (a container held inside another file).
+std::string container_bytes(const ContainerKind& kind, const std::string& payload);
+// Whether the file at `path` starts with kind's magic (false when it cannot be read).
+bool has_magic(const std::string& path, const ContainerKind& kind);
 // Returns the payload; *version receives the file's version (<= kind.version).
 std::string read_container(const std::string& path, const ContainerKind& kind, std::uint32_t* version = nullptr);
 // The same on a file's bytes already in memory; path names it in errors.

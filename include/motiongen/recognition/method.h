@@ -39,6 +39,8 @@
 
 namespace motiongen::recognition {
 
+struct MethodState;  // a trained method's state as a model file holds it (recognizer.h)
+
 enum class MethodKind { paper, voter, knn_dtw, minirocket, ensemble };
 std::string method_kind_name(MethodKind k);
 MethodKind method_kind_from_name(const std::string& s);  // throws Error
@@ -76,6 +78,8 @@ class Method {
   const std::vector<std::string>& styles() const { return styles_; }
   // Scores of a raw clip (the rig of the training clips, any frame rate).
   virtual Scores score(const Clip& clip) const = 0;
+  // Writes what score() reads, for a model file (recognizer.h).
+  virtual void write_state(MethodState& out) const = 0;
 
  protected:
   friend std::unique_ptr<Method> train_method(const MethodSpec&, const std::vector<discriminator::TrainingClip>&,
