@@ -5,9 +5,11 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "cli/commands.h"
 #include "cli/discriminator_options.h"
+#include "cli/recognizer_cmd.h"
 #include "cli/rig_args.h"
 #include "motiongen/discriminator/discriminator.h"
 #include "motiongen/mocap/asf.h"
@@ -24,8 +26,9 @@ namespace {
 // `discriminator train`: the options bound to the library's settings, and the ones parsed into them.
 struct TrainArgs {
   std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler", short_crop = "auto",
-                                                              crucial_by = "training";
+                                                              crucial_by = "training", auto_grid = "full";
   discriminator::Settings settings;
+  bool auto_given = false, grid_flag_given = false;
 };
 
 int run_train(const TrainArgs& a) {
@@ -48,6 +51,14 @@ int run_train(const TrainArgs& a) {
   s.features = features::kind_from_name(a.features);
   s.short_crop = short_crop;
   s.crucial_by = enum_from_name(crucial_rankings(), a.crucial_by);
+  const std::string grid = a.grid_flag_given && !a.auto_given ? "off" : a.auto_grid;  // explicit settings fix them
+  if (grid != "off") {
+    recognition::RecognizerSettings rs;
+    rs.grid = grid;
+    rs.base = s;
+    rs.threads = s.threads > 0 ? s.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    return train_recognizer_file(train, f.styles, rs, a.out);
+  }
   const discriminator::Model model = discriminator::train(train, f.styles, s, [](const std::string& msg) {
     if (stderr_is_terminal()) std::fprintf(stderr, "%s\n", msg.c_str());
   });
@@ -82,36 +93,51 @@ struct RecognizeArgs {
   ClipArgs clip;
   std::string model, manifest, asf, rule = "calibrated";
   std::vector<std::string> files;
-  bool json = false;
+  bool json = false, rule_given = false;
   int threads = 1;
 };
 
+// A clip as a model on `skeleton` reads it: an AMC with its ASF (--asf, the
+// manifest's), or a rig retargeted onto the model's skeleton.
+retarget::RigClip read_input(const RecognizeArgs& a, const Manifest* manifest, const std::string& file,
+                             std::shared_ptr<const Skeleton> skeleton) {
+  LoadOptions opt;
+  if (!a.asf.empty()) opt.asf = a.asf;
+  if (manifest && !opt.asf) {
+    std::error_code ec;
+    const std::string rel = std::filesystem::relative(std::filesystem::absolute(file, ec),
+                                                      std::filesystem::absolute(manifest->root, ec), ec)
+                                .generic_string();
+    if (const ManifestRow* row = manifest->find(rel); row && !row->skeleton.empty())
+      opt.asf = manifest->root + "/" + row->skeleton;
+  }
+  apply_input_fps(a.clip, &opt);
+  // A BVH (or an ASF with other bone names) is retargeted onto the model's
+  // skeleton (--asf overrides the one the model holds).
+  const Clip loaded = load_motion(file, opt);
+  if (!a.asf.empty() && !retarget::has_model_channels(loaded, *load_asf(a.asf))) skeleton = load_asf(a.asf);
+  retarget::RigClip input = retarget::for_model(loaded, file, skeleton, rig_options(a.clip));
+  for (const std::string& note : input.notes)
+    std::fprintf(stderr, "motiongen: note: %s: %s\n", file.c_str(), note.c_str());
+  return input;
+}
+
 int run_recognize(const RecognizeArgs& a) {
+  std::unique_ptr<Manifest> manifest;
+  if (!a.manifest.empty()) manifest = std::make_unique<Manifest>(load_manifest(a.manifest));
+  if (recognition::is_recognizer_file(a.model)) {
+    if (a.rule_given)
+      throw Error("--rule applies to discriminator models; a recognizer decides by its own limits", a.model);
+    const recognition::Recognizer r = recognition::load_recognizer(a.model, a.threads);
+    for (const std::string& file : a.files)
+      print_recognition(r, file, read_input(a, manifest.get(), file, r.skeleton), a.json);
+    return 0;
+  }
   const discriminator::Model model = discriminator::load(a.model);
   // Default: the calibrated rule (docs/discriminator.md says why).
   const discriminator::Rule rule = enum_from_name(decision_rules(), a.rule);
-  std::unique_ptr<Manifest> manifest;
-  if (!a.manifest.empty()) manifest = std::make_unique<Manifest>(load_manifest(a.manifest));
   for (const std::string& file : a.files) {
-    LoadOptions opt;
-    if (!a.asf.empty()) opt.asf = a.asf;
-    if (manifest && !opt.asf) {
-      std::error_code ec;
-      const std::string rel = std::filesystem::relative(std::filesystem::absolute(file, ec),
-                                                        std::filesystem::absolute(manifest->root, ec), ec)
-                                  .generic_string();
-      if (const ManifestRow* row = manifest->find(rel); row && !row->skeleton.empty())
-        opt.asf = manifest->root + "/" + row->skeleton;
-    }
-    apply_input_fps(a.clip, &opt);
-    // A BVH (or an ASF with other bone names) is retargeted onto the model's
-    // skeleton (--asf overrides the one the model holds).
-    const Clip loaded = load_motion(file, opt);
-    std::shared_ptr<const Skeleton> target = model.skeleton;
-    if (!a.asf.empty() && !retarget::has_model_channels(loaded, *load_asf(a.asf))) target = load_asf(a.asf);
-    const retarget::RigClip input = retarget::for_model(loaded, file, target, rig_options(a.clip));
-    for (const std::string& note : input.notes)
-      std::fprintf(stderr, "motiongen: note: %s: %s\n", file.c_str(), note.c_str());
+    const retarget::RigClip input = read_input(a, manifest.get(), file, model.skeleton);
     const std::vector<std::string> unmapped = input.unmapped_bones();
     discriminator::Model seen;
     discriminator::Recognition r;
@@ -192,6 +218,7 @@ struct ShowArgs {
 };
 
 int run_show(const ShowArgs& a) {
+  if (recognition::is_recognizer_file(a.model)) return show_recognizer(a.model, a.json);
   const discriminator::Model m = discriminator::load(a.model);
   nlohmann::json j;
   j["styles"] = m.styles;
@@ -250,11 +277,20 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   CLI::App* group = app.add_subcommand("discriminator", "Train the style discriminator");
   group->require_subcommand(1);
   auto t = std::make_shared<TrainArgs>();
-  CLI::App* train = group->add_subcommand("train", "Build templates, crucial joints and thresholds from a manifest");
+  CLI::App* train = group->add_subcommand(
+      "train", "Choose and train a recognizer from a manifest (or, --auto off, the paper's discriminator)");
   train->add_option("--manifest", t->manifest, "MANIFEST.tsv")->required();
   train->add_option("--styles", t->styles, "styles to learn, comma-separated (exact `style` column values)")
       ->required();
   train->add_option("-o,--output", t->out, "model file to write")->required();
+  train
+      ->add_option("--auto", t->auto_grid,
+                   "full (default) or quick: choose the method and its settings by inner cross-validation on these "
+                   "clips and write a recognizer; off: train the paper's discriminator with the settings given "
+                   "(implied by --template/--features/--templates/--window/--stride/--band/--root-motion/"
+                   "--short-crop/--center/--full-band/--crucial-threshold/--crucial-by)")
+      ->check(CLI::IsMember({"full", "quick", "off"}))
+      ->each([t](const std::string&) { t->auto_given = true; });
   train->add_option("--root", t->root, "folder the manifest paths are relative to (default: the manifest's)");
   train->add_option("--subjects", t->subjects, "only these subjects (comma-separated)");
   train->add_option("--exclude-subjects", t->exclude, "leave these subjects out");
@@ -292,7 +328,13 @@ void add_discriminator(CLI::App& app, Registry& registry) {
                    "rank DOF for Alg. 2 on the training windows (the paper) or held-out ones")
       ->check(CLI::IsMember({"training", "out-of-fold"}));
   train->add_option("--threads", t->settings.threads, "threads (default: all cores)");
-  registry.commands.emplace_back(train, [t] { return run_train(*t); });
+  registry.commands.emplace_back(train, [t, train] {
+    for (const char* fixed :
+         {"--template", "--features", "--templates", "--window", "--stride", "--band", "--root-motion", "--short-crop",
+          "--center", "--full-band", "--crucial-threshold", "--crucial-by"})
+      if (train->count(fixed) > 0) t->grid_flag_given = true;
+    return run_train(*t);
+  });
   auto sh = std::make_shared<ShowArgs>();
   CLI::App* show =
       group->add_subcommand("show", "Print a model's styles, per-DOF accuracy (Alg. 2) and crucial joints");
@@ -309,8 +351,11 @@ void add_discriminator(CLI::App& app, Registry& registry) {
   rec->add_option("--asf", r->asf,
                   "skeleton for the AMC files; for a BVH rig, the ASF to retarget onto (default: the model's)");
   add_clip_options(rec, &r->clip);
-  rec->add_option("--rule", r->rule, "paper or calibrated (default: " + r->rule + ")")
-      ->check(CLI::IsMember({"paper", "calibrated"}));
+  rec->add_option("--rule", r->rule,
+                  "a discriminator model's rule: paper or calibrated (default: " + r->rule +
+                      "); a recognizer decides by its own limits")
+      ->check(CLI::IsMember({"paper", "calibrated"}))
+      ->each([r](const std::string&) { r->rule_given = true; });
   rec->add_flag("--json", r->json, "one JSON object per line per file");
   rec->add_option("--threads", r->threads, "threads (default " + number_text(r->threads) + ")");
   registry.commands.emplace_back(rec, [r] { return run_recognize(*r); });

@@ -130,7 +130,7 @@ void add_generator(CLI::App& app, Registry& registry) {
                   "skeleton of an AMC (then no ASF is written beside an AMC output); for a rig, the ASF to retarget "
                   "onto (default: the discriminator's)");
   add_clip_options(run, &ra->input);
-  run->add_option("--discriminator", ra->discriminator, "discriminator model")->required();
+  run->add_option("--discriminator", ra->discriminator, "discriminator model or recognizer")->required();
   run->add_option("--bank", ra->bank, "folder of generator models")->required();
   run->add_option("--frames", ra->frames, "frames to generate")->required()->check(CLI::PositiveNumber);
   run->add_option("-o,--output", ra->out,
@@ -138,7 +138,10 @@ void add_generator(CLI::App& app, Registry& registry) {
                   "its own rig")
       ->required();
   run->add_option("--style", ra->style, "generate in this style even when the clip is not in the database");
-  run->add_option("--rule", ra->rule, ra->rule + " (default) or paper")->check(CLI::IsMember({"paper", "calibrated"}));
+  run->add_option("--rule", ra->rule,
+                  "a discriminator model's rule: " + ra->rule + " (default) or paper (a recognizer has its own limits)")
+      ->check(CLI::IsMember({"paper", "calibrated"}))
+      ->each([ra](const std::string&) { ra->rule_given = true; });
   run->add_flag("--json", ra->json, "print one JSON object");
   registry.commands.emplace_back(run, [ra] { return run_torch_command("run", *ra); });
 }

@@ -78,11 +78,12 @@ struct RunArgs {
   std::string clip, asf, discriminator, bank, out, style,
       rule = discriminator::rule_name(pipeline::PipelineSettings{}.rule);
   int frames = pipeline::PipelineSettings{}.frames;
-  bool json = false;
+  bool json = false, rule_given = false;
   ClipArgs input;  // rig and frame-rate options of the clip
 };
 
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out, style, rule, frames, json, input)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out, style, rule, frames, json, rule_given,
+                                   input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume,
                                    layers, hidden, window, epochs, batch, threads, dropout, lr, weight_decay,
                                    max_minutes, seed, rollout, rate_step, relative_mean, clip_grad, root_frame, tempo,

@@ -23,6 +23,7 @@ int run_pipeline_command(const RunArgs& a) {
   s.frames = a.frames;
   s.style = a.style;
   s.rule = enum_from_name(decision_rules(), a.rule);
+  s.rule_given = a.rule_given;
   const pipeline::PipelineResult r = pipeline::run_pipeline(s);
   for (const std::string& note : r.read.notes)
     std::fprintf(stderr, "motiongen: note: %s: %s\n", a.clip.c_str(), note.c_str());
@@ -45,9 +46,10 @@ int run_pipeline_command(const RunArgs& a) {
     std::printf("%s\n", pipeline::result_json(r, a.out).c_str());
   } else {
     const std::string verdict = r.accepted ? r.nearest_style : "not in the database (nearest " + r.nearest_style + ")";
-    std::printf("%s: %s (%s rule); generated %s%s; wrote %s (%d input frames + %d generated)\n", a.clip.c_str(),
-                verdict.c_str(), discriminator::rule_name(r.rule).c_str(), r.style_generated.c_str(),
-                a.style.empty() ? "" : " (--style)", a.out.c_str(), r.input.frames(), r.frames_generated());
+    const std::string by = r.method.empty() ? discriminator::rule_name(r.rule) + " rule" : r.method;
+    std::printf("%s: %s (%s); generated %s%s; wrote %s (%d input frames + %d generated)\n", a.clip.c_str(),
+                verdict.c_str(), by.c_str(), r.style_generated.c_str(), a.style.empty() ? "" : " (--style)",
+                a.out.c_str(), r.input.frames(), r.frames_generated());
     if (r.read.retargeter)
       std::printf("  rig %s: read %d frames (%d dropped), written in the rig at %g fps\n", r.read.map_name().c_str(),
                   r.read.frames_read, r.read.frames_dropped, r.read.rig.fps());

@@ -8,6 +8,7 @@
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/io.h"
 #include "motiongen/mocap/motion_file.h"
+#include "motiongen/recognition/recognizer.h"
 
 namespace motiongen::pipeline {
 
@@ -75,12 +76,30 @@ Continuation continue_clip(const retarget::RigClip& input,
   return c;
 }
 
-PipelineResult run_pipeline(const PipelineSettings& settings) {
-  settings.validate();
+namespace {
+
+// Recognition by a recognizer file (a method chosen by inner cross-validation).
+void recognize_by_recognizer(const PipelineSettings& settings, PipelineResult& result) {
+  const recognition::Recognizer rec = recognition::load_recognizer(settings.discriminator, settings.threads);
+  result.read = load_user_clip(settings.clip, settings.asf, settings.input_fps, settings.rig, rec.skeleton);
+  result.input = result.read.model;
+  result.styles = rec.styles();
+  result.method = rec.method->spec().label();
+  try {
+    const recognition::RecognizerResult r = rec.recognize(result.input);
+    result.scores = r.scores.score;
+    result.limit = r.limit;
+    result.accepted = r.accepted;
+    result.nearest_style = r.style;
+  } catch (const Error& e) {
+    if (!e.file().empty()) throw;
+    throw Error(e.reason(), settings.clip);
+  }
+}
+
+// Recognition by a discriminator model file (the paper's votes).
+void recognize_by_discriminator(const PipelineSettings& settings, PipelineResult& result) {
   const discriminator::Model disc = discriminator::load(settings.discriminator);
-  const generator::Bank bank = generator::load_bank(settings.bank);
-  PipelineResult result;
-  result.file = settings.clip;
   result.read = load_user_clip(settings.clip, settings.asf, settings.input_fps, settings.rig, disc.skeleton);
   result.input = result.read.model;
   result.styles = disc.styles;
@@ -96,6 +115,23 @@ PipelineResult run_pipeline(const PipelineSettings& settings) {
   }
   result.accepted = result.recognition.accepted(settings.rule);
   result.nearest_style = disc.styles[static_cast<std::size_t>(result.recognition.style(settings.rule))];
+}
+
+}  // namespace
+
+PipelineResult run_pipeline(const PipelineSettings& settings) {
+  settings.validate();
+  const bool recognizer = recognition::is_recognizer_file(settings.discriminator);
+  if (recognizer && settings.rule_given)
+    throw Error("a rule applies to discriminator models; a recognizer decides by its own limits",
+                settings.discriminator);
+  PipelineResult result;
+  result.file = settings.clip;
+  if (recognizer)
+    recognize_by_recognizer(settings, result);
+  else
+    recognize_by_discriminator(settings, result);
+  const generator::Bank bank = generator::load_bank(settings.bank);
   result.forced_style = settings.style;
   const std::string use = !settings.style.empty() ? settings.style : result.accepted ? result.nearest_style : "";
   if (use.empty()) return result;
@@ -111,15 +147,24 @@ PipelineResult run_pipeline(const PipelineSettings& settings) {
 }
 
 std::string result_json(const PipelineResult& result, const std::string& output_file, bool record) {
-  nlohmann::json votes = nlohmann::json::object();
-  for (std::size_t i = 0; i < result.styles.size(); ++i) votes[result.styles[i]] = result.recognition.votes[i];
   nlohmann::json out;
   out["file"] = result.file;
   out["style"] = result.accepted ? nlohmann::json(result.nearest_style) : nlohmann::json(nullptr);
   out["accepted"] = result.accepted;
   out["nearest_style"] = result.nearest_style;
-  out["rule"] = discriminator::rule_name(result.rule);
-  out["votes"] = votes;
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  if (result.method.empty()) {
+    nlohmann::json votes = nlohmann::json::object();
+    for (std::size_t i = 0; i < result.styles.size(); ++i) votes[result.styles[i]] = result.recognition.votes[i];
+    out["rule"] = discriminator::rule_name(result.rule);
+    out["votes"] = votes;
+  } else {
+    nlohmann::json scores = nlohmann::json::object();
+    for (std::size_t i = 0; i < result.styles.size(); ++i) scores[result.styles[i]] = number(result.scores[i]);
+    out["method"] = result.method;
+    out["scores"] = scores;
+    out["limit"] = number(result.limit);
+  }
   out["rig"] = result.read.retargeter ? nlohmann::json(result.read.map_name()) : nlohmann::json(nullptr);
   out["unmapped_bones"] = result.read.unmapped_bones();
   out["static_bones"] = result.read.static_bones;

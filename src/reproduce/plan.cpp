@@ -245,7 +245,7 @@ void plan_discriminator(Builder& b, const ReproduceConfig& c, const Layout& layo
   b.add({kDiscriminatorModel,
          "discriminator model for `run` (" + join(eval::pipeline_styles(), ", ") + ")",
          {"discriminator", "train", "--manifest", in.manifest, "--styles", join(eval::pipeline_styles(), ","), "-o",
-          layout.discriminator_model, "--threads", "1"},
+          layout.discriminator_model, "--threads", "1", "--auto", "off"},
          "",
          layout.discriminator_model,
          {},

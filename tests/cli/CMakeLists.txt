@@ -54,7 +54,7 @@ set(HDM ${MOTIONGEN_DATA_DIR}/hdm05/cut_amc)
 add_test(NAME cli.discriminator_train
          COMMAND ${EXPECT} 0 "^wrote .*hdm\\.disc$" EMPTY --
                  ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat,hop,rotate
-                 --exclude-subjects mm -o ${FIX}/hdm.disc --threads 2)
+                 --exclude-subjects mm -o ${FIX}/hdm.disc --threads 2 --auto off)
 set_tests_properties(cli.discriminator_train PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cli_model LABELS "cli")
 function(cli_model_test name)
   add_test(NAME cli.${name} COMMAND ${EXPECT} ${ARGN})
@@ -81,6 +81,26 @@ cli_test(eval_bad_short_crop 2 - "^motiongen: error: --short-crop must be auto, 
          -- ${MG} eval discriminator --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --dataset cmu --short-crop often --out ${FIX}/x-eval)
 cli_test(train_one_style 2 - "^motiongen: error: --styles needs at least two styles"
          -- ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat -o ${FIX}/x.disc)
+# --auto (the default): a recognizer chosen by inner cross-validation (the
+# quick grid here), its candidate table, show, recognize, and its errors.
+add_test(NAME cli.discriminator_train_auto
+         COMMAND ${EXPECT} 0 "^trained in [0-9]+ s; wrote .*hdm\\.recog$" "^candidate 1/4 voter .* % named right" --
+                 ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat,hop,rotate
+                 --exclude-subjects mm -o ${FIX}/hdm.recog --threads 2 --auto quick)
+set_tests_properties(cli.discriminator_train_auto PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cli_recognizer LABELS "cli")
+function(cli_recognizer_test name)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_recognizer" LABELS "cli")
+endfunction()
+cli_recognizer_test(recognize_auto_json 0 "\"accepted\":(true|false),.*\"method\":\"[a-z_]+ .*\"nearest_style\":\"squat\".*\"scores\":[{]\"hop\":" EMPTY
+               -- ${MG} recognize ${FIX}/hdm.recog ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --json)
+cli_recognizer_test(discriminator_show_auto 0 "^[{]\"candidates\":..*\"chosen\":[0-3],.*\"folds_rule\":\"by subject.*\"kind\":\"recognizer\",\"limits\":[{]\"hop\":" EMPTY
+               -- ${MG} discriminator show ${FIX}/hdm.recog --json)
+cli_recognizer_test(discriminator_show_auto_table 0 "^ [*]  (voter|minirocket|knn_dtw|ensemble) " EMPTY -- ${MG} discriminator show ${FIX}/hdm.recog)
+cli_recognizer_test(recognize_auto_rule 2 - "^motiongen: error: [^ ]*hdm\\.recog: --rule applies to discriminator models"
+               -- ${MG} recognize ${FIX}/hdm.recog ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --rule paper)
+cli_recognizer_test(recognize_auto_corrupt 2 - "^motiongen: error: [^ ]*corrupt\\.recog: recognizer model checksum mismatch"
+               -- sh -c "cp ${FIX}/hdm.recog ${FIX}/corrupt.recog && printf 'XXXX' | dd of=${FIX}/corrupt.recog bs=1 seek=200 conv=notrunc status=none && ${MG} recognize ${FIX}/corrupt.recog ${CLIP}")
 # A BVH of the same clip, mapped onto the ASF by joint name, is recognised too.
 cli_model_test(recognize_bvh 0 "nearest_style.:.squat" EMPTY
                -- sh -c "${MG} convert ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf >/dev/null && ${MG} recognize ${FIX}/hdm.disc ${FIX}/squat.bvh --asf ${MOTIONGEN_DATA_DIR}/hdm05/asf/HDM_mm.asf --json")
@@ -218,7 +238,7 @@ cli_test(retarget_mixamo 0 "\"rig\":\"mixamo\".*\"rig_units\":\"centimetres\".*\
 set_tests_properties(cli.retarget_mixamo PROPERTIES FIXTURES_SETUP cli_mixamo)
 add_test(NAME cli.discriminator_train_cmu6
          COMMAND ${EXPECT} 0 "^wrote " EMPTY --
-                 ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles ${CMU6} -o ${FIX}/cmu6.disc --threads 2)
+                 ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles ${CMU6} -o ${FIX}/cmu6.disc --threads 2 --auto off)
 set_tests_properties(cli.discriminator_train_cmu6 PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cli_cmu6 LABELS "cli")
 function(cli_cmu6_test name)
   add_test(NAME cli.${name} COMMAND ${EXPECT} ${ARGN})

@@ -10,7 +10,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work/bank"
 xia=$data/third-party/xia-neutral_01_000.bvh
 "$mg" discriminator train --manifest "$data/MANIFEST.tsv" --styles "walk,slow walk,run,run/jog,jump,forward jump" \
-  -o "$work/cmu.disc" --threads 2 >/dev/null
+  -o "$work/cmu.disc" --threads 2 --auto off >/dev/null
 "$mg" generator train --manifest "$data/MANIFEST.tsv" --style walk --subjects 35 -o "$work/bank/walk.gen" \
   --hidden 8 --layers 1 --epochs 1 --threads 1 >/dev/null
 rm -f "$work/bank/"*.ckpt

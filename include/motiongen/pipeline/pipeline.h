@@ -18,21 +18,25 @@ struct PipelineSettings {
   std::string asf;            // an AMC's skeleton, or the ASF to retarget a rig onto; "" : found / the model's
   double input_fps = 0;       // an AMC's frame rate (0: its '# fps' comment, else 120)
   retarget::RigOptions rig;   // how a rig is mapped and retargeted
-  std::string discriminator;  // discriminator model file
+  std::string discriminator;  // discriminator model file, or a recognizer file (recognition/recognizer.h)
   std::string bank;           // folder of generator models (load_bank)
   int frames = 0;             // new frames to generate, at the clip's rate (> 0)
   // "" : continue in the recognised style, nothing when the clip is not in
   // the database; else always continue in this style.
   std::string style;
   discriminator::Rule rule = discriminator::Rule::calibrated;  // which rule accepts and names the style
-  int threads = 1;                                             // recognition threads
-  void validate() const;                                       // throws Error
+  bool rule_given = false;  // the rule was asked for (an error with a recognizer, which has its own limits)
+  int threads = 1;          // recognition threads
+  void validate() const;    // throws Error
 };
 
 struct PipelineResult {
-  std::string file;                 // PipelineSettings::clip
-  std::vector<std::string> styles;  // the discriminator's styles
-  discriminator::Recognition recognition;
+  std::string file;                        // PipelineSettings::clip
+  std::vector<std::string> styles;         // the discriminator's styles
+  discriminator::Recognition recognition;  // a discriminator model's (empty for a recognizer)
+  std::string method;                      // a recognizer's method ("" for a discriminator model)
+  std::vector<double> scores;              // a recognizer's score per style
+  double limit = 0;                        // a recognizer's limit for nearest_style
   discriminator::Rule rule = discriminator::Rule::calibrated;
   bool accepted = false;        // the rule accepted the clip as one of `styles`
   std::string nearest_style;    // the style the rule names (accepted or not)
@@ -52,8 +56,8 @@ struct PipelineResult {
 PipelineResult run_pipeline(const PipelineSettings& settings);
 
 // The result as `motiongen run --json` prints it (one line): file, style (null
-// when not accepted), accepted, nearest_style, rule, votes, forced_style (when
-// forced), style_generated, frames_generated, frames_written and output
+// when not accepted), accepted, nearest_style, rule and votes (a discriminator model) or method, scores and limit (a
+// recognizer), forced_style (when forced), style_generated, frames_generated, frames_written and output
 // (`output_file`, null when nothing was generated). `record`: the record
 // written beside the output instead (indented, a final newline), whose style
 // is the one generated.
