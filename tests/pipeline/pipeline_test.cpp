@@ -8,6 +8,7 @@
 
 #include "motiongen/mocap/dataset.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/recognition/recognizer.h"
 #include "support/test_data.h"
 
 namespace motiongen::pipeline {
@@ -41,6 +42,14 @@ class TinyPipeline : public ::testing::Test {
     disc.calibration_folds = 2;
     disc.threads = 2;
     discriminator::save(discriminator::train(clips, filter.styles, disc), dir_ + "/walk_run.disc");
+    recognition::RecognizerSettings rs;  // a recognizer of one candidate (1-NN DTW)
+    recognition::MethodSpec knn;
+    knn.kind = recognition::MethodKind::knn_dtw;
+    knn.settings = disc;
+    rs.candidates = {knn};
+    rs.trial_folds = 2;
+    rs.threads = 2;
+    recognition::save_recognizer(recognition::train_recognizer(clips, filter.styles, rs), dir_ + "/walk_run.recog");
     generator::Settings gen;
     gen.layers = 1;
     gen.hidden = 8;
@@ -102,6 +111,26 @@ TEST_F(TinyPipeline, RecognisedStyleDecidesWithoutForcing) {
     EXPECT_TRUE(line["output"].is_null());
     EXPECT_TRUE(line["style"].is_null());
   }
+}
+
+TEST_F(TinyPipeline, ARecognizerNamesTheStyleByItsScoresAndLimits) {
+  MOTIONGEN_REQUIRE_DATA();
+  PipelineSettings s = settings();
+  s.discriminator = dir_ + "/walk_run.recog";
+  const PipelineResult r = run_pipeline(s);
+  EXPECT_EQ(r.nearest_style, "walk");  // 35_01 is a walk (its own trial is among the references)
+  EXPECT_EQ(r.method.rfind("knn_dtw", 0), 0u) << r.method;
+  ASSERT_EQ(r.scores.size(), 2u);
+  EXPECT_GT(r.scores[0], r.scores[1]);
+  EXPECT_EQ(r.accepted, r.scores[0] >= r.limit);
+  EXPECT_EQ(r.style_generated, r.accepted ? "walk" : "");
+  const nlohmann::json line = nlohmann::json::parse(result_json(r, "out.amc"));
+  EXPECT_FALSE(line.contains("votes"));
+  EXPECT_FALSE(line.contains("rule"));
+  EXPECT_EQ(line["method"], r.method);
+  EXPECT_EQ(line["scores"].size(), 2u);
+  s.rule_given = true;  // a rule is the discriminator model's, not a recognizer's
+  EXPECT_THROW(run_pipeline(s), Error);
 }
 
 TEST_F(TinyPipeline, StyleMissingFromTheBankIsAnError) {
