@@ -1,6 +1,6 @@
 # --- reproduce: the plan of experiments, the job runner, the report ---
 motiongen_library(motiongen_reproduce
-  SOURCES reproduce.cpp lock.cpp plan.cpp job_names.cpp runner.cpp time_splits.cpp report.cpp report_generator.cpp results.cpp
+  SOURCES reproduce.cpp lock.cpp plan.cpp job_names.cpp runner.cpp time_splits.cpp report.cpp report_nested.cpp report_generator.cpp results.cpp
   PUBLIC motiongen_mocap
   PRIVATE motiongen_eval nlohmann_json::nlohmann_json)
 

@@ -30,6 +30,10 @@ std::string discriminator_eval(eval::Dataset dataset, DiscriminatorVariant varia
   return std::string("disc-") + eval::dataset_name(dataset) + "-" + variant_name(variant);
 }
 
+std::string discriminator_nested_eval(eval::Dataset dataset) {
+  return std::string("disc-") + eval::dataset_name(dataset) + "-nested";
+}
+
 namespace {
 std::string grid_tag(int layers, int units) { return std::to_string(layers) + "x" + std::to_string(units); }
 }  // namespace

@@ -20,6 +20,9 @@ const std::vector<DiscriminatorVariant>& discriminator_variants();  // in the re
 
 // "disc-cmu-paper": writes DIR/disc-cmu-paper/summary.json (and figures).
 std::string discriminator_eval(eval::Dataset dataset, DiscriminatorVariant variant);
+// "disc-cmu-nested": the nested protocol (every setting and the method chosen
+// inside each outer training split), DIR/disc-cmu-nested/summary.json.
+std::string discriminator_nested_eval(eval::Dataset dataset);
 inline constexpr const char* kDiscriminatorModel = "disc-model";
 
 // --- Generator trainings (Section 3) ---

@@ -56,14 +56,16 @@ Args discriminator_args(eval::Dataset dataset, DiscriminatorVariant variant) {
   return {};
 }
 
-// Which configurations run on a database: the paper's and ours always; the
-// flip-free features with DBA (on HDM05 also with 2.5-s windows and band 5)
-// and root motion when the preset asks for them.
+// Which configurations run on a database with the settings given: the
+// paper's always; ours, the flip-free features with DBA (on HDM05 also with
+// 2.5-s windows and band 5) and root motion when the preset asks for them
+// (their settings were compared on these splits; the nested evaluation
+// stands for them).
 bool variant_planned(const ReproduceConfig& config, eval::Dataset dataset, DiscriminatorVariant variant) {
   switch (variant) {
     case DiscriminatorVariant::paper:
-    case DiscriminatorVariant::ours:
       return true;
+    case DiscriminatorVariant::ours:
     case DiscriminatorVariant::expmap_dba:
     case DiscriminatorVariant::root_motion:
       return config.disc_variants;
@@ -222,7 +224,26 @@ const char* const kRolloutMeasures =
     "neighbour";
 
 void plan_discriminator(Builder& b, const ReproduceConfig& c, const Layout& layout, const PlanInputs& in) {
-  // Section 2: CMU random splits + leave-one-subject-out, HDM05 leave-one-actor-out + open set.
+  // Section 2, nested: every setting and the method chosen inside each outer
+  // training split (the headline figures).
+  for (const eval::Dataset ds : {eval::Dataset::cmu, eval::Dataset::hdm05}) {
+    if (ds == eval::Dataset::hdm05 && !c.disc_nested_hdm05) continue;
+    const std::string name = discriminator_nested_eval(ds), out = layout.dir + "/" + name;
+    b.add({name,
+           std::string("discriminator evaluation, ") + eval::dataset_name(ds) + " (nested, grid " + c.disc_grid + ")",
+           {"eval", "discriminator", "--manifest", in.manifest, "--dataset", eval::dataset_name(ds), "--out", out,
+            "--seed", std::to_string(in.seed), "--repeats", std::to_string(c.disc_repeats), "--threads", "1", "--auto",
+            c.disc_grid},
+           "",
+           out + "/summary.json",
+           {},
+           false,
+           ""},
+          "recognition of new trials and performers, every setting and the method (the paper's voter, k-NN DTW, "
+          "MiniRocket, an ensemble) chosen by inner cross-validation on the training side, next to the RBF-SVM");
+  }
+  // Section 2 with settings given (not nested): CMU random splits +
+  // leave-one-subject-out, HDM05 leave-one-actor-out + open set.
   for (const eval::Dataset ds : {eval::Dataset::cmu, eval::Dataset::hdm05})
     for (const DiscriminatorVariant v : discriminator_variants()) {
       if (!variant_planned(c, ds, v)) continue;

@@ -78,8 +78,10 @@ std::string describe(eval::Dataset ds, DiscriminatorVariant v) {
 
 void discriminator_section(Document& doc, const Results& res, const ReportContext& ctx) {
   using eval::Dataset;
-  doc.heading("Discriminator (Section 2, Algorithms 1-3)");
+  doc.heading("Discriminator with settings given (Section 2, Algorithms 1-3; not nested)");
   doc.paragraph(
+      "These configurations were compared on the very splits below, so their figures measure the choice as much as "
+      "the method; the nested section above is the honest one. "
       "Mean spatial-temporal templates per style and DOF (Alg. 1), crucial joints (Alg. 2), voting with \"not in the "
       "database\" (Alg. 3, the paper's 9/5·h rule and our calibrated rule), next to an RBF-SVM and 1-NN-DTW run on the "
       "same splits. The paper reports 99.7 % accuracy (Section 2.3) and SVM below 80 % on similar motions (Fig. 7). "
@@ -217,6 +219,7 @@ void write_reproduction_report(const ReportContext& ctx, const Plan& plan) {
               std::to_string(std::thread::hardware_concurrency()) + " cores; finished " + date + " after " +
               cell(ctx.seconds / 60, 1) + " min. Data: " + ctx.manifest + ".");
   r.code(ctx.command);
+  nested_discriminator_section(doc, res, ctx);
   discriminator_section(doc, res, ctx);
   generator_section(doc, res, ctx);
   benchmark_section(doc, res);

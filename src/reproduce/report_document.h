@@ -54,6 +54,7 @@ class Document {
 };
 
 // The sections, in the report's order.
+void nested_discriminator_section(Document& doc, const Results& res, const ReportContext& ctx);
 void discriminator_section(Document& doc, const Results& res, const ReportContext& ctx);
 void generator_section(Document& doc, const Results& res, const ReportContext& ctx);
 void benchmark_section(Document& doc, const Results& res);

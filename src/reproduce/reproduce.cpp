@@ -48,6 +48,7 @@ ReproduceConfig ReproduceConfig::preset(ReproduceMode mode) {
       c.model_minutes = 5;
       c.grid_minutes = 2.5;
       c.disc_repeats = 10;
+      c.disc_grid = "full";
       c.disc_variants = true;
       c.recon_stride = 1;
       c.repair_cases = 4;
@@ -61,6 +62,7 @@ ReproduceConfig ReproduceConfig::preset(ReproduceMode mode) {
       c.grid_layers = {1, 2};
       c.grid_units = {4, 8};
       c.disc_repeats = 1;
+      c.disc_nested_hdm05 = false;
       c.recon_stride = 16;
       c.repair_cases = 1;
       c.benchmark_minutes = 0;

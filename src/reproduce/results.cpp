@@ -179,9 +179,39 @@ std::string horizons_of(const json& j) {
 
 void summary_rows(Summary& summary, const Results& res, const ReproduceConfig& c) {
   using eval::Dataset;
+  // Nested: methods[0] is the overall choice ("auto").
+  summary.row(
+      "Discriminator, nested, HDM05 leave one actor out: auto, accepted and right mean / sd / pooled, closed "
+      "set, known rejected, %; open-set AUROC",
+      {{discriminator_nested_eval(Dataset::hdm05),
+        {{"nested.methods[0].accuracy_mean", 1, 100},
+         {"nested.methods[0].accuracy_sd", 1, 100},
+         {"nested.methods[0].accuracy_pooled", 1, 100},
+         {"nested.methods[0].closed_set_mean", 1, 100},
+         {"nested.methods[0].known_rejected_mean", 1, 100},
+         {"nested.open_set.auroc_mean", 3}}}});
+  summary.row(
+      "Discriminator, nested, CMU random splits: auto, accepted and right mean / sd, closed set, known "
+      "rejected, unknown rejected, %; AUROC",
+      {{discriminator_nested_eval(Dataset::cmu),
+        {{"nested.methods[0].accuracy_mean", 1, 100},
+         {"nested.methods[0].accuracy_sd", 1, 100},
+         {"nested.methods[0].closed_set_mean", 1, 100},
+         {"nested.methods[0].known_rejected_mean", 1, 100},
+         {"nested.methods[0].unknown_rejected_mean", 1, 100},
+         {"nested.methods[0].auroc_mean", 3}}}});
+  summary.row(
+      "Discriminator, nested, CMU leave one subject out: auto, accepted and right mean / sd / pooled, closed "
+      "set, %",
+      {{discriminator_nested_eval(Dataset::cmu),
+        {{"nested_leave_one_subject_out.methods[0].accuracy_mean", 1, 100},
+         {"nested_leave_one_subject_out.methods[0].accuracy_sd", 1, 100},
+         {"nested_leave_one_subject_out.methods[0].accuracy_pooled", 1, 100},
+         {"nested_leave_one_subject_out.methods[0].closed_set_mean", 1, 100}}}});
   for (const Dataset ds : {Dataset::cmu, Dataset::hdm05})
     for (const DiscriminatorVariant v : discriminator_variants())
-      summary.row(std::string("Discriminator, ") + (ds == Dataset::cmu ? "CMU" : "HDM05") + " (" + variant_name(v) +
+      summary.row(std::string("Discriminator, settings given (not nested), ") + (ds == Dataset::cmu ? "CMU" : "HDM05") +
+                      " (" + variant_name(v) +
                       "): accepted and right (calibrated rule) mean / sd, closed set, 1-NN-DTW, RBF-SVM, %",
                   {{discriminator_eval(ds, v),
                     {{"discriminator_calibrated.accuracy.mean", 1, 100},

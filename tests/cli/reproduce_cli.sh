@@ -13,12 +13,13 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 "$mg" reproduce --manifest "$data/MANIFEST.tsv" --out "$work/r" --mode tiny --seed 3 >"$work/out.txt" 2>"$work/err.txt" ||
   { tail -20 "$work/err.txt"; fail "reproduce exited non-zero"; }
 for f in report.md index.html bank/walk.gen bank/run.gen bank/slow-walk.gen discriminator.disc figures/fig7_baselines.png \
-         figures/fig8_walk_rradius.png figures/fig9_run_leap_rhumerus.png disc-cmu-paper/summary.json; do
+         figures/fig8_walk_rradius.png figures/fig9_run_leap_rhumerus.png disc-cmu-paper/summary.json \
+         disc-cmu-nested/summary.json disc-cmu-nested/candidates.csv; do
   [ -s "$work/r/$f" ] || fail "missing $f"
 done
 grep -q "^report: .*index.html" "$work/out.txt" || fail "no report line on stdout"
 grep -q "\[1/" "$work/err.txt" || fail "no progress on stderr"
-for t in "Table 1" "Table 4" "Table 5" "Fig. 9" "Style transitions" "Repair of missing joints" "could not be reproduced" "CMU-Mocap"; do
+for t in "Discriminator, nested" "Table 1" "Table 4" "Table 5" "Fig. 9" "Style transitions" "Repair of missing joints" "could not be reproduced" "CMU-Mocap"; do
   grep -q "$t" "$work/r/report.md" || fail "report has no '$t'"
   grep -q "$t" "$work/r/index.html" || fail "index.html has no '$t'"
 done
@@ -40,6 +41,17 @@ grep -qF "$row" "$work/r/report.md" || fail "report.md lacks the row '$row'"
 cmp -s "$work/t5.json" "$work/r/results/table5-run-residual.json" || fail "eval reconstruction differs from the reproduce result"
 mse=$(/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print('%.4f ± %.4f' % (j['mse']['mean'], j['mse']['sd']))" "$work/t5.json")
 grep -q "| ours, residual | [^|]* | $mse |" "$work/r/report.md" || fail "report.md lacks the run reconstruction '$mse'"
+
+# The nested evaluation ran with the quick grid; its choice is the report's auto row.
+/usr/bin/python3 - "$work/r/disc-cmu-nested/summary.json" "$work/r/report.md" <<'PY' || fail "nested row"
+import json, sys
+n = json.load(open(sys.argv[1]))["nested"]
+assert len(n["grid"]) == 4, n["grid"]
+auto = n["methods"][0]
+assert auto["method"] == "auto" and len(auto["accuracy_per_split"]) == 1, auto
+row = "| auto | %.1f ± %.1f |" % (100 * auto["accuracy_mean"], 100 * auto["accuracy_sd"])
+assert row in open(sys.argv[2]).read(), row
+PY
 
 # `run` with what reproduce made: three known styles are recognised and
 # continued (the readers load the result, N frames longer); an unknown style

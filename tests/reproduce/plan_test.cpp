@@ -37,9 +37,9 @@ const Experiment* find(const Plan& plan, const std::string& name) {
 }
 
 TEST(Plan, JobCountsPerPreset) {
-  EXPECT_EQ(plan_of(ReproduceMode::tiny).experiments.size(), 64u);
+  EXPECT_EQ(plan_of(ReproduceMode::tiny).experiments.size(), 63u);
   EXPECT_EQ(plan_of(ReproduceMode::quick).experiments.size(), 69u);
-  EXPECT_EQ(plan_of(ReproduceMode::full).experiments.size(), 84u);
+  EXPECT_EQ(plan_of(ReproduceMode::full).experiments.size(), 86u);
 }
 
 TEST(Plan, NamesAreUniqueAndDependenciesComeFirst) {
@@ -56,6 +56,30 @@ TEST(Plan, NamesAreUniqueAndDependenciesComeFirst) {
     }
     EXPECT_TRUE(plan.notes.empty()) << plan.notes.front();
   }
+}
+
+TEST(Plan, TheDiscriminatorIsEvaluatedNestedWithTheModesGrid) {
+  using eval::Dataset;
+  const auto grid_of = [](const Experiment* e) {
+    const auto& a = e->job.args;
+    const auto at = std::find(a.begin(), a.end(), "--auto");
+    return at == a.end() || at + 1 == a.end() ? std::string("none") : *(at + 1);
+  };
+  const Plan tiny = plan_of(ReproduceMode::tiny), quick = plan_of(ReproduceMode::quick),
+             full = plan_of(ReproduceMode::full);
+  ASSERT_TRUE(find(tiny, job_names::discriminator_nested_eval(Dataset::cmu)));
+  EXPECT_EQ(grid_of(find(tiny, job_names::discriminator_nested_eval(Dataset::cmu))), "quick");
+  EXPECT_FALSE(find(tiny, job_names::discriminator_nested_eval(Dataset::hdm05)));  // CI time
+  ASSERT_TRUE(find(quick, job_names::discriminator_nested_eval(Dataset::hdm05)));
+  EXPECT_EQ(grid_of(find(quick, job_names::discriminator_nested_eval(Dataset::hdm05))), "quick");
+  ASSERT_TRUE(find(full, job_names::discriminator_nested_eval(Dataset::hdm05)));
+  EXPECT_EQ(grid_of(find(full, job_names::discriminator_nested_eval(Dataset::cmu))), "full");
+  // The settings-given runs are the paper's (and, in full, the variants, labelled as chosen on the splits).
+  const auto paper = job_names::discriminator_eval(Dataset::cmu, job_names::DiscriminatorVariant::paper);
+  const auto ours = job_names::discriminator_eval(Dataset::cmu, job_names::DiscriminatorVariant::ours);
+  EXPECT_EQ(grid_of(find(quick, paper)), "off");
+  EXPECT_FALSE(find(quick, ours));
+  EXPECT_TRUE(find(full, ours));
 }
 
 TEST(Plan, QuickLeavesOutTheLongAblations) {

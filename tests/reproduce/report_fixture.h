@@ -44,6 +44,17 @@ class ReportFixture : public ::testing::Test {
             "nn_dtw": {"accuracy": {"mean": 0.94, "sd": 0.05}}, "svm": {"accuracy": {"mean": 0.933, "sd": 0.04}},
             "crucial_joints": ["root", "lfemur"], "crucial_rule": "top 2"})",
         {"eval", "discriminator", "--out", ctx_.dir + "/disc-cmu-paper"});
+    std::filesystem::create_directories(dir_ / "disc-cmu-nested");
+    const std::string methods =
+        R"([{"method": "auto", "chosen_per_split": ["minirocket expmap w240/120 resampled 120"],
+             "accuracy_per_split": [0.88], "accuracy_mean": 0.8812, "accuracy_sd": 0.099, "accuracy_pooled": 0.87,
+             "closed_set_mean": 0.973, "known_rejected_mean": 0.107, "unknown_rejected_mean": 0.77,
+             "auroc_mean": 0.913},
+            {"method": "svm", "chosen_per_split": [], "accuracy_per_split": [0.947], "accuracy_mean": 0.947,
+             "accuracy_sd": 0.0, "accuracy_pooled": 0.947, "closed_set_mean": 0.947, "known_rejected_mean": 0.0}])";
+    add(job_names::discriminator_nested_eval(eval::Dataset::cmu), "disc-cmu-nested/summary.json",
+        R"({"nested": {"methods": )" + methods + R"(}, "nested_leave_one_subject_out": {"methods": )" + methods + "}}",
+        {"eval", "discriminator", "--out", ctx_.dir + "/disc-cmu-nested", "--auto", "quick"});
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 

@@ -24,6 +24,23 @@ TEST_F(Report, TablesCarryTheJobsNumbers) {
   EXPECT_NE(read("index.html").find("4.60 / 0.0530"), std::string::npos);
 }
 
+TEST_F(Report, TheNestedSectionComesFirstWithEveryMethod) {
+  write_reproduction_report(ctx_, plan_);
+  const std::string md = read("report.md");
+  const std::size_t nested = md.find("## Discriminator, nested"),
+                    given = md.find("## Discriminator with settings given");
+  ASSERT_NE(nested, std::string::npos) << md;
+  ASSERT_NE(given, std::string::npos);
+  EXPECT_LT(nested, given);
+  EXPECT_NE(md.find("| auto | 88.1 ± 9.9 | 87.0 % | 97.3 % | 10.7 % | 77.0 % | 0.913 | minirocket expmap w240/120 "
+                    "resampled 120 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| svm | 94.7 ± 0.0 | 94.7 % | 94.7 % | 0.0 % | - | - | - |"), std::string::npos);
+  EXPECT_NE(md.find("CMU, leave one subject out"), std::string::npos);
+  EXPECT_EQ(md.find("HDM05, leave one actor out (mean"), std::string::npos) << "no HDM05 nested job in this plan";
+}
+
 TEST_F(Report, GoalsAndMissingResults) {
   write_reproduction_report(ctx_, plan_);
   const std::string md = read("report.md");

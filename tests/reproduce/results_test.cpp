@@ -29,6 +29,12 @@ TEST_F(Results, SummaryQuotesEachFigureWithItsSource) {
   EXPECT_NE(md.find("| 91.3 / 7.7 / 95.3 / 94.0 / 93.3 | `disc-cmu-paper/summary.json` 100 × "
                     "discriminator_calibrated.accuracy.mean, "),
             std::string::npos);
+  EXPECT_NE(md.find("| Discriminator, nested, CMU random splits: auto, accepted and right mean / sd, closed set, known "
+                    "rejected, unknown rejected, %; AUROC | 88.1 / 9.9 / 97.3 / 10.7 / 77.0 / 0.913 | "
+                    "`disc-cmu-nested/summary.json` 100 × nested.methods[0].accuracy_mean, "),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("Discriminator, nested, HDM05"), std::string::npos) << "a job not in the plan is not quoted";
   EXPECT_EQ(md.find("Table 5, walk, residual"), std::string::npos) << "a failed job is not quoted";
 }
 

@@ -25,7 +25,9 @@ struct ReproduceConfig {
   int hidden = 240;            // units of the main models
   std::vector<int> grid_layers = {1, 2, 3}, grid_units = {120, 240, 480};
   int disc_repeats = 3;                  // CMU random splits
-  bool disc_variants = false;            // also expmap + DBA templates and root motion
+  std::string disc_grid = "quick";       // the nested evaluation's candidates (recognition::named_grid)
+  bool disc_nested_hdm05 = true;         // the nested evaluation on HDM05 too (else CMU only)
+  bool disc_variants = false;            // also ours (4 template sets), expmap + DBA templates and root motion
   bool walk_world_root_ablation = true;  // the walk model with a world-frame root
   bool slow_walk_ablations = true;       // the slow-walk recipe with one ingredient off
   int recon_stride = 2;                  // one-step reconstruction: every N-th frame
