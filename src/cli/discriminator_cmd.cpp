@@ -104,11 +104,7 @@ retarget::RigClip read_input(const RecognizeArgs& a, const Manifest* manifest, c
   LoadOptions opt;
   if (!a.asf.empty()) opt.asf = a.asf;
   if (manifest && !opt.asf) {
-    std::error_code ec;
-    const std::string rel = std::filesystem::relative(std::filesystem::absolute(file, ec),
-                                                      std::filesystem::absolute(manifest->root, ec), ec)
-                                .generic_string();
-    if (const ManifestRow* row = manifest->find(rel); row && !row->skeleton.empty())
+    if (const ManifestRow* row = manifest->find_file(file); row && !row->skeleton.empty())
       opt.asf = manifest->root + "/" + row->skeleton;
   }
   apply_input_fps(a.clip, &opt);

@@ -32,6 +32,15 @@ const ManifestRow* Manifest::find(const std::string& relative_path) const {
   return nullptr;
 }
 
+const ManifestRow* Manifest::find_file(const std::string& path) const {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path file = fs::absolute(path, ec).lexically_normal(), base = fs::absolute(root, ec).lexically_normal();
+  if (const ManifestRow* row = find(file.lexically_relative(base).generic_string())) return row;
+  const fs::path resolved = fs::relative(file, base, ec);
+  return ec ? nullptr : find(resolved.generic_string());
+}
+
 Manifest load_manifest(const std::string& path) { return parse_manifest(read_file(path), path); }
 
 Manifest parse_manifest(const std::string& data, const std::string& path) {

@@ -38,8 +38,7 @@ std::string find_asf_for(const std::string& amc_path) {
     const fs::path manifest = dir / "MANIFEST.tsv";
     if (fs::is_regular_file(manifest, ec)) {
       const Manifest m = load_manifest(manifest.string());
-      const std::string rel = fs::relative(file, dir, ec).generic_string();
-      if (const ManifestRow* row = m.find(rel); row && !row->skeleton.empty())
+      if (const ManifestRow* row = m.find_file(file.string()); row && !row->skeleton.empty())
         return (dir / row->skeleton).lexically_normal().string();
       tried.push_back(manifest.string() + " (no skeleton listed)");
       break;

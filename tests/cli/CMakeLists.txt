@@ -277,3 +277,7 @@ set_tests_properties(cli.run_pfnn_at_its_rate PROPERTIES FIXTURES_REQUIRED "cli_
 add_test(NAME cli.eval_discriminator_nested
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nested_eval.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/nested)
 set_tests_properties(cli.eval_discriminator_nested PROPERTIES LABELS "cli" TIMEOUT ${long_timeout})
+# discriminator train --auto where a style has a single clip: the fallback is stated.
+add_test(NAME cli.discriminator_train_auto_single_clip
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_auto_single_clip.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/single_clip)
+set_tests_properties(cli.discriminator_train_auto_single_clip PROPERTIES LABELS "cli")

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "mocap/temp_dir.h"
 #include "motiongen/mocap/error.h"
 #include "support/test_data.h"
@@ -42,6 +44,22 @@ TEST(Manifest, ReadsColumnsByHeaderName) {
   EXPECT_EQ(m.rows[2].values_per_frame, 117);
   EXPECT_EQ(m.find("b/b_1.txt"), &m.rows[2]);
   EXPECT_EQ(m.find("b/b_2.txt"), nullptr);
+}
+
+TEST(Manifest, FindsAFileByAnyPathAlsoThroughALinkedDataFolder) {
+  const test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "data" / "a");
+  dir.write("data/a/a_01.amc", "");
+  // The manifest's folder holds a link to the data: the files' paths as the
+  // user gives them go through the link.
+  std::filesystem::create_directories(dir.path() / "work");
+  std::filesystem::create_directory_symlink(dir.path() / "data" / "a", dir.path() / "work" / "a");
+  const Manifest m = load_manifest(dir.write("work/MANIFEST.tsv", kManifest));
+  const ManifestRow* row = m.find_file((dir.path() / "work" / "a" / "a_01.amc").string());
+  ASSERT_TRUE(row);
+  EXPECT_EQ(row->style, "walk");
+  EXPECT_EQ(m.find_file((dir.path() / "work" / "a" / "." / "a_01.amc").string()), row);
+  EXPECT_FALSE(m.find_file((dir.path() / "work" / "a" / "a_02.amc").string()));
 }
 
 TEST(Manifest, OnlyThePathColumnIsRequired) {

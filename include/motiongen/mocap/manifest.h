@@ -24,6 +24,10 @@ struct Manifest {
   std::string root;  // folder the paths are relative to
   std::vector<ManifestRow> rows;
   const ManifestRow* find(const std::string& relative_path) const;
+  // The row of a file given by any path (relative to the working folder or
+  // absolute): its path relative to `root` as written, else with symbolic
+  // links resolved (a data folder reached through a link). Null if none.
+  const ManifestRow* find_file(const std::string& path) const;
 };
 
 // Throws Error with file and line for a malformed manifest.
