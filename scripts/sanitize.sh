@@ -44,7 +44,7 @@ case $mode in
       # The recognition tests and the nested evaluation end to end run in
       # --full (and under TSan): building them under ASan would take CI past
       # its time budget.
-      select=(-R '^(mocap|retarget|dtw|features|discriminator|cli)[.]' -E '^cli[.]eval_discriminator_nested$')
+      select=(-R '^(mocap|retarget|dtw|features|discriminator|cli)[.]' -E '^cli[.](eval_discriminator_nested|discriminator_train_auto_single_clip)$')
     fi
     ;;
   thread)

@@ -84,7 +84,7 @@ cli_test(train_one_style 2 - "^motiongen: error: --styles needs at least two sty
 # --auto (the default): a recognizer chosen by inner cross-validation (the
 # quick grid here), its candidate table, show, recognize, and its errors.
 add_test(NAME cli.discriminator_train_auto
-         COMMAND ${EXPECT} 0 "^trained in [0-9]+ s; wrote .*hdm\\.recog$" "^candidate 1/4 voter .* % named right" --
+         COMMAND ${EXPECT} 0 "^trained in [0-9]+ s. wrote .*hdm\\.recog$" "^candidate 1/4 voter .* % named right" --
                  ${MG} discriminator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --styles squat,hop,rotate
                  --exclude-subjects mm -o ${FIX}/hdm.recog --threads 2 --auto quick)
 set_tests_properties(cli.discriminator_train_auto PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cli_recognizer LABELS "cli")
