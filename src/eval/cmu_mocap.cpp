@@ -137,10 +137,10 @@ std::vector<double> sample_error(const double* truth, const double* prediction, 
   return err;
 }
 
-std::vector<double> zero_velocity_prediction(const double* observed, int values) {
+std::vector<double> zero_velocity_prediction(const double* observed, int frames, int values) {
   std::vector<double> out;
   out.reserve(static_cast<std::size_t>(kPredicted) * static_cast<std::size_t>(values));
-  const double* last = observed + static_cast<std::ptrdiff_t>(kObserved - 1) * values;
+  const double* last = observed + static_cast<std::ptrdiff_t>(frames - 1) * values;
   for (int f = 0; f < kPredicted; ++f) out.insert(out.end(), last, last + values);
   return out;
 }
@@ -149,7 +149,7 @@ std::vector<double> mean_error(const ExpmapSequence& seq, const std::vector<int>
   std::vector<double> mean(kPredicted, 0.0);
   for (int s : starts) {
     const double* truth = seq.row(s);
-    const std::vector<double> pred = predict(truth, seq.values);
+    const std::vector<double> pred = predict(truth, kObserved, seq.values);
     if (pred.size() != static_cast<std::size_t>(kPredicted) * static_cast<std::size_t>(seq.values))
       throw Error("a benchmark predictor returned " + std::to_string(pred.size()) + " values, expected " +
                   std::to_string(kPredicted * seq.values));
@@ -199,6 +199,10 @@ BenchmarkTable run_benchmark(const std::string& data, const Predictor& model) {
   t.mean_zero.assign(R, 0.0);
   t.mean_model_all.assign(R, 0.0);
   t.mean_zero_all.assign(R, 0.0);
+  t.mean_model_3d.assign(R, 0.0);
+  t.mean_zero_3d.assign(R, 0.0);
+  t.mean_model_3d_all.assign(R, 0.0);
+  t.mean_zero_3d_all.assign(R, 0.0);
   auto at_report = [&](const std::vector<double>& err, std::vector<double>& mean) {
     std::vector<double> row;
     for (std::size_t k = 0; k < R; ++k) {
@@ -219,9 +223,15 @@ BenchmarkTable run_benchmark(const std::string& data, const Predictor& model) {
     t.windows.push_back(static_cast<int>(every.size()));
     t.zero.push_back(at_report(mean_error(seq, starts, zero_velocity_prediction), t.mean_zero));
     t.zero_all.push_back(at_report(mean_error(seq, every, zero_velocity_prediction), t.mean_zero_all));
+    const std::vector<int> starts_3d = benchmark_starts_3d(seq.frames), every_3d = every_start_3d(seq.frames);
+    t.windows_3d.push_back(static_cast<int>(every_3d.size()));
+    t.zero_3d.push_back(at_report(mean_error_3d(seq, starts_3d, zero_velocity_prediction), t.mean_zero_3d));
+    t.zero_3d_all.push_back(at_report(mean_error_3d(seq, every_3d, zero_velocity_prediction), t.mean_zero_3d_all));
     if (model) {
       t.model.push_back(at_report(mean_error(seq, starts, model), t.mean_model));
       t.model_all.push_back(at_report(mean_error(seq, every, model), t.mean_model_all));
+      t.model_3d.push_back(at_report(mean_error_3d(seq, starts_3d, model), t.mean_model_3d));
+      t.model_3d_all.push_back(at_report(mean_error_3d(seq, every_3d, model), t.mean_model_3d_all));
     }
   }
   return t;
@@ -248,6 +258,35 @@ std::string benchmark_json(const BenchmarkTable& t, const std::string& model_inf
       {"mean", {{"model", t.has_model ? json(t.mean_model_all) : json(nullptr)}, {"zero_velocity", t.mean_zero_all}}}};
   j["ltd_published_mean"] = {{"values", {0.25, 0.39, 0.68, 0.79, nullptr, 1.33}},
                              {"source", "LTD repository README, 8-action mean (not strictly comparable)"}};
+  json d8 = json::object(), dall = json::object();
+  for (std::size_t a = 0; a < t.actions.size(); ++a) {
+    d8[t.actions[a]] = {{"model", row(t.model_3d, a)}, {"zero_velocity", t.zero_3d[a]}};
+    dall[t.actions[a]] = {
+        {"model", row(t.model_3d_all, a)}, {"zero_velocity", t.zero_3d_all[a]}, {"samples", t.windows_3d[a]}};
+  }
+  const auto mean_of = [&](const std::vector<double>& m, const std::vector<double>& z) {
+    return json{{"model", t.has_model ? json(m) : json(nullptr)}, {"zero_velocity", z}};
+  };
+  j["joint_error_3d"] = {
+      {"metric",
+       "mean over the 38 joints of LTD's CMU skeleton (forward kinematics, bone offsets x 70, root not applied) of "
+       "the joint distance; the papers call the unit mm"},
+      {"observed_frames", kObserved3d},
+      {"eight_sample",
+       {{"windows", "the Euler protocol's 8 per action, its last 10 observed frames"},
+        {"actions", d8},
+        {"mean", mean_of(t.mean_model_3d, t.mean_zero_3d)}}},
+      {"whole_test_set",
+       {{"windows", "every 35-frame window (10 observed, 25 predicted), stride 1"},
+        {"actions", dall},
+        {"mean", mean_of(t.mean_model_3d_all, t.mean_zero_3d_all)}}},
+      {"published_8_action_means",
+       {{"ltd_8_sample", {11.3, 19.8, 36.9, 45.5, nullptr, 92.7}},
+        {"ltd_whole_test_set_rerun_by_pgbig", {9.3, 17.1, 33.0, 40.9, 55.8, 86.2}},
+        {"msr_gcn_whole_test_set", {8.72, 15.83, 30.57, 38.10, 51.83, 78.63}},
+        {"pgbig_whole_test_set", {7.6, 14.3, 29.0, 36.6, 50.9, 80.1}},
+        {"source",
+         "LTD README (test_run_1, 8 samples); MSR-GCN and PGBIG papers (whole test set); 8-action means, ours 6"}}}};
   j["model_info"] = model_info.empty() ? json(nullptr) : json::parse(model_info);
   return j.dump();
 }
@@ -257,11 +296,11 @@ std::string benchmark_text(const BenchmarkTable& t, const std::string& model_lab
       "CMU-Mocap test split, Euler-angle L2 at 80 160 320 400 560 1000 ms (8 samples per action; "
       "the all-windows variant at the end)\n";
   char buf[256];
-  auto line = [&](const std::string& name, const std::vector<double>& v) {
+  auto line = [&](const std::string& name, const std::vector<double>& v, bool mm = false) {
     std::snprintf(buf, sizeof buf, "  %-22s", name.c_str());
     out += buf;
     for (double x : v) {
-      std::snprintf(buf, sizeof buf, " %6.3f", x);
+      std::snprintf(buf, sizeof buf, mm ? " %7.2f" : " %6.3f", x);
       out += buf;
     }
     out += "\n";
@@ -278,6 +317,16 @@ std::string benchmark_text(const BenchmarkTable& t, const std::string& model_lab
   out += "6-action mean, all windows\n";
   if (t.has_model) line(model_label, t.mean_model_all);
   line("zero-velocity", t.mean_zero_all);
+  out += "3D joint error (LTD's CMU skeleton, 38 joints, 10 observed frames), 6-action mean, 8 samples per action\n";
+  if (t.has_model) line(model_label, t.mean_model_3d, true);
+  line("zero-velocity", t.mean_zero_3d, true);
+  out += "  LTD published (8 act.)   11.30   19.80   36.90   45.50       -   92.70\n";
+  out += "3D joint error, 6-action mean, whole test set (every 35-frame window)\n";
+  if (t.has_model) line(model_label, t.mean_model_3d_all, true);
+  line("zero-velocity", t.mean_zero_3d_all, true);
+  out +=
+      "  published (8 actions): LTD re-run by PGBIG 9.3 17.1 33.0 40.9 55.8 86.2; MSR-GCN 8.72 15.83 30.57 38.10 "
+      "51.83 78.63; PGBIG 7.6 14.3 29.0 36.6 50.9 80.1\n";
   if (!t.has_model) out += "model: none (--no-model)\n";
   return out;
 }

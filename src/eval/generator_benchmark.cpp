@@ -103,12 +103,12 @@ generator::Model train_benchmark_model(const BenchmarkSeries& series, const Benc
 Predictor benchmark_predictor(const generator::Model& model, const std::vector<BenchmarkChannel>& channels,
                               float clamp_margin) {
   const int width = static_cast<int>(channels.size());
-  return [&model, channels, width, clamp_margin](const double* observed, int values) {
+  return [&model, channels, width, clamp_margin](const double* observed, int frames, int values) {
     for (const BenchmarkChannel& c : channels)
       if (c.dim >= values) throw Error("the model predicts more values than a test row has");
-    const std::vector<float> window = benchmark_features(observed, kObserved, values, channels);
-    const std::vector<float> predicted = model.predict_series(window.data(), kObserved, kPredicted, clamp_margin);
-    std::vector<double> out = zero_velocity_prediction(observed, values);
+    const std::vector<float> window = benchmark_features(observed, frames, values, channels);
+    const std::vector<float> predicted = model.predict_series(window.data(), frames, kPredicted, clamp_margin);
+    std::vector<double> out = zero_velocity_prediction(observed, frames, values);
     for (int t = 0; t < kPredicted; ++t)
       for (int k = 0; k < width; ++k) {
         const BenchmarkChannel& c = channels[static_cast<std::size_t>(k)];

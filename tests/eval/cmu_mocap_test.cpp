@@ -74,6 +74,60 @@ TEST(CmuMocap, ZeroVelocityAgreesWithTheReferenceRunToTwoDecimals) {
   for (std::size_t k = 0; k < 6; ++k) EXPECT_NEAR(mean[k], want_mean[k], 0.005);
 }
 
+nlohmann::json golden_3d() {
+  std::ifstream in(std::string(MOTIONGEN_SOURCE_DIR) + "/tests/golden/cmu_mocap_3d.json");
+  return nlohmann::json::parse(in);
+}
+
+// Forward kinematics and the zero-velocity 3D error against numpy
+// (tests/golden/make_cmu_mocap_3d_golden.py), 1e-4 relative.
+TEST(CmuMocap3d, PositionsAndZeroVelocityErrorMatchTheReferenceScript) {
+  MOTIONGEN_REQUIRE_DATA();
+  const auto j = golden_3d();
+  for (const std::string& action : benchmark_actions()) {
+    SCOPED_TRACE(action);
+    const ExpmapSequence s =
+        load_expmap_txt(test::data_path("prediction/cmu_mocap/test/" + action + "/" + action + "_1.txt"));
+    if (action == "walking") {
+      std::vector<double> xyz(3 * kFkJoints);
+      benchmark_positions(s.row(0), s.values, xyz.data());
+      const auto& want = j["walking_frame0_positions"];
+      ASSERT_EQ(want.size(), static_cast<std::size_t>(kFkJoints));
+      for (int q = 0; q < kFkJoints; ++q)
+        for (int k = 0; k < 3; ++k)
+          EXPECT_NEAR(xyz[static_cast<std::size_t>(3 * q + k)], want[q][k].get<double>(), 1e-6) << "joint " << q;
+    }
+    const auto& a = j["actions"][action];
+    const auto eight = mean_error_3d(s, benchmark_starts_3d(s.frames), zero_velocity_prediction);
+    const auto every = mean_error_3d(s, every_start_3d(s.frames), zero_velocity_prediction);
+    EXPECT_EQ(static_cast<int>(every_start_3d(s.frames).size()), a["windows_all"].get<int>());
+    for (int f = 0; f < kPredicted; ++f) {
+      const double w8 = a["zero_velocity_8"][f].get<double>(), wall = a["zero_velocity_all"][f].get<double>();
+      EXPECT_NEAR(eight[static_cast<std::size_t>(f)], w8, 1e-4 * w8) << "frame " << f;
+      EXPECT_NEAR(every[static_cast<std::size_t>(f)], wall, 1e-4 * wall) << "frame " << f;
+    }
+  }
+}
+
+TEST(CmuMocap3d, ThePredictionOfTheTruthScoresZeroAndTheRootIsNotApplied) {
+  MOTIONGEN_REQUIRE_DATA();
+  const ExpmapSequence s = load_expmap_txt(test::data_path("prediction/cmu_mocap/test/walking/walking_1.txt"));
+  const Predictor truth = [&](const double* observed, int frames, int values) {
+    const double* next = observed + static_cast<std::ptrdiff_t>(frames) * values;
+    return std::vector<double>(next, next + static_cast<std::ptrdiff_t>(kPredicted) * values);
+  };
+  for (double e : mean_error_3d(s, every_start_3d(s.frames), truth)) EXPECT_EQ(e, 0.0);
+  // Moving and turning the whole body (the first two triples) changes no position.
+  std::vector<double> row(s.row(10), s.row(10) + s.values), moved = row;
+  for (int k = 0; k < 6; ++k) moved[static_cast<std::size_t>(k)] += 0.7 + k;
+  EXPECT_EQ(sample_error_3d(row.data(), moved.data(), 1, s.values)[0], 0.0);
+  // Bending the left knee (joint 3's rotation) moves the foot: a positive error.
+  moved = row;
+  moved[3 + 3 * 3] += 0.5;
+  EXPECT_GT(sample_error_3d(row.data(), moved.data(), 1, s.values)[0], 1.0);
+  EXPECT_THROW(benchmark_positions(row.data(), 60, moved.data()), Error);
+}
+
 TEST(CmuMocap, MalformedRowsNameTheLine) {
   try {
     parse_expmap_txt("1,2,3\n4,5,6\n7,x,9\n", 1);

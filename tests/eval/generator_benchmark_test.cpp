@@ -85,11 +85,13 @@ TEST(GeneratorBenchmark, ModelChannelsComeFromItsFeatureNames) {
   const int values = 9;
   std::vector<double> observed(static_cast<std::size_t>(kObserved) * values, 0.5);
   const Predictor predict = benchmark_predictor(model, channels, std::numeric_limits<float>::infinity());
-  const std::vector<double> out = predict(observed.data(), values);
+  const std::vector<double> out = predict(observed.data(), kObserved, values);
   ASSERT_EQ(out.size(), static_cast<std::size_t>(kPredicted) * values);
   EXPECT_DOUBLE_EQ(out[0], 0.5);
   EXPECT_TRUE(std::isfinite(out[7]));
-  EXPECT_THROW(predict(observed.data(), 5), Error);  // dim 7 is beyond a 5-value row
+  EXPECT_THROW(predict(observed.data(), kObserved, 5), Error);  // dim 7 is beyond a 5-value row
+  // The 3D protocol observes 10 frames: the prediction still has 25.
+  EXPECT_EQ(predict(observed.data(), kObserved3d, values).size(), static_cast<std::size_t>(kPredicted) * values);
 }
 
 }  // namespace

@@ -5,6 +5,16 @@
 // error = L2 over Euler angles (expmap -> rotation matrix -> Euler as the
 // reference code), first 6 dims zeroed, dims whose ground-truth std over the
 // sample's 75 frames exceeds 1e-4, per predicted frame, mean over samples.
+//
+// The 3D joint error of the later papers (LTD's 3D script, MSR-GCN, PGBIG):
+// the 38 joint positions of LTD's CMU skeleton by forward kinematics of each
+// row (its parents and bone offsets, the offsets times 70; the root's
+// translation and rotation not applied), per predicted frame the mean over
+// the 38 joints of the Euclidean distance, in the skeleton's units (the
+// papers' "mm"); 10 observed frames, 25 predicted. Two window sets: LTD's 8
+// samples per action (the Euler protocol's windows, its last 10 observed
+// frames), and the whole test set (MSR-GCN's and PGBIG's: every 35-frame
+// window, stride 1).
 #pragma once
 
 #include <array>
@@ -45,10 +55,27 @@ std::vector<int> benchmark_starts(int n, int count = 8, std::uint32_t seed = 123
 std::vector<double> sample_error(const double* truth, const double* prediction, int values);
 
 // Mean per-frame error over the given starts for a predictor that maps the
-// 50 observed frames to 25 (zero-velocity: repeat the last observed frame).
-using Predictor = std::function<std::vector<double>(const double* observed, int values)>;
-std::vector<double> zero_velocity_prediction(const double* observed, int values);
+// observed frames (50 for the Euler metric, 10 for the 3D one) to the 25
+// next (zero-velocity: repeat the last observed frame).
+using Predictor = std::function<std::vector<double>(const double* observed, int frames, int values)>;
+std::vector<double> zero_velocity_prediction(const double* observed, int frames, int values);
 std::vector<double> mean_error(const ExpmapSequence& seq, const std::vector<int>& starts, const Predictor& predict);
+
+// --- 3D joint error ---
+constexpr int kFkJoints = 38;
+constexpr int kObserved3d = 10;
+// The 38 joint positions (x, y, z each) of one row of `values` (>= 117) numbers.
+void benchmark_positions(const double* row, int values, double* xyz);
+// Per predicted frame (frames), the mean over the joints of the distance
+// between the positions of `truth` and `prediction` (rows of `values`).
+std::vector<double> sample_error_3d(const double* truth, const double* prediction, int frames, int values);
+// Mean per-frame 3D error over windows starting at `starts`: frames
+// [s, s + 10) observed, [s + 10, s + 35) predicted.
+std::vector<double> mean_error_3d(const ExpmapSequence& seq, const std::vector<int>& starts, const Predictor& predict);
+// The 3D starts of a test sequence: LTD's 8 (the Euler protocol's starts + 40)
+// and the whole test set (0 .. n - 35).
+std::vector<int> benchmark_starts_3d(int n);
+std::vector<int> every_start_3d(int n);
 
 // The test actions present in the data (6 of the protocol's 8).
 std::vector<std::string> benchmark_actions();
@@ -69,6 +96,10 @@ struct BenchmarkTable {
   std::vector<std::vector<double>> model, zero, model_all, zero_all;  // [action][report frame]
   std::vector<int> windows;                                           // all-windows samples per action
   std::vector<double> mean_model, mean_zero, mean_model_all, mean_zero_all;
+  // 3D joint error: LTD's 8 windows, and the whole test set (windows_3d per action).
+  std::vector<std::vector<double>> model_3d, zero_3d, model_3d_all, zero_3d_all;  // [action][report frame]
+  std::vector<int> windows_3d;
+  std::vector<double> mean_model_3d, mean_zero_3d, mean_model_3d_all, mean_zero_3d_all;
   bool has_model = false;
 };
 BenchmarkTable run_benchmark(const std::string& data, const Predictor& model = {});
@@ -76,7 +107,8 @@ BenchmarkTable run_benchmark(const std::string& data, const Predictor& model = {
 void check_test_split(const std::string& data);
 
 // One JSON object: frames, milliseconds, protocol, actions, mean, all_windows,
-// ltd_published_mean, and `model_info` (a JSON text; "" for null).
+// ltd_published_mean, joint_error_3d (eight_sample, whole_test_set, the
+// published rows) and `model_info` (a JSON text; "" for null).
 std::string benchmark_json(const BenchmarkTable& t, const std::string& model_info = "");
 // Tables per action (model, zero-velocity) and the mean with LTD's row.
 std::string benchmark_text(const BenchmarkTable& t, const std::string& model_label = "model");
