@@ -204,6 +204,30 @@ void benchmark_section(Document& doc, const Results& res) {
   if (j.contains("ltd_published_mean")) row("LTD published (8-action mean)", j["ltd_published_mean"]["values"]);
   doc.table({"Euler L2 at", "80 ms", "160 ms", "320 ms", "400 ms", "560 ms", "1000 ms"}, rows,
             "8 samples per action (the reference's starts).", {kBenchmarkCmuMocap});
+  if (!j.contains("joint_error_3d")) return;
+  const json& d = j["joint_error_3d"];
+  rows.clear();
+  auto mm = [&](const std::string& label, const json& v) {
+    if (!v.is_array()) return;
+    std::vector<std::string> out = {label};
+    for (const auto& x : v) out.push_back(x.is_number() ? cell(num(x), 1) : "-");
+    rows.push_back(out);
+  };
+  for (const char* set : {"eight_sample", "whole_test_set"}) {
+    const std::string name = std::string(set) == "eight_sample" ? "8 samples" : "whole test set";
+    const json& m = d[set]["mean"];
+    mm("6-action mean, " + name + ", model", m.value("model", json()));
+    mm("6-action mean, " + name + ", zero-velocity", m.value("zero_velocity", json()));
+  }
+  const json& pub = d["published_8_action_means"];
+  mm("LTD published, 8 samples (8 actions)", pub.value("ltd_8_sample", json()));
+  mm("LTD re-run by PGBIG, whole test set (8 actions)", pub.value("ltd_whole_test_set_rerun_by_pgbig", json()));
+  mm("MSR-GCN, whole test set (8 actions)", pub.value("msr_gcn_whole_test_set", json()));
+  mm("PGBIG, whole test set (8 actions)", pub.value("pgbig_whole_test_set", json()));
+  doc.table({"3D joint error at", "80 ms", "160 ms", "320 ms", "400 ms", "560 ms", "1000 ms"}, rows,
+            "Mean joint distance over the 38 joints of LTD's CMU skeleton (its units, the papers' mm), 10 observed "
+            "frames; the whole test set is every 35-frame window (stride 1).",
+            {kBenchmarkCmuMocap});
 }
 
 void write_reproduction_report(const ReportContext& ctx, const Plan& plan) {

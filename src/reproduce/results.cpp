@@ -274,6 +274,15 @@ void summary_rows(Summary& summary, const Results& res, const ReproduceConfig& c
     summary.row(
         "CMU-Mocap benchmark, 6-action mean Euler L2 at 80 / 160 / 320 / 400 / 560 / 1000 ms: model; zero-velocity",
         {{kBenchmarkCmuMocap, quotes}}, n);
+    std::vector<Quote> quotes_3d;
+    for (const char* method : {"model", "zero_velocity"})
+      for (std::size_t i = 0; i < n; ++i)
+        quotes_3d.push_back(
+            {std::string("joint_error_3d.whole_test_set.mean.") + method + "[" + std::to_string(i) + "]", 1});
+    summary.row(
+        "CMU-Mocap benchmark, 3D joint error (LTD's skeleton units), whole test set, 6-action mean at 80 / 160 / 320 / "
+        "400 / 560 / 1000 ms: model; zero-velocity",
+        {{kBenchmarkCmuMocap, quotes_3d}}, n);
   }
 }
 

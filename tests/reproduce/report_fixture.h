@@ -44,6 +44,14 @@ class ReportFixture : public ::testing::Test {
             "nn_dtw": {"accuracy": {"mean": 0.94, "sd": 0.05}}, "svm": {"accuracy": {"mean": 0.933, "sd": 0.04}},
             "crucial_joints": ["root", "lfemur"], "crucial_rule": "top 2"})",
         {"eval", "discriminator", "--out", ctx_.dir + "/disc-cmu-paper"});
+    add(job_names::kBenchmarkCmuMocap, "results/benchmark-cmu-mocap.json",
+        R"({"actions": {"walking": {"model": [0.3, 0.4, 0.6, 0.7, 0.7, 0.8], "zero_velocity": [0.4, 0.6, 0.8, 0.9, 1.0, 1.3]}},
+            "mean": {"model": [0.3, 0.4, 0.6, 0.7, 0.7, 0.8], "zero_velocity": [0.4, 0.6, 0.8, 0.9, 1.0, 1.3]},
+            "joint_error_3d": {"eight_sample": {"mean": {"model": [20.04, 40, 80, 90, 120, 150], "zero_velocity": [25.9, 49.4, 92.1, 111.8, 142.8, 178.6]}},
+                               "whole_test_set": {"mean": {"model": null, "zero_velocity": [22.7, 43.3, 80.1, 96.1, 123.0, 163.7]}},
+                               "published_8_action_means": {"ltd_8_sample": [11.3, 19.8, 36.9, 45.5, null, 92.7],
+                                 "pgbig_whole_test_set": [7.6, 14.3, 29.0, 36.6, 50.9, 80.1]}}})",
+        {"eval", "benchmark", "cmu-mocap", "--json"});
     std::filesystem::create_directories(dir_ / "disc-cmu-nested");
     const std::string methods =
         R"([{"method": "auto", "chosen_per_split": ["minirocket expmap w240/120 resampled 120"],

@@ -41,6 +41,18 @@ TEST_F(Report, TheNestedSectionComesFirstWithEveryMethod) {
   EXPECT_EQ(md.find("HDM05, leave one actor out (mean"), std::string::npos) << "no HDM05 nested job in this plan";
 }
 
+TEST_F(Report, TheBenchmarkHasItsThreeDimensionalRows) {
+  write_reproduction_report(ctx_, plan_);
+  const std::string md = read("report.md");
+  EXPECT_NE(md.find("| 6-action mean, 8 samples, model | 20.0 | 40.0 | 80.0 | 90.0 | 120.0 | 150.0 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| LTD published, 8 samples (8 actions) | 11.3 | 19.8 | 36.9 | 45.5 | - | 92.7 |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| PGBIG, whole test set (8 actions) | 7.6 |"), std::string::npos);
+  EXPECT_EQ(md.find("whole test set, model |"), std::string::npos) << "no row for a missing model";
+}
+
 TEST_F(Report, GoalsAndMissingResults) {
   write_reproduction_report(ctx_, plan_);
   const std::string md = read("report.md");
