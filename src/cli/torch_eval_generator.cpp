@@ -35,6 +35,11 @@ void print_report(const eval::GeneratorReport& rep, const eval::GeneratorEvalSet
     for (std::size_t i = 0; i < rep.horizons.size(); ++i) std::printf("   %6.2f / %.4f ", me.rmse_deg[i], me.mse[i]);
     std::printf("\n");
   }
+  if (rep.skating_clips > 0)
+    std::printf("foot skating (leg lengths/s while on the ground): model %.3f, real %.3f (%d clips)\n",
+                rep.skating_model, rep.skating_real, rep.skating_clips);
+  else
+    std::printf("foot skating: no clip whose generated and real frames both touch the ground\n");
 }
 
 }  // namespace

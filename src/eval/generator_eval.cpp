@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/foot_skating.h"
 
 namespace motiongen::eval {
 
@@ -147,6 +148,15 @@ GeneratorReport evaluate_generator(const generator::Model& model, const std::vec
     pred.push_back(nearest_neighbour(seed, dc.row, database, std::min(s.match_frames, s.seed_frames), h_avail));
     ClipErrors ce;
     ce.clip = dc.row ? dc.row->path : "";
+    const FootSkating gen = foot_skating(pred[0]), real = foot_skating(truth);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    ce.skating_model = gen.found ? gen.speed : nan;
+    ce.skating_real = real.found ? real.speed : nan;
+    if (gen.found && real.found) {
+      rep.skating_model += gen.speed;
+      rep.skating_real += real.speed;
+      ++rep.skating_clips;
+    }
     ce.mse.assign(kMethodCount, {});
     ce.rmse_deg.assign(kMethodCount, {});
     for (std::size_t hi = 0; hi < s.horizons.size(); ++hi) {
@@ -183,6 +193,12 @@ GeneratorReport evaluate_generator(const generator::Model& model, const std::vec
     }
     rep.clips.push_back(std::move(ce));
   }
+  if (rep.skating_clips > 0) {
+    rep.skating_model /= rep.skating_clips;
+    rep.skating_real /= rep.skating_clips;
+  } else {
+    rep.skating_model = rep.skating_real = std::numeric_limits<double>::quiet_NaN();
+  }
   for (auto& m : rep.methods)
     for (std::size_t hi = 0; hi < s.horizons.size(); ++hi)
       if (rep.clips_used[hi] > 0) {
@@ -211,13 +227,23 @@ std::string generator_report_json(const GeneratorReport& r) {
   }
   nlohmann::json clips = nlohmann::json::array();
   for (const ClipErrors& c : r.clips) {
-    nlohmann::json e = {{"clip", c.clip}, {"horizons", c.horizons}};
+    nlohmann::json e = {{"clip", c.clip},
+                        {"horizons", c.horizons},
+                        {"foot_skating", {{"model", num(c.skating_model)}, {"real", num(c.skating_real)}}}};
     for (int m = 0; m < kMethodCount; ++m)
       e[kMethods[m]] = {{"mse", c.mse[static_cast<std::size_t>(m)]},
                         {"rmse_deg", c.rmse_deg[static_cast<std::size_t>(m)]}};
     clips.push_back(e);
   }
   j["per_clip"] = clips;
+  j["foot_skating"] = {{"model", num(r.skating_model)},
+                       {"real", num(r.skating_real)},
+                       {"clips", r.skating_clips},
+                       {"unit", "rest leg lengths per second"},
+                       {"measure",
+                        "horizontal speed of the feet's ball and toe points weighted by nearness to the ground "
+                        "(2 - 2^(h/H), H = 0.03 rest leg lengths), over the generated frames and over the real frames "
+                        "they continue"}};
   return j.dump();
 }
 

@@ -10,6 +10,7 @@
 
 #include "motiongen/mocap/amc.h"
 #include "motiongen/mocap/asf.h"
+#include "motiongen/mocap/foot_skating.h"
 #include "support/test_data.h"
 
 namespace motiongen::eval {
@@ -194,6 +195,37 @@ TEST_F(GeneratorEval, NormalisedScalesLeaveOutWhatTheModelCannotWeigh) {
   const Clip extra = concat_channels(
       clip, Clip(nullptr, {"prop.rx"}, clip.fps(), std::vector<float>(static_cast<std::size_t>(clip.frames()), 5.0f)));
   EXPECT_EQ(normalised_scales(*model_, extra).back(), 0.0);
+}
+
+TEST_F(GeneratorEval, FootSkatingOfTheRealFramesIsTheirsAndTheMeanIsOverClipsWithContact) {
+  MOTIONGEN_REQUIRE_DATA();
+  const GeneratorReport r = evaluate_generator(*model_, *test_, {}, settings());
+  ASSERT_EQ(r.clips.size(), test_->size());
+  double model = 0, real = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < r.clips.size(); ++i) {
+    const Clip& clip = (*test_)[i].clip;
+    const int h = std::min(200, clip.frames() - 240);
+    const FootSkating want = foot_skating(frame_range(clip, 240, h));
+    if (want.found)
+      EXPECT_DOUBLE_EQ(r.clips[i].skating_real, want.speed);
+    else
+      EXPECT_TRUE(std::isnan(r.clips[i].skating_real));
+    if (std::isfinite(r.clips[i].skating_real) && std::isfinite(r.clips[i].skating_model)) {
+      model += r.clips[i].skating_model;
+      real += r.clips[i].skating_real;
+      ++n;
+    }
+  }
+  ASSERT_EQ(r.skating_clips, n);
+  if (n > 0) {
+    EXPECT_NEAR(r.skating_real, real / n, 1e-12);
+    EXPECT_NEAR(r.skating_model, model / n, 1e-12);
+  }
+  const nlohmann::json j = nlohmann::json::parse(generator_report_json(r));
+  EXPECT_EQ(j["foot_skating"]["clips"], n);
+  EXPECT_EQ(j["foot_skating"]["unit"], "rest leg lengths per second");
+  EXPECT_TRUE(j["per_clip"][0]["foot_skating"].contains("model"));
 }
 
 TEST_F(GeneratorEval, JsonHasEveryMethodAndNullForHorizonsWithoutClips) {

@@ -24,6 +24,9 @@ struct MethodErrors {
 
 struct ClipErrors {
   std::string clip;
+  // Foot skating (mocap/foot_skating.h) of the model's frames and of the
+  // real ones it continues (NaN where a clip shows no contact).
+  double skating_model = 0, skating_real = 0;
   std::vector<int> horizons;             // horizons this clip allows
   std::vector<std::vector<double>> mse;  // [method][horizon]
   std::vector<std::vector<double>> rmse_deg;
@@ -36,6 +39,10 @@ struct GeneratorReport {
   std::vector<MethodErrors> methods;  // model, zero_velocity, constant_velocity, seed_mean, nearest_neighbour
   std::vector<std::string> database;  // trials the nearest-neighbour baseline searched (set by the caller)
   std::vector<ClipErrors> clips;
+  // Foot skating over the clips where both the generated and the real
+  // continuation show contact: mean of the per-clip figures.
+  double skating_model = 0, skating_real = 0;
+  int skating_clips = 0;
 };
 
 // The clips of one style split for evaluate_generator: the test clips are
