@@ -52,6 +52,11 @@ int run_train(const TrainArgs& a) {
   s.short_crop = short_crop;
   s.crucial_by = enum_from_name(crucial_rankings(), a.crucial_by);
   const std::string grid = a.grid_flag_given && !a.auto_given ? "off" : a.auto_grid;  // explicit settings fix them
+  if (grid == "full" && a.grid_flag_given)
+    std::fprintf(stderr,
+                 "motiongen: note: the full grid sets features, windows, bands, template sets and root motion per "
+                 "candidate; the options given keep only what it does not vary (--auto quick keeps them for the "
+                 "voter and k-NN DTW, --auto off for the paper's discriminator)\n");
   if (grid != "off") {
     recognition::RecognizerSettings rs;
     rs.grid = grid;

@@ -36,6 +36,7 @@ FootSkating foot_skating(const Clip& clip, const FootSkatingSettings& s) {
   for (int b : bones)
     for (int q = 0; q < p.points; ++q)
       if (p.bone_of_point[static_cast<std::size_t>(q)] == b) points.push_back(q);
+  if (points.empty()) return out;
   const int n = clip.frames();
   std::vector<double> lowest(static_cast<std::size_t>(n));
   for (int f = 0; f < n; ++f) {

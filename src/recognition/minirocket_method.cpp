@@ -1,5 +1,6 @@
 // MiniRocket features of each window and a ridge classifier over them.
 #include <algorithm>
+#include <cmath>
 
 #include "mocap/cbor.h"
 #include "motiongen/mocap/error.h"
@@ -81,14 +82,23 @@ std::unique_ptr<Method> minirocket_from_state(const MethodSpec& spec, std::vecto
   r.mean = floats_from(rj.at("mean"), "ridge means");
   r.inv_norm = floats_from(rj.at("inv_norm"), "ridge scales");
   r.weights = floats_from(rj.at("weights"), "ridge weights");
-  r.intercept = rj.at("intercept").get<std::vector<float>>();
+  for (const nlohmann::json& v : rj.at("intercept")) {
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || std::abs(x) > 1e30) throw Error("a ridge intercept is not finite");
+    r.intercept.push_back(static_cast<float>(x));
+  }
   // Every size the transform and the classifier index by.
   bool ok = t.channels == static_cast<int>(shell.channels.size()) && t.length >= 1 && !t.dilations.empty() &&
             t.features_per_dilation.size() == t.dilations.size() &&
             t.channel_subsets.size() == static_cast<std::size_t>(t.pairs());
   long features = 0;
+  // Dilations as minirocket_dilations() makes them: increasing, at most
+  // (length - 1) / 8 (so that no index arithmetic can overflow).
+  ok = ok && t.length <= (1 << 24);
   for (std::size_t i = 0; ok && i < t.dilations.size(); ++i) {
-    ok = t.dilations[i] >= 1 && t.features_per_dilation[i] >= 1;
+    ok = t.dilations[i] >= 1 && t.dilations[i] <= std::max(1, (t.length - 1) / 8) &&
+         (i == 0 || t.dilations[i] > t.dilations[i - 1]) && t.features_per_dilation[i] >= 1 &&
+         t.features_per_dilation[i] <= (1 << 20);
     features += static_cast<long>(t.features_per_dilation[i]) * kMiniRocketKernels;
   }
   for (const auto& subset : t.channel_subsets) {

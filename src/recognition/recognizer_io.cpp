@@ -19,9 +19,17 @@ const ContainerKind kKind{"MOTIONGEN-RECOG\n", 1, "recognizer model"};
 
 using nlohmann::json;
 
-// -inf (a limit that accepts every clip) as null.
-json limit_json(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-double limit_from(const json& v) { return v.is_null() ? -std::numeric_limits<double>::infinity() : v.get<double>(); }
+// -inf (a limit that accepts every clip) as null; no other limit is not finite.
+json limit_json(double v) {
+  if (std::isnan(v) || v == std::numeric_limits<double>::infinity()) throw Error("a rejection limit is not a number");
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+double limit_from(const json& v) {
+  if (v.is_null()) return -std::numeric_limits<double>::infinity();
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw Error("a rejection limit is not finite");
+  return x;
+}
 
 }  // namespace
 
@@ -76,8 +84,9 @@ Recognizer load_recognizer(const std::string& path, int threads) {
     throw Error("corrupt recognizer model: " + e.reason(), path);
   }
   const std::size_t S = r.styles().size();
+  const double target = r.limits.target_false_reject;
   const bool ok = r.limits.limit.size() == S && r.limits.basis.size() == S && r.clips_per_style.size() == S &&
-                  r.chosen >= 0 && static_cast<std::size_t>(r.chosen) < r.candidates.size();
+                  r.chosen >= 0 && static_cast<std::size_t>(r.chosen) < r.candidates.size() && target > 0 && target < 1;
   if (!ok) throw Error("inconsistent recognizer model (sizes do not agree)", path);
   return r;
 }

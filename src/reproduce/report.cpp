@@ -205,7 +205,7 @@ void benchmark_section(Document& doc, const Results& res) {
   doc.table({"Euler L2 at", "80 ms", "160 ms", "320 ms", "400 ms", "560 ms", "1000 ms"}, rows,
             "8 samples per action (the reference's starts).", {kBenchmarkCmuMocap});
   if (!j.contains("joint_error_3d")) return;
-  const json& d = j["joint_error_3d"];
+  const json d = j.value("joint_error_3d", json::object());
   rows.clear();
   auto mm = [&](const std::string& label, const json& v) {
     if (!v.is_array()) return;
@@ -215,11 +215,11 @@ void benchmark_section(Document& doc, const Results& res) {
   };
   for (const char* set : {"eight_sample", "whole_test_set"}) {
     const std::string name = std::string(set) == "eight_sample" ? "8 samples" : "whole test set";
-    const json& m = d[set]["mean"];
+    const json m = d.value(set, json::object()).value("mean", json::object());
     mm("6-action mean, " + name + ", model", m.value("model", json()));
     mm("6-action mean, " + name + ", zero-velocity", m.value("zero_velocity", json()));
   }
-  const json& pub = d["published_8_action_means"];
+  const json pub = d.value("published_8_action_means", json::object());
   mm("LTD published, 8 samples (8 actions)", pub.value("ltd_8_sample", json()));
   mm("LTD re-run by PGBIG, whole test set (8 actions)", pub.value("ltd_whole_test_set_rerun_by_pgbig", json()));
   mm("MSR-GCN, whole test set (8 actions)", pub.value("msr_gcn_whole_test_set", json()));

@@ -1,6 +1,7 @@
 // The report's nested discriminator section: every method side by side in
 // the nested protocol (settings and method chosen inside each outer training
 // split), read from the nested evaluations' summary.json.
+#include <algorithm>
 #include <cmath>
 
 #include "reproduce/job_names.h"
@@ -19,10 +20,13 @@ std::string pct(const json& o, const char* key) { return percent(at(o, {key})); 
 std::vector<std::vector<std::string>> method_rows(const json& nested, bool open_set_per_method) {
   std::vector<std::vector<std::string>> rows;
   for (const json& m : nested.value("methods", json::array())) {
+    std::vector<std::string> seen;
     std::string chosen;
-    for (const json& c : m.value("chosen_per_split", json::array()))
-      if (c.is_string() && chosen.find(c.get<std::string>()) == std::string::npos)
-        chosen += (chosen.empty() ? "" : "; ") + c.get<std::string>();
+    for (const json& c : m.value("chosen_per_split", json::array())) {
+      if (!c.is_string() || std::find(seen.begin(), seen.end(), c.get<std::string>()) != seen.end()) continue;
+      seen.push_back(c.get<std::string>());
+      chosen += (chosen.empty() ? "" : "; ") + seen.back();
+    }
     std::vector<std::string> row{m.value("method", std::string("?")),
                                  pm(100 * at(m, {"accuracy_mean"}), 100 * at(m, {"accuracy_sd"})),
                                  pct(m, "accuracy_pooled"), pct(m, "closed_set_mean"), pct(m, "known_rejected_mean")};

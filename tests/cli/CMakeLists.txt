@@ -94,9 +94,9 @@ function(cli_recognizer_test name)
 endfunction()
 cli_recognizer_test(recognize_auto_json 0 "\"accepted\":(true|false),.*\"method\":\"[a-z_]+ .*\"nearest_style\":\"squat\".*\"scores\":[{]\"hop\":" EMPTY
                -- ${MG} recognize ${FIX}/hdm.recog ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --json)
-cli_recognizer_test(discriminator_show_auto 0 "^[{]\"candidates\":..*\"chosen\":[0-3],.*\"folds_rule\":\"by subject.*\"kind\":\"recognizer\",\"limits\":[{]\"hop\":" EMPTY
+cli_recognizer_test(discriminator_show_auto 0 "^[{]\"candidates\":..*\"chosen\":[0-3],.*\"folds_rule\":\"by (subject|trial).*\"kind\":\"recognizer\",\"limits\":[{]\"hop\":" EMPTY
                -- ${MG} discriminator show ${FIX}/hdm.recog --json)
-cli_recognizer_test(discriminator_show_auto_table 0 "^ [*]  (voter|minirocket|knn_dtw|ensemble) " EMPTY -- ${MG} discriminator show ${FIX}/hdm.recog)
+cli_recognizer_test(discriminator_show_auto_table 0 "^ [*]  (paper|voter|minirocket|knn_dtw|ensemble) " EMPTY -- ${MG} discriminator show ${FIX}/hdm.recog)
 cli_recognizer_test(recognize_auto_rule 2 - "^motiongen: error: [^ ]*hdm\\.recog: --rule applies to discriminator models"
                -- ${MG} recognize ${FIX}/hdm.recog ${HDM}/squat1Reps/HDM_mm_squat1Reps_037_120.amc --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --rule paper)
 cli_recognizer_test(recognize_auto_corrupt 2 - "^motiongen: error: [^ ]*corrupt\\.recog: recognizer model checksum mismatch"
