@@ -98,8 +98,16 @@ int run_generator_train(const TrainArgs& a) {
       s.mirror ? ", mirrored copies" : "");
   const auto& best = rep.epochs[static_cast<std::size_t>(rep.best_epoch - 1)];
   if (!a.resume.empty()) std::printf("resumed from epoch %d (%s)\n", rep.resumed_epoch, a.resume.c_str());
+  std::string budget;
+  if (rep.stopped_by_budget) {
+    budget = " (stopped by --max-minutes";
+    if (rep.last_epoch_batches < rep.batches_per_epoch)
+      budget += " after " + std::to_string(rep.last_epoch_batches) + " of the last epoch's " +
+                std::to_string(rep.batches_per_epoch) + " batches";
+    budget += ")";
+  }
   std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
-              best.train_loss, best.val_loss, rep.stopped_by_budget ? " (stopped by --max-minutes)" : "");
+              best.train_loss, best.val_loss, budget.c_str());
   std::printf("wrote %s (checkpoint of the last epoch: %s)\n", a.out.c_str(), s.checkpoint.c_str());
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <initializer_list>
 #include <numeric>
 #include <random>
@@ -213,8 +214,10 @@ Net make_net(int features, const Settings& s) {
 }
 
 // One pass over the training windows in a new shuffled order; the mean batch loss.
+// One pass over the shuffled training windows; stops after the batch at
+// which `out_of_time` first says so (*batches: those run).
 double train_epoch(Net& net, torch::optim::Adam& opt, const Windows& tw, int features, const Settings& s,
-                   Checkpoint& state) {
+                   Checkpoint& state, const std::function<bool()>& out_of_time, int* batches_run) {
   const int len = s.model_window() + s.rollout;
   std::vector<int>& idx = state.order;
   net->train();
@@ -233,7 +236,9 @@ double train_epoch(Net& net, torch::optim::Adam& opt, const Windows& tw, int fea
     state.average.update(net);
     sum += loss.item<double>();
     ++batches;
+    if (out_of_time()) break;
   }
+  *batches_run = batches;
   return sum / std::max(1, batches);
 }
 
@@ -337,10 +342,17 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   if (!resume.empty()) read_checkpoint(resume, state, m.net, opt);
   const int resumed_epoch = state.epoch;
   bool stopped_by_budget = false;
+  const auto out_of_time = [&] {
+    return s.max_minutes > 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > s.max_minutes * 60;
+  };
+  const int batches_per_epoch =
+      static_cast<int>((tw.starts.size() + static_cast<std::size_t>(s.batch) - 1) / static_cast<std::size_t>(s.batch));
+  int last_epoch_batches = 0;
   for (int epoch = state.epoch + 1; epoch <= s.epochs; ++epoch) {
     EpochReport er;
     er.epoch = epoch;
-    er.train_loss = train_epoch(m.net, opt, tw, feature_count, s, state);
+    er.train_loss = train_epoch(m.net, opt, tw, feature_count, s, state, out_of_time, &last_epoch_batches);
     state.average.swap_in(m.net);  // validated, and kept as the best, instead of the raw weights
     er.val_loss = validation_loss(m.net, vw, feature_count, s, er.train_loss);
     er.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -348,7 +360,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
     state.average.swap_out(m.net);
     if (!s.checkpoint.empty()) write_checkpoint(s.checkpoint, state, m.net, opt);
     if (progress) progress(er, s.epochs);
-    if (s.max_minutes > 0 && er.seconds > s.max_minutes * 60) {
+    if (out_of_time()) {
       stopped_by_budget = true;
       break;
     }
@@ -363,6 +375,8 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
     rep.val_windows = static_cast<int>(vw.starts.size());
     rep.val_clips = split.val_ids;
     rep.stopped_by_budget = stopped_by_budget;
+    rep.batches_per_epoch = batches_per_epoch;
+    rep.last_epoch_batches = last_epoch_batches;
     rep.rollout = s.rollout;
     rep.resumed_epoch = resumed_epoch;
     *report = rep;

@@ -152,6 +152,31 @@ TEST_F(TinyWalk, AutoRolloutIsResolvedAndReported) {
   EXPECT_EQ(fixed.rollout, 4);
 }
 
+TEST_F(TinyWalk, TheTimeBudgetEndsAnEpochAfterTheBatchThatPassesIt) {
+  MOTIONGEN_REQUIRE_DATA();
+  Settings s = tiny();
+  s.epochs = 3;
+  s.batch = 1;
+  s.max_minutes = 1e-9;  // passed by the first batch
+  TrainReport rep;
+  const Model m = train(*clips_, "walk", s, &rep);
+  EXPECT_TRUE(rep.stopped_by_budget);
+  ASSERT_EQ(rep.epochs.size(), 1u);  // the cut epoch is validated and counts
+  EXPECT_EQ(rep.last_epoch_batches, 1);
+  EXPECT_EQ(rep.batches_per_epoch, rep.train_windows);
+  EXPECT_GT(rep.batches_per_epoch, 1);
+  EXPECT_TRUE(std::isfinite(rep.epochs[0].val_loss));
+  // Without a budget every epoch runs whole.
+  s.max_minutes = 0;
+  s.epochs = 1;
+  s.batch = 64;
+  TrainReport whole;
+  train(*clips_, "walk", s, &whole);
+  EXPECT_FALSE(whole.stopped_by_budget);
+  EXPECT_EQ(whole.last_epoch_batches, whole.batches_per_epoch);
+  EXPECT_EQ(whole.batches_per_epoch, (whole.train_windows + 63) / 64);
+}
+
 TEST(GeneratorSeries, AutoRolloutOnSeries) {
   Settings s = tiny_series();
   s.epochs = 1;

@@ -161,6 +161,10 @@ struct TrainReport {
   int train_windows = 0, val_windows = 0;
   std::vector<std::string> val_clips;
   bool stopped_by_budget = false;
+  // Batches of a full epoch, and those the last epoch ran (fewer when the
+  // time budget ended it: the budget is checked after every batch, and the
+  // cut epoch is validated and counts as done).
+  int batches_per_epoch = 0, last_epoch_batches = 0;
   int rollout = 0;        // the rollout trained with (kAutoRollout resolved)
   int resumed_epoch = 0;  // epochs the checkpoint resumed from held (0: not resumed)
 };
