@@ -83,7 +83,8 @@ void add_generator(CLI::App& app, Registry& registry) {
   train->add_option("--seed", t->seed, "random seed (default " + number_text(residual.seed) + ")");
   train->add_option("--threads", t->threads, "torch threads (default " + number_text(residual.threads) + ")")
       ->check(CLI::PositiveNumber);
-  train->add_option("--max-minutes", t->max_minutes, "time budget; stops after the epoch that passes it");
+  train->add_option("--max-minutes", t->max_minutes,
+                    "time budget, checked after every batch (the epoch it cuts short is validated and counts)");
   train->add_option("--resume", t->resume, "continue from a checkpoint (OUT.ckpt is written after every epoch)");
   registry.commands.emplace_back(train, [t] { return run_torch_command("generator_train", *t); });
 
