@@ -62,30 +62,7 @@ int show_recognizer(const std::string& path, bool json) {
     print_summary(r);
     return 0;
   }
-  nlohmann::json j;
-  j["kind"] = "recognizer";
-  j["styles"] = r.styles();
-  j["clips_per_style"] = r.clips_per_style;
-  j["method"] = r.method->spec().label();
-  j["method_kind"] = recognition::method_kind_name(r.method->spec().kind);
-  j["grid"] = r.grid;
-  j["folds_rule"] = r.folds_rule;
-  j["chosen"] = r.chosen;
-  j["candidates"] = nlohmann::json::array();
-  for (const auto& c : r.candidates)
-    j["candidates"].push_back({{"label", c.label},
-                               {"kind", c.kind},
-                               {"accuracy", c.accuracy},
-                               {"accepted_right", c.accepted_right},
-                               {"seconds", c.seconds},
-                               {"error", c.error}});
-  nlohmann::json limits = nlohmann::json::object();
-  for (std::size_t i = 0; i < r.styles().size(); ++i)
-    limits[r.styles()[i]] = {{"limit", number_or_null(r.limits.limit[i])}, {"basis", r.limits.basis[i]}};
-  j["limits"] = limits;
-  j["target_false_reject"] = r.limits.target_false_reject;
-  j["training_seconds"] = r.seconds;
-  std::cout << j.dump() << "\n";
+  std::cout << recognition::recognizer_summary_json(r) << "\n";
   return 0;
 }
 

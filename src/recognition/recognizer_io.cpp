@@ -31,7 +31,39 @@ double limit_from(const json& v) {
   return x;
 }
 
+json candidates_json(const std::vector<CandidateRecord>& candidates) {
+  json out = json::array();
+  for (const CandidateRecord& c : candidates)
+    out.push_back({{"label", c.label},
+                   {"kind", c.kind},
+                   {"accuracy", c.accuracy},
+                   {"accepted_right", c.accepted_right},
+                   {"seconds", c.seconds},
+                   {"error", c.error}});
+  return out;
+}
+
 }  // namespace
+
+std::string recognizer_summary_json(const Recognizer& r) {
+  json j;
+  j["kind"] = "recognizer";
+  j["styles"] = r.styles();
+  j["clips_per_style"] = r.clips_per_style;
+  j["method"] = r.method->spec().label();
+  j["method_kind"] = method_kind_name(r.method->spec().kind);
+  j["grid"] = r.grid;
+  j["folds_rule"] = r.folds_rule;
+  j["chosen"] = r.chosen;
+  j["candidates"] = candidates_json(r.candidates);
+  json limits = json::object();
+  for (std::size_t i = 0; i < r.styles().size(); ++i)
+    limits[r.styles()[i]] = {{"limit", limit_json(r.limits.limit[i])}, {"basis", r.limits.basis[i]}};
+  j["limits"] = limits;
+  j["target_false_reject"] = r.limits.target_false_reject;
+  j["training_seconds"] = r.seconds;
+  return j.dump();
+}
 
 void save_recognizer(const Recognizer& r, const std::string& path) {
   if (!r.method) throw Error("no trained method to save", path);
@@ -43,14 +75,7 @@ void save_recognizer(const Recognizer& r, const std::string& path) {
   j["grid"] = r.grid;
   j["folds_rule"] = r.folds_rule;
   j["chosen"] = r.chosen;
-  j["candidates"] = json::array();
-  for (const CandidateRecord& c : r.candidates)
-    j["candidates"].push_back({{"label", c.label},
-                               {"kind", c.kind},
-                               {"accuracy", c.accuracy},
-                               {"accepted_right", c.accepted_right},
-                               {"seconds", c.seconds},
-                               {"error", c.error}});
+  j["candidates"] = candidates_json(r.candidates);
   j["clips_per_style"] = r.clips_per_style;
   j["seconds"] = r.seconds;
   if (r.skeleton) j["skeleton_asf"] = write_asf(*r.skeleton);

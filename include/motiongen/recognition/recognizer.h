@@ -87,5 +87,10 @@ Recognizer train_recognizer(const std::vector<discriminator::TrainingClip>& clip
 void save_recognizer(const Recognizer& recognizer, const std::string& path);
 Recognizer load_recognizer(const std::string& path, int threads = 1);
 bool is_recognizer_file(const std::string& path);  // by its magic number
+// What `discriminator show --json` prints (one line): kind, styles,
+// clips_per_style, method, method_kind, grid, folds_rule, chosen,
+// candidates, limits ({style: {limit, basis}}, null = accepts all),
+// target_false_reject, training_seconds.
+std::string recognizer_summary_json(const Recognizer& recognizer);
 
 }  // namespace motiongen::recognition
