@@ -83,10 +83,15 @@ if(MOTIONGEN_FUZZ)
   return()
 endif()
 
+# The generator's settings and model file are torch-free and always built (the
+# CLI shows the presets' defaults); the network itself needs libtorch.
 if(MOTIONGEN_WITH_GENERATOR)
   find_package(Torch REQUIRED)
-  add_subdirectory(src/generator)
-  list(APPEND motiongen_installed motiongen_generator_file motiongen_generator)
+endif()
+add_subdirectory(src/generator)
+list(APPEND motiongen_installed motiongen_generator_file)
+if(MOTIONGEN_WITH_GENERATOR)
+  list(APPEND motiongen_installed motiongen_generator)
 endif()
 if(MOTIONGEN_WITH_DATA)
   add_subdirectory(src/data)

@@ -32,7 +32,7 @@ inline std::string number_text(double value) {
 
 // The names generator::preset_from_name takes (--arch).
 inline const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {"paper", "residual"};
+  static const std::vector<std::string> names = {"paper", "residual", "dct"};
   return names;
 }
 

@@ -21,21 +21,27 @@ void add_generator(CLI::App& app, Registry& registry) {
   train->add_option("--subjects", t->subjects, "only these subjects");
   train->add_option("--exclude-subjects", t->exclude, "leave these subjects out");
   train->add_option("--trials", t->trials, "only these trials (e.g. 91_10,91_27)");
-  train->add_option("--arch", t->arch, "residual (default) or paper")->check(CLI::IsMember(preset_names()));
-  train->add_option("--layers", t->layers, "GRU layers (default " + number_text(residual.layers) + ")")
+  const generator::Settings dct = generator::Settings::dct();
+  train->add_option("--arch", t->arch, "residual (default), paper or dct (the DCT-domain predictor)")
+      ->check(CLI::IsMember(preset_names()));
+  train
+      ->add_option("--layers", t->layers,
+                   "GRU layers, or the DCT predictor's blocks (default " + number_text(residual.layers) + ", dct " +
+                       number_text(dct.layers) + ")")
       ->check(CLI::PositiveNumber);
-  train->add_option("--hidden", t->hidden, "GRU units (default " + number_text(residual.hidden) + ")")
+  train->add_option("--hidden", t->hidden, "GRU units (default " + number_text(residual.hidden) + "; unused by dct)")
       ->check(CLI::PositiveNumber);
   train->add_option("--dropout", t->dropout,
-                    "dropout on the GRU outputs (default " + number_text(residual.dropout) + ")");
+                    "dropout on the GRU outputs or the DCT blocks (default " + number_text(residual.dropout) +
+                        ", dct " + number_text(dct.dropout) + ")");
   train->add_option(
       "--window", t->window,
       "input frames at the clip's rate (default: " + number_text(residual.window) + " residual, 240 paper)");
   train
       ->add_option(
           "--rollout", t->rollout,
-          "model steps of the rollout loss; 0 (default): auto, residual: " + number_text(generator::kMaxAutoRollout) +
-              ", fewer when a quarter of the clips are too short; paper: 1")
+          "model steps of the rollout loss (dct: the predicted horizon); 0 (default): auto, residual and dct: " +
+              number_text(generator::kMaxAutoRollout) + ", fewer when a quarter of the clips are too short; paper: 1")
       ->check(CLI::NonNegativeNumber);
   train
       ->add_option(

@@ -19,11 +19,11 @@ namespace motiongen::cli {
 // preset decides.
 struct TrainArgs {
   std::string manifest, style, out, root, subjects, exclude, trials, arch = "residual", resume;
-  int layers = generator::Settings{}.layers, hidden = generator::Settings{}.hidden, window = 0,
-      epochs = generator::Settings{}.epochs, batch = generator::Settings{}.batch,
+  // layers, hidden 0 and dropout -1: the arch's preset value.
+  int layers = 0, hidden = 0, window = 0, epochs = generator::Settings{}.epochs, batch = generator::Settings{}.batch,
       threads = generator::Settings{}.threads;
-  double dropout = generator::Settings{}.dropout, lr = generator::Settings{}.lr,
-         weight_decay = generator::Settings{}.weight_decay, max_minutes = generator::Settings{}.max_minutes;
+  double dropout = -1, lr = generator::Settings{}.lr, weight_decay = generator::Settings{}.weight_decay,
+         max_minutes = generator::Settings{}.max_minutes;
   unsigned seed = generator::Settings{}.seed;
   // The residual recipe's ingredients, each switchable (0 / -1: the arch's default).
   int rollout = generator::Settings::kAutoRollout, rate_step = 0, relative_mean = -1;
@@ -64,10 +64,11 @@ struct CmuBenchmarkArgs {
   }
   std::string data, arch = "residual", out, model, norm = recipe().generator.uniform_scale ? "uniform" : "minmax";
   unsigned seed = recipe().generator.seed;
-  int threads = recipe().generator.threads, layers = recipe().generator.layers, hidden = recipe().generator.hidden,
-      epochs = recipe().generator.epochs, batch = recipe().generator.batch,
-      window_stride = recipe().generator.window_stride, max_train_files = recipe().max_train_files;
-  double dropout = recipe().generator.dropout, lr = recipe().generator.lr, max_minutes = recipe().generator.max_minutes;
+  // layers, hidden, window 0 and dropout -1: the arch's recipe value.
+  int threads = recipe().generator.threads, layers = 0, hidden = 0, window = 0, epochs = recipe().generator.epochs,
+      batch = recipe().generator.batch, window_stride = recipe().generator.window_stride,
+      max_train_files = recipe().max_train_files;
+  double dropout = -1, lr = recipe().generator.lr, max_minutes = recipe().generator.max_minutes;
   bool json = false, no_model = false, log = false, zero_init = recipe().generator.zero_init_output,
        velocity_inputs = recipe().velocity_inputs, no_clamp = false;
   double clamp_margin = recipe().clamp_margin;
@@ -90,9 +91,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjec
                                    mirror, heading_seconds, ema)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames, json, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method, input)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, epochs,
-                                   batch, window_stride, max_train_files, dropout, lr, max_minutes, json, no_model, log,
-                                   norm, zero_init, velocity_inputs, no_clamp, clamp_margin)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, window,
+                                   epochs, batch, window_stride, max_train_files, dropout, lr, max_minutes, json,
+                                   no_model, log, norm, zero_init, velocity_inputs, no_clamp, clamp_margin)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, database, horizons, seed_frames, json)
 
 // Runs a torch command ("generator_train", "generate", "repair",

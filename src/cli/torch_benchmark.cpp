@@ -20,9 +20,10 @@ namespace {
 eval::BenchmarkModelSettings benchmark_settings(const CmuBenchmarkArgs& a) {
   eval::BenchmarkModelSettings settings = eval::benchmark_model_settings(generator::preset_from_name(a.arch));
   generator::Settings& s = settings.generator;
-  s.layers = a.layers;
-  s.hidden = a.hidden;
-  s.dropout = a.dropout;
+  if (a.layers > 0) s.layers = a.layers;
+  if (a.hidden > 0) s.hidden = a.hidden;
+  if (a.window > 0) s.window = a.window;
+  if (a.dropout >= 0) s.dropout = a.dropout;
   s.epochs = a.epochs;
   s.batch = a.batch;
   s.lr = a.lr;
@@ -49,6 +50,7 @@ void check_saved_settings(const generator::Settings& saved, const generator::Set
   check("--arch", generator::arch_name(saved.arch), generator::arch_name(asked.arch));
   check("--layers", std::to_string(saved.layers), std::to_string(asked.layers));
   check("--hidden", std::to_string(saved.hidden), std::to_string(asked.hidden));
+  check("--window", std::to_string(saved.window), std::to_string(asked.window));
   check("--seed", std::to_string(saved.seed), std::to_string(asked.seed));
   check("--batch", std::to_string(saved.batch), std::to_string(asked.batch));
   check("--window-stride", std::to_string(saved.window_stride), std::to_string(asked.window_stride));

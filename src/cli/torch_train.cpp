@@ -18,9 +18,9 @@ namespace {
 // The preset of --arch with the options given on top (sentinels: the preset's value).
 generator::Settings train_settings(const TrainArgs& a) {
   generator::Settings s = generator::Settings::preset(generator::preset_from_name(a.arch));
-  s.layers = a.layers;
-  s.hidden = a.hidden;
-  s.dropout = a.dropout;
+  if (a.layers > 0) s.layers = a.layers;
+  if (a.hidden > 0) s.hidden = a.hidden;
+  if (a.dropout >= 0) s.dropout = a.dropout;
   if (a.window > 0) s.window = a.window;
   s.epochs = a.epochs;
   s.batch = a.batch;

@@ -26,6 +26,13 @@ BenchmarkModelSettings benchmark_model_settings(const generator::Settings& prese
   s.window_stride = 2;
   s.uniform_scale = true;     // one scale for all values: the metric weighs every value in its own units
   s.zero_init_output = true;  // the untrained model is zero-velocity
+  if (s.arch == generator::Arch::dct) {
+    // LTD's input length for this benchmark; the horizon is the 25 predicted frames.
+    s.window = kObserved3d;
+    s.rollout = kPredicted;
+    s.layers = 12;
+    s.dropout = 0;
+  }
   return settings;
 }
 

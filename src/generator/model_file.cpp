@@ -84,6 +84,8 @@ Settings settings_from(const json& js) {
   require_finite(std::vector<double>{s.dropout, s.clip_grad, s.lr, s.weight_decay, s.heading_seconds, s.ema},
                  "settings");
   s.validate();
+  if (s.arch == Arch::dct && s.rollout == Settings::kAutoRollout)
+    throw Error("generator model's DCT predictor has no horizon (rollout)");
   return s;
 }
 
@@ -151,6 +153,21 @@ ModelFile parse_document(const json& j) {
 std::vector<std::pair<std::string, std::vector<std::int64_t>>> model_tensor_shapes(int features, const Settings& s) {
   const std::int64_t f = features, h = s.hidden;
   std::vector<std::pair<std::string, std::vector<std::int64_t>>> out;
+  if (s.arch == Arch::dct) {
+    const std::int64_t n = s.model_window() + s.rollout;
+    out.push_back({"fc_in.weight", {f, f}});
+    out.push_back({"fc_in.bias", {f}});
+    for (int l = 0; l < s.layers; ++l) {
+      const std::string k = "blocks." + std::to_string(l) + ".";
+      out.push_back({k + "temporal.weight", {n, n}});
+      out.push_back({k + "temporal.bias", {n}});
+      out.push_back({k + "norm.weight", {f}});
+      out.push_back({k + "norm.bias", {f}});
+    }
+    out.push_back({"fc_out.weight", {f, f}});
+    out.push_back({"fc_out.bias", {f}});
+    return out;
+  }
   for (int l = 0; l < s.layers; ++l) {
     const std::string k = std::to_string(l);
     out.push_back({"gru.weight_ih_l" + k, {3 * h, l == 0 ? f : h}});

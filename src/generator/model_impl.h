@@ -25,11 +25,15 @@ struct Model::Impl {
   std::shared_ptr<const Skeleton> skeleton;  // the training clips' ASF (null in older files)
   mutable Net net{nullptr};                  // forward() is not const in libtorch
   FastNet fast;                              // net's weights for batch-1 inference, set by freeze()
+  FastDct fast_dct;                          // the same for Arch::dct
   Inference inference = Inference::fast;
   // The module is final (trained or loaded): eval mode, the fast copy made.
   void freeze() {
     net->eval();
-    fast = fast_net(net, settings);
+    if (settings.arch == Arch::dct)
+      fast_dct = fast_dct_net(net, settings);
+    else
+      fast = fast_net(net, settings);
   }
 };
 

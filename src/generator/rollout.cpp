@@ -53,6 +53,28 @@ std::vector<float> rollout_libtorch(const Model::Impl& m, const float* context, 
   return out;
 }
 
+// The allowed range of each normalised feature (see rollout_libtorch): the
+// training range [0, 1] widened by `margin`, and with `widen_to_context` to
+// the context's own values; none for an infinite margin without widening.
+struct Bounds {
+  bool on = false;
+  std::vector<float> lo, hi;
+  Bounds(const float* context, int frames, std::size_t features, float margin, bool widen_to_context)
+      : on(widen_to_context || std::isfinite(margin)), lo(features, -margin), hi(features, 1.0f + margin) {
+    if (!widen_to_context) return;
+    for (std::size_t c = 0; c < features; ++c)
+      for (int t = 0; t < frames; ++t) {
+        const float v = context[static_cast<std::size_t>(t) * features + c];
+        lo[c] = std::min(lo[c], v);
+        hi[c] = std::max(hi[c], v);
+      }
+  }
+  void apply(float* row) const {
+    if (!on) return;
+    for (std::size_t c = 0; c < lo.size(); ++c) row[c] = std::max(std::min(row[c], hi[c]), lo[c]);
+  }
+};
+
 // The same on the hand-written batch-1 step: every buffer is sized before the
 // loop over frames, which allocates nothing.
 std::vector<float> rollout_fast(const Model::Impl& m, const float* context, int context_frames, int steps, float margin,
@@ -60,23 +82,14 @@ std::vector<float> rollout_fast(const Model::Impl& m, const float* context, int 
   const FastNet& net = m.fast;
   const std::size_t feature_count = m.names.size();
   const auto row = [&](int t) { return context + static_cast<std::size_t>(t) * feature_count; };
-  std::vector<float> mean(feature_count, 0.0f), lo(feature_count), hi(feature_count), in(feature_count),
-      y(feature_count);
+  std::vector<float> mean(feature_count, 0.0f), in(feature_count), y(feature_count);
   if (m.settings.relative_to_seed_mean)
     for (std::size_t c = 0; c < feature_count; ++c) {
       double sum = 0;
       for (int t = 0; t < context_frames; ++t) sum += row(t)[c];
       mean[c] = static_cast<float>(sum / context_frames);
     }
-  const float low = -margin, high = static_cast<float>(1.0 + margin);
-  if (widen_to_context)
-    for (std::size_t c = 0; c < feature_count; ++c) {
-      float a = row(0)[c], b = a;
-      for (int t = 1; t < context_frames; ++t) a = std::min(a, row(t)[c]), b = std::max(b, row(t)[c]);
-      lo[c] = std::min(a, low);
-      hi[c] = std::max(b, high);
-    }
-  const bool clamp = !widen_to_context && std::isfinite(margin);
+  const Bounds bounds(context, context_frames, feature_count, margin, widen_to_context);
   FastNet::State st = net.make_state();
   for (int t = 0; t < context_frames; ++t) {
     for (std::size_t c = 0; c < feature_count; ++c) in[c] = row(t)[c] - mean[c];
@@ -86,14 +99,8 @@ std::vector<float> rollout_fast(const Model::Impl& m, const float* context, int 
   for (int k = 0; k < steps; ++k) {
     // Back to absolute normalised values, kept inside the allowed range.
     float* abs = out.data() + static_cast<std::size_t>(k) * feature_count;
-    for (std::size_t c = 0; c < feature_count; ++c) {
-      float v = y[c] + mean[c];
-      if (widen_to_context)
-        v = std::max(std::min(v, hi[c]), lo[c]);
-      else if (clamp)
-        v = std::min(std::max(v, low), high);
-      abs[c] = v;
-    }
+    for (std::size_t c = 0; c < feature_count; ++c) abs[c] = y[c] + mean[c];
+    bounds.apply(abs);
     if (k + 1 == steps) break;
     for (std::size_t c = 0; c < feature_count; ++c) in[c] = abs[c] - mean[c];
     net.step(in.data(), st, y.data());
@@ -101,9 +108,64 @@ std::vector<float> rollout_fast(const Model::Impl& m, const float* context, int 
   return out;
 }
 
+// Arch::dct: `steps` frames in blocks of the model's horizon, each predicted
+// from the last `observed` frames of the context and the frames predicted so
+// far (front-padded with the context's first frame while they are fewer),
+// each frame kept inside the allowed range before it is fed back.
+// `predict(window, block)` maps observed x F frames to horizon x F. Every
+// buffer is sized before the loop.
+template <typename PredictBlock>
+std::vector<float> rollout_blocks(const Model::Impl& m, const float* context, int context_frames, int steps,
+                                  float margin, bool widen_to_context, PredictBlock&& predict) {
+  const std::size_t f = m.names.size();
+  const int observed = m.settings.model_window(), horizon = m.settings.rollout;
+  const int pad = std::max(0, observed - context_frames);
+  const Bounds bounds(context, context_frames, f, margin, widen_to_context);
+  // The padded context, then the predictions.
+  std::vector<float> hist(static_cast<std::size_t>(pad + context_frames + steps + horizon) * f);
+  for (int t = 0; t < pad; ++t) std::copy(context, context + f, hist.begin() + static_cast<std::ptrdiff_t>(t * f));
+  std::copy(context, context + static_cast<std::size_t>(context_frames) * f,
+            hist.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(pad) * f));
+  std::vector<float> block(static_cast<std::size_t>(horizon) * f);
+  int have = pad + context_frames;
+  for (int done = 0; done < steps; done += horizon) {
+    predict(hist.data() + static_cast<std::size_t>(have - observed) * f, block.data());
+    for (int r = 0; r < horizon; ++r) {
+      float* row = hist.data() + static_cast<std::size_t>(have + r) * f;
+      std::copy(block.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(r) * f),
+                block.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(r + 1) * f), row);
+      bounds.apply(row);
+    }
+    have += horizon;
+  }
+  const auto first = hist.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(pad + context_frames) * f);
+  return std::vector<float>(first, first + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(steps) * f));
+}
+
+// Arch::dct's block on the libtorch module (the reference).
+std::vector<float> dct_block_libtorch(const Model::Impl& m, const float* window) {
+  torch::NoGradGuard ng;
+  const long f = static_cast<long>(m.names.size());
+  const torch::Tensor x =
+      torch::from_blob(const_cast<float*>(window), {1, m.settings.model_window(), f}, torch::kFloat);
+  const torch::Tensor y = m.net->forward_block(x).contiguous();
+  return std::vector<float>(y.data_ptr<float>(), y.data_ptr<float>() + y.numel());
+}
+
 // `steps` next frames on the model's inference path (see rollout_libtorch).
 std::vector<float> rollout(const Model::Impl& m, const float* context, int context_frames, int steps,
                            float margin = 0.0f, bool widen_to_context = false) {
+  if (m.settings.arch == Arch::dct) {
+    if (m.inference == Inference::libtorch || m.fast_dct.empty())
+      return rollout_blocks(m, context, context_frames, steps, margin, widen_to_context,
+                            [&m](const float* window, float* block) {
+                              const std::vector<float> y = dct_block_libtorch(m, window);
+                              std::copy(y.begin(), y.end(), block);
+                            });
+    FastDct::State st = m.fast_dct.make_state();
+    return rollout_blocks(m, context, context_frames, steps, margin, widen_to_context,
+                          [&m, &st](const float* window, float* block) { m.fast_dct.predict(window, st, block); });
+  }
   if (m.inference == Inference::libtorch || m.fast.empty())
     return rollout_libtorch(m, context, context_frames, steps, margin, widen_to_context);
   return rollout_fast(m, context, context_frames, steps, margin, widen_to_context);
@@ -231,6 +293,17 @@ std::vector<float> Model::next_frame(const std::vector<float>& window, int frame
   const int feature_count = static_cast<int>(impl_->names.size());
   if (static_cast<int>(window.size()) != frames * feature_count)
     throw Error("next_frame: input size does not match the features");
+  if (impl_->settings.arch == Arch::dct) {
+    if (frames != impl_->settings.model_window())
+      throw Error("next_frame: the DCT predictor takes exactly its window of " +
+                  std::to_string(impl_->settings.model_window()) + " frames");
+    if (impl_->inference == Inference::libtorch || impl_->fast_dct.empty())
+      return dct_block_libtorch(*impl_, window.data());
+    FastDct::State st = impl_->fast_dct.make_state();
+    std::vector<float> y(static_cast<std::size_t>(impl_->settings.rollout) * static_cast<std::size_t>(feature_count));
+    impl_->fast_dct.predict(window.data(), st, y.data());
+    return y;
+  }
   if (impl_->inference == Inference::fast && !impl_->fast.empty()) {
     const FastNet& net = impl_->fast;
     FastNet::State st = net.make_state();

@@ -5,11 +5,12 @@
 
 namespace motiongen::generator {
 
-std::string arch_name(Arch a) { return a == Arch::paper ? "paper" : "residual"; }
+std::string arch_name(Arch a) { return a == Arch::paper ? "paper" : a == Arch::residual ? "residual" : "dct"; }
 Arch arch_from_name(const std::string& s) {
   if (s == "paper") return Arch::paper;
   if (s == "residual") return Arch::residual;
-  throw Error("unknown architecture '" + s + "' (paper or residual)");
+  if (s == "dct") return Arch::dct;
+  throw Error("unknown architecture '" + s + "' (paper, residual or dct)");
 }
 
 std::string root_frame_name(RootFrame r) { return r == RootFrame::world ? "world" : "heading"; }
@@ -19,16 +20,22 @@ RootFrame root_frame_from_name(const std::string& s) {
   throw Error("unknown root frame '" + s + "' (world or heading)");
 }
 
-std::string preset_name(Preset p) { return p == Preset::paper ? "paper" : "residual"; }
+std::string preset_name(Preset p) { return p == Preset::paper ? "paper" : p == Preset::residual ? "residual" : "dct"; }
 Preset preset_from_name(const std::string& s) {
   if (s == "paper") return Preset::paper;
   if (s == "residual") return Preset::residual;
-  throw Error("unknown preset '" + s + "' (paper or residual)");
+  if (s == "dct") return Preset::dct;
+  throw Error("unknown preset '" + s + "' (paper, residual or dct)");
 }
 
 void Settings::validate() const {
   if (layers < 1 || hidden < 1) throw Error("layers and hidden units must be positive");
-  if (layers > kMaxLayers || hidden > kMaxHidden || window > kMaxWindow)
+  if (arch == Arch::dct) {
+    if (layers > kMaxBlocks) throw Error("at most " + std::to_string(kMaxBlocks) + " DCT blocks");
+    if (window > kMaxWindow || model_window() + std::max(rollout, kMaxAutoRollout) > kMaxDctFrames)
+      throw Error("the DCT predictor's window plus horizon must be at most " + std::to_string(kMaxDctFrames) +
+                  " model frames");
+  } else if (layers > kMaxLayers || hidden > kMaxHidden || window > kMaxWindow)
     throw Error("at most " + std::to_string(kMaxLayers) + " layers, " + std::to_string(kMaxHidden) +
                 " hidden units and a window of " + std::to_string(kMaxWindow) + " frames");
   if (!(dropout >= 0 && dropout < 1)) throw Error("dropout must be in [0, 1)");
@@ -64,6 +71,15 @@ Settings Settings::paper() {
   return s;
 }
 
-Settings Settings::preset(Preset p) { return p == Preset::paper ? paper() : Settings{}; }
+Settings Settings::dct() {
+  Settings s;
+  s.arch = Arch::dct;
+  s.layers = 8;
+  s.dropout = 0;
+  s.zero_init_output = true;  // the untrained predictor is zero-velocity
+  return s;
+}
+
+Settings Settings::preset(Preset p) { return p == Preset::paper ? paper() : p == Preset::dct ? dct() : Settings{}; }
 
 }  // namespace motiongen::generator

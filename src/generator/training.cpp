@@ -186,6 +186,7 @@ torch::Tensor batch_loss(Net& net, const torch::Tensor& seq, const Settings& s) 
   const int window_frames = s.model_window();
   torch::Tensor x = seq.slice(1, 0, window_frames);
   torch::Tensor y = seq.slice(1, window_frames, window_frames + s.rollout);
+  if (s.arch == Arch::dct) return torch::mse_loss(net->forward_block(x), y);  // shift-invariant: no mean
   if (s.relative_to_seed_mean) {
     const torch::Tensor mean = x.mean(1, true);
     x = x - mean;
@@ -205,11 +206,8 @@ torch::Tensor batch_loss(Net& net, const torch::Tensor& seq, const Settings& s) 
 // A fresh module (torch's generator draws its initial weights).
 Net make_net(int features, const Settings& s) {
   Net net(features, s);
-  if (s.zero_init_output && s.arch == Arch::residual) {  // (with the paper's ReLU output it would never learn)
-    torch::NoGradGuard ng;
-    net->dense->weight.zero_();
-    net->dense->bias.zero_();
-  }
+  // (with the paper's ReLU output it would never learn)
+  if (s.zero_init_output && s.arch != Arch::paper) zero_output_layer(net);
   return net;
 }
 

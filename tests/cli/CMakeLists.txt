@@ -142,7 +142,7 @@ cli_gen_test(eval_generator_bad_horizon 2 - "^motiongen: error: --horizons takes
 cli_gen_test(eval_generator_horizon_suffix 2 - "^motiongen: error: --horizons takes numbers, not '10x'"
              -- ${MG} eval generator ${FIX}/walk.gen --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --horizons 10x)
 # --rollout 0 is the automatic rollout (the residual preset's default), and the help says so.
-cli_test(generator_train_rollout_auto_help 0 "rollout INT:NONNEGATIVE +model steps of the rollout loss. 0 [(]default[)]: auto" EMPTY
+cli_test(generator_train_rollout_auto_help 0 "rollout INT:NONNEGATIVE +model steps of the rollout loss [(]dct: the predicted horizon[)]. 0 [(]default[)]: auto" EMPTY
          -- ${MG} generator train --help)
 cli_test(generator_train_bad_tempo 2 - "^motiongen: error: training tempo must be in \\[0.25, 4\\]" --absent ${FIX}/never5.gen
          -- ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35 --tempo 1,9 -o ${FIX}/never5.gen --epochs 1)

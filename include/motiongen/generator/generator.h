@@ -13,6 +13,16 @@
 //              backpropagated through), training at a quarter of the clip's rate
 //              (every 4th frame, all 4 phase offsets as data) and linear
 //              upsampling on output, gradient-norm clipping.
+//  - dct:      a DCT-domain predictor (after LTD, Mao et al. 2019, and
+//              siMLPe, Guo et al. 2023): the observed window relative to its
+//              last frame, padded with that frame over the horizon, becomes
+//              DCT coefficients of each feature's trajectory; a dense layer
+//              over the features, `layers` blocks (a dense layer over the
+//              coefficients, LayerNorm over the features, dropout, residual),
+//              a dense layer; the inverse DCT gives the next `rollout` model
+//              frames at once, plus the last observed frame. Loss over the
+//              whole horizon; longer continuations feed each block back.
+//              `hidden` is unused (the coefficient count is window + horizon).
 //
 // Features: the 59 rotational DOF (median-shifted Euler angles) plus the
 // root's horizontal velocity (x, z per model frame) and height, so that a
@@ -36,7 +46,7 @@ namespace motiongen::generator {
 // models an older recipe made. 2: heading root frame, 50-step rollout.
 constexpr int kRecipeVersion = 2;
 
-enum class Arch { paper, residual };
+enum class Arch { paper, residual, dct };
 std::string arch_name(Arch a);
 Arch arch_from_name(const std::string& s);  // throws Error
 
@@ -53,8 +63,9 @@ std::string root_frame_name(RootFrame r);
 RootFrame root_frame_from_name(const std::string& s);  // throws Error
 
 // Named training recipes: paper, the paper's architecture and settings;
-// residual, the style generators' recipe (Settings' defaults).
-enum class Preset { paper, residual };
+// residual, the style generators' recipe (Settings' defaults); dct, the same
+// features and rates with the DCT-domain predictor (Settings::dct()).
+enum class Preset { paper, residual, dct };
 std::string preset_name(Preset p);
 Preset preset_from_name(const std::string& s);  // throws Error
 
@@ -84,7 +95,7 @@ struct Settings {
   // shifted by its minimum and all divided by one span (the largest range), so
   // the loss weighs every channel in its own units (the benchmark's metric).
   bool uniform_scale = false;
-  // Residual only (ignored by paper): start training from a zero output layer
+  // Residual and dct (ignored by paper): start training from a zero output layer
   // (the untrained model is zero-velocity; only its deviations are learnt).
   bool zero_init_output = false;
   RootFrame root = RootFrame::heading;  // paper: world
@@ -107,11 +118,14 @@ struct Settings {
   std::string checkpoint;            // written (atomically) after every epoch; "" for none
   void validate() const;             // throws Error
   static Settings paper();           // the paper's architecture and settings
-  static Settings preset(Preset p);  // paper: paper(); residual: Settings{}
+  static Settings dct();             // the DCT-domain predictor on the residual recipe's features
+  static Settings preset(Preset p);  // paper: paper(); residual: Settings{}; dct: dct()
   int model_window() const { return std::max(1, window / rate_step); }
   // Upper bounds validate() enforces, far above any useful model, so that
   // settings read from a file cannot ask for an absurd network.
   static constexpr int kMaxLayers = 16;
+  static constexpr int kMaxBlocks = 64;          // Arch::dct's layers
+  static constexpr int kMaxDctFrames = 1 << 10;  // Arch::dct: model window + horizon
   static constexpr int kMaxHidden = 4096;
   static constexpr int kMaxWindow = 1 << 16;  // frames at the clip's rate
   static constexpr int kMaxTempos = 64;
@@ -127,7 +141,7 @@ constexpr int kMaxAutoRollout = 50;
 
 // The rollout train() uses for `settings` on `clips`: settings.rollout unless
 // it is kAutoRollout; then for Arch::paper, Settings::paper()'s rollout; for
-// Arch::residual, kMaxAutoRollout model steps, fewer where the clips are too
+// Arch::residual and Arch::dct, kMaxAutoRollout model steps, fewer where the clips are too
 // short for it, so that at least three quarters of the clips (at the model's
 // rate, less the model window) give a training window; at least 1.
 int resolve_rollout(const Settings& settings, const std::vector<TrainingClip>& clips);  // throws Error
@@ -216,7 +230,9 @@ class Model {
   std::vector<float> predict_series(const float* window, int frames, int steps, float clamp_margin = 0.0f) const;
 
   // The network's raw next-frame output for `frames` x F normalised input
-  // values (eval mode; no mean shift, no clamping): for golden tests.
+  // values (eval mode; no mean shift, no clamping): for golden tests. For
+  // Arch::dct, `frames` must be the model window and the result is the
+  // predicted block (rollout x F).
   std::vector<float> next_frame(const std::vector<float>& window, int frames) const;
   // A model from given tensors (PyTorch names: gru.weight_ih_l0, ...,
   // dense.weight, dense.bias); feature names and ranges as given.
