@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED)
+# Test files keep their helpers in anonymous namespaces with common names: not
+# batched into unity sources (CMAKE_UNITY_BUILD, used by the CI's sanitizer build).
+set(CMAKE_UNITY_BUILD OFF)
 
 # Sanitizer builds run several times slower: the long tests' time limits scale.
 if(MOTIONGEN_SANITIZE)

@@ -24,14 +24,14 @@ namespace motiongen::cli {
 namespace {
 
 // `discriminator train`: the options bound to the library's settings, and the ones parsed into them.
-struct TrainArgs {
+struct DiscriminatorTrainArgs {
   std::string manifest, styles, out, root, subjects, exclude, method = "paper", features = "euler", short_crop = "auto",
                                                               crucial_by = "training", auto_grid = "full";
   discriminator::Settings settings;
   bool auto_given = false, grid_flag_given = false;
 };
 
-int run_train(const TrainArgs& a) {
+int run_train(const DiscriminatorTrainArgs& a) {
   const int short_crop = discriminator::parse_short_crop(a.short_crop, "--short-crop");  // before any data is read
   const Manifest m = load_manifest(a.manifest);
   DatasetFilter f;
@@ -277,7 +277,7 @@ int run_show(const ShowArgs& a) {
 void add_discriminator(CLI::App& app, Registry& registry) {
   CLI::App* group = app.add_subcommand("discriminator", "Train the style discriminator");
   group->require_subcommand(1);
-  auto t = std::make_shared<TrainArgs>();
+  auto t = std::make_shared<DiscriminatorTrainArgs>();
   CLI::App* train = group->add_subcommand(
       "train", "Choose and train a recognizer from a manifest (or, --auto off, the paper's discriminator)");
   train->add_option("--manifest", t->manifest, "MANIFEST.tsv")->required();

@@ -20,7 +20,7 @@ namespace motiongen::dtw {
 namespace {
 
 constexpr int kLanes = 16;
-constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 struct LaneBuffers {
   std::vector<float> a, b, prev, cur;
@@ -63,10 +63,10 @@ __attribute__((always_inline)) inline void run_blocks_impl(const float* const* A
   typedef typename VecOf<VW>::Bits VecBits;
   constexpr std::ptrdiff_t L = kLanes, W = K * kLanes;
   constexpr int V = K * kLanes / VW, H = kLanes / VW;  // vectors per column, per block
-  const Vec inf = Vec{} + kInf;
+  const Vec inf = Vec{} + kInfinity;
   const VecBits magnitude = VecBits{} + 0x7fffffff;
   for (int j = -1; j <= whi[0]; ++j)
-    for (int x = 0; x < W; ++x) prev[(j + 1) * W + x] = j == -1 ? 0.0f : kInf;
+    for (int x = 0; x < W; ++x) prev[(j + 1) * W + x] = j == -1 ? 0.0f : kInfinity;
   for (int i = 0; i < n; ++i) {
     const int lo = wlo[i], hi = whi[i];
     Vec a[V], left[V];
@@ -76,7 +76,7 @@ __attribute__((always_inline)) inline void run_blocks_impl(const float* const* A
     }
     float* c = cur + W;
     const float* p = prev + W;
-    for (int x = 0; x < W; ++x) c[(lo - 1) * W + x] = kInf;
+    for (int x = 0; x < W; ++x) c[(lo - 1) * W + x] = kInfinity;
     for (int j = lo; j <= hi; ++j) {
       float* cj = c + static_cast<std::ptrdiff_t>(j) * W;
       const float* pj = p + static_cast<std::ptrdiff_t>(j) * W;
@@ -95,7 +95,7 @@ __attribute__((always_inline)) inline void run_blocks_impl(const float* const* A
     }
     const int next_hi = i + 1 < n ? whi[i + 1] : hi;
     for (int j = hi + 1; j <= next_hi; ++j)
-      for (int x = 0; x < W; ++x) c[static_cast<std::ptrdiff_t>(j) * W + x] = kInf;
+      for (int x = 0; x < W; ++x) c[static_cast<std::ptrdiff_t>(j) * W + x] = kInfinity;
     std::swap(prev, cur);
   }
   for (int x = 0; x < W; ++x) out[x] = prev[static_cast<std::ptrdiff_t>(m) * W + x];
