@@ -206,6 +206,10 @@ void add_eval(CLI::App& app, Registry& registry) {
   cm->add_option("--dropout", b->dropout,
                  "dropout on the GRU output or the DCT blocks (default " + number_text(res.dropout) + ", dct " +
                      number_text(dct.generator.dropout) + ")");
+  cm->add_option("--loss", b->loss,
+                 "mse (default: mean squared error) or l2 (mean over the predicted frames of each frame's error "
+                 "norm, the metric's form)")
+      ->check(CLI::IsMember({"mse", "l2"}));
   cm->add_option("--norm", b->norm, "uniform (default: one scale for all values) or minmax (per value, to [0, 1])")
       ->check(CLI::IsMember({"minmax", "uniform"}));
   cm->add_option("--window-stride", b->window_stride,
@@ -220,7 +224,28 @@ void add_eval(CLI::App& app, Registry& registry) {
                  "predictions are clamped to the training range widened by this much (normalised units; default " +
                      number_text(b->clamp_margin) + ")");
   cm->add_flag("--no-clamp", b->no_clamp, "do not clamp predictions at all");
-  cm->add_flag("--no-model", b->no_model, "zero-velocity and the LTD row only (no torch, no training)");
+  CLI::Option* select =
+      cm->add_flag("--select", b->select,
+                   "choose the model on validation files carved from the train split (architecture, size, window, "
+                   "learning rate, clamp margin; each candidate trained for --candidate-minutes), then train the "
+                   "chosen one for --max-minutes on the whole train split and score the test split once");
+  for (const char* chosen : {"--arch", "--layers", "--hidden", "--window", "--lr", "--dropout", "--loss",
+                             "--clamp-margin", "--no-clamp", "--model"})
+    select->excludes(cm->get_option(chosen));
+  cm->add_option("--candidate-minutes", b->candidate_minutes,
+                 "with --select: training budget of each candidate (default " + number_text(b->candidate_minutes) + ")")
+      ->check(CLI::PositiveNumber);
+  cm->add_option("--val-stride", b->val_stride,
+                 "with --select: frames between the starts of the validation windows (default " +
+                     number_text(b->val_stride) + ")")
+      ->check(CLI::PositiveNumber);
+  cm->add_option("--curve", b->curve,
+                 "minutes, comma-separated (e.g. 1,5,15,30,60): the learning curve of the recipe the other options "
+                 "give, from one run on the train split less the carved validation files, scored on those at each "
+                 "time; the test split is not read")
+      ->excludes(select);
+  cm->add_flag("--no-model", b->no_model, "zero-velocity and the LTD row only (no torch, no training)")
+      ->excludes(select);
   cm->add_flag("--log", b->log, "one line per training epoch on stderr");
   cm->add_flag("--json", b->json, "one JSON object");
   registry.commands.emplace_back(

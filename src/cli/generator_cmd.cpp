@@ -70,6 +70,11 @@ void add_generator(CLI::App& app, Registry& registry) {
           "1: also train on every clip mirrored left for right, 0: not (default: " + number_text(residual.mirror) + ")")
       ->check(CLI::IsMember({0, 1}));
   train
+      ->add_option("--loss", t->loss,
+                   "mse (default: mean squared error) or l2 (mean over the predicted frames of each frame's error "
+                   "norm)")
+      ->check(CLI::IsMember({"mse", "l2"}));
+  train
       ->add_option("--ema", t->ema,
                    "decay per step of the weight average that is validated and kept, 0 = off (default " +
                        number_text(residual.ema) + ")")

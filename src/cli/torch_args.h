@@ -9,6 +9,7 @@
 #include "cli/clip_args.h"
 #include "cli/defaults.h"
 #include "motiongen/eval/benchmark_model_settings.h"
+#include "motiongen/eval/benchmark_selection_settings.h"
 #include "motiongen/eval/generator_eval.h"
 #include "motiongen/generator/generator.h"
 #include "motiongen/pipeline/pipeline.h"
@@ -33,6 +34,7 @@ struct TrainArgs {
   int mirror = -1;             // 0 / 1; -1: the default
   double heading_seconds = 0;  // 0: the default
   double ema = -1;             // -1: the default
+  std::string loss;            // "" : the default
 };
 
 struct GenerateArgs {
@@ -72,6 +74,12 @@ struct CmuBenchmarkArgs {
   bool json = false, no_model = false, log = false, zero_init = recipe().generator.zero_init_output,
        velocity_inputs = recipe().velocity_inputs, no_clamp = false;
   double clamp_margin = recipe().clamp_margin;
+  // --select: the model chosen on validation files carved from the train split.
+  bool select = false;
+  std::string loss = generator::loss_name(recipe().generator.loss);
+  double candidate_minutes = eval::BenchmarkSelectionSettings{}.candidate_minutes;
+  int val_stride = eval::BenchmarkSelectionSettings{}.window_stride;
+  std::string curve;  // --curve: minutes of the learning curve's snapshots ("" : none)
 };
 
 // `motiongen run`: recognise, then continue in the recognised style.
@@ -88,12 +96,13 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out,
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume,
                                    layers, hidden, window, epochs, batch, threads, dropout, lr, weight_decay,
                                    max_minutes, seed, rollout, rate_step, relative_mean, clip_grad, root_frame, tempo,
-                                   mirror, heading_seconds, ema)
+                                   mirror, heading_seconds, ema, loss)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames, json, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, window,
                                    epochs, batch, window_stride, max_train_files, dropout, lr, max_minutes, json,
-                                   no_model, log, norm, zero_init, velocity_inputs, no_clamp, clamp_margin)
+                                   no_model, log, norm, zero_init, velocity_inputs, no_clamp, clamp_margin, select,
+                                   candidate_minutes, val_stride, loss, curve)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, database, horizons, seed_frames, json)
 
 // Runs a torch command ("generator_train", "generate", "repair",

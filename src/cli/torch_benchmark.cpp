@@ -2,6 +2,7 @@
 // trained (or loaded), then the test split scored next to zero-velocity.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -9,8 +10,10 @@
 
 #include "cli/output.h"
 #include "cli/torch_commands.h"
+#include "motiongen/eval/benchmark_selection.h"
 #include "motiongen/eval/generator_benchmark.h"
 #include "motiongen/generator/generator.h"
+#include "motiongen/mocap/dataset.h"
 #include "motiongen/mocap/error.h"
 
 namespace motiongen::cli {
@@ -33,10 +36,41 @@ eval::BenchmarkModelSettings benchmark_settings(const CmuBenchmarkArgs& a) {
   s.window_stride = a.window_stride;
   s.uniform_scale = a.norm == "uniform";
   s.zero_init_output = a.zero_init;
+  s.loss = generator::loss_from_name(a.loss);
   settings.velocity_inputs = a.velocity_inputs;
   settings.max_train_files = a.max_train_files;
   settings.clamp_margin = a.no_clamp ? std::numeric_limits<double>::infinity() : a.clamp_margin;
   return settings;
+}
+
+// --select: the candidates scored on the carved validation files (progress
+// on stderr), and the chosen recipe with the run's budget, seed and threads.
+eval::BenchmarkModelSettings select_settings(const CmuBenchmarkArgs& a, eval::BenchmarkSelection* selection) {
+  eval::BenchmarkSelectionSettings sel;
+  sel.candidate_minutes = a.candidate_minutes;
+  sel.window_stride = a.val_stride;
+  std::vector<eval::BenchmarkCandidate> candidates = eval::default_benchmark_candidates();
+  for (eval::BenchmarkCandidate& c : candidates) {
+    c.settings.generator.seed = a.seed;
+    c.settings.generator.threads = a.threads;
+    c.settings.generator.epochs = a.epochs;
+    c.settings.generator.window_stride = a.window_stride;
+    c.settings.max_train_files = a.max_train_files;
+  }
+  std::fprintf(stderr, "select: %zu candidates, %.3g minutes each, on validation files carved from the train split\n",
+               candidates.size(), sel.candidate_minutes);
+  *selection = eval::select_benchmark_model(
+      a.data, candidates, sel, [&sel](const eval::CandidateScore& c, int index, int count) {
+        const double m = sel.clamp_margins[static_cast<std::size_t>(c.best_margin)];
+        std::fprintf(stderr, "select %d/%d: %-20s val %.4f (clamp %s)  %d epochs in %.0f s\n", index + 1, count,
+                     c.name.c_str(), c.mean[static_cast<std::size_t>(c.best_margin)],
+                     std::isfinite(m) ? number_text(m).c_str() : "none", c.epochs, c.train_seconds);
+      });
+  eval::BenchmarkModelSettings s = selection->chosen_settings();
+  s.generator.max_minutes = a.max_minutes;
+  std::fprintf(stderr, "select: chose %s; training it for %.3g minutes on the whole train split\n",
+               selection->candidates[static_cast<std::size_t>(selection->chosen)].name.c_str(), a.max_minutes);
+  return s;
 }
 
 // A saved model is reused only for the settings that made it.
@@ -51,6 +85,7 @@ void check_saved_settings(const generator::Settings& saved, const generator::Set
   check("--layers", std::to_string(saved.layers), std::to_string(asked.layers));
   check("--hidden", std::to_string(saved.hidden), std::to_string(asked.hidden));
   check("--window", std::to_string(saved.window), std::to_string(asked.window));
+  check("--loss", generator::loss_name(saved.loss), generator::loss_name(asked.loss));
   check("--seed", std::to_string(saved.seed), std::to_string(asked.seed));
   check("--batch", std::to_string(saved.batch), std::to_string(asked.batch));
   check("--window-stride", std::to_string(saved.window_stride), std::to_string(asked.window_stride));
@@ -101,6 +136,7 @@ void describe_model(const generator::Model& model, nlohmann::json& info) {
   info["hidden"] = s.hidden;
   info["dropout"] = s.dropout;
   info["window"] = s.window;
+  info["loss"] = generator::loss_name(s.loss);
   info["rollout"] = s.rollout;
   info["lr"] = s.lr;
   info["batch"] = s.batch;
@@ -113,9 +149,43 @@ void describe_model(const generator::Model& model, nlohmann::json& info) {
 
 }  // namespace
 
-int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
-  eval::check_test_split(a.data);
+// --curve: the recipe's learning curve on the carved validation files (the
+// test split is not read).
+int run_learning_curve(const CmuBenchmarkArgs& a) {
+  std::vector<double> minutes;
+  for (const std::string& m : split_list(a.curve)) minutes.push_back(parse_number(m, "--curve"));
+  eval::BenchmarkSelectionSettings sel;
+  sel.window_stride = a.val_stride;
   const eval::BenchmarkModelSettings settings = benchmark_settings(a);
+  const generator::Settings& g = settings.generator;
+  const std::string name = generator::arch_name(g.arch) + " " + std::to_string(g.layers) +
+                           (g.arch == generator::Arch::dct ? " blocks" : "x" + std::to_string(g.hidden)) + ", window " +
+                           std::to_string(g.window);
+  const eval::LearningCurve curve =
+      eval::benchmark_learning_curve(a.data, {name, settings}, minutes, sel, [&a](const eval::CurvePoint& p) {
+        if (a.log || stderr_is_terminal())
+          std::fprintf(stderr, "curve: %.3g min, %d epochs, val %.4f\n", p.minutes, p.epochs, p.mean);
+      });
+  if (a.json) {
+    std::printf("%s\n", eval::learning_curve_json(curve).c_str());
+    return 0;
+  }
+  std::printf("learning curve of %s on %zu validation files (Euler error, mean over the validation actions)\n",
+              name.c_str(), curve.val_files.size());
+  std::printf("%8s %7s  %s\n", "minutes", "epochs", "80 160 320 400 560 1000 ms   mean");
+  for (const eval::CurvePoint& p : curve.points) {
+    std::printf("%8.3g %7d ", p.minutes, p.epochs);
+    for (double e : p.val_euler) std::printf(" %.3f", e);
+    std::printf("   %.3f\n", p.mean);
+  }
+  return 0;
+}
+
+int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
+  if (!a.curve.empty()) return run_learning_curve(a);
+  eval::check_test_split(a.data);
+  eval::BenchmarkSelection selection;
+  const eval::BenchmarkModelSettings settings = a.select ? select_settings(a, &selection) : benchmark_settings(a);
   const std::string saved = a.out.empty() ? "" : a.out + "/cmu_mocap.gen";
   nlohmann::json info;
   generator::Model model;
@@ -136,7 +206,9 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
   const std::vector<eval::BenchmarkChannel> channels = eval::channels_of(model, a.model.empty() ? saved : a.model);
   info["velocity_inputs"] =
       std::any_of(channels.begin(), channels.end(), [](const eval::BenchmarkChannel& c) { return c.velocity; });
-  info["clamp_margin"] = a.no_clamp ? nlohmann::json(nullptr) : nlohmann::json(a.clamp_margin);
+  info["clamp_margin"] =
+      std::isfinite(settings.clamp_margin) ? nlohmann::json(settings.clamp_margin) : nlohmann::json(nullptr);
+  if (a.select) info["selection"] = nlohmann::json::parse(eval::selection_json(selection));
   const eval::Predictor predict = eval::benchmark_predictor(model, channels, static_cast<float>(settings.clamp_margin));
   const auto t0 = std::chrono::steady_clock::now();
   const eval::BenchmarkTable table = eval::run_benchmark(a.data, predict);

@@ -37,6 +37,7 @@ generator::Settings train_settings(const TrainArgs& a) {
   if (a.mirror >= 0) s.mirror = a.mirror != 0;
   if (a.heading_seconds > 0) s.heading_seconds = a.heading_seconds;
   if (a.ema >= 0) s.ema = a.ema;
+  if (!a.loss.empty()) s.loss = generator::loss_from_name(a.loss);
   if (a.heading_seconds > 0 && s.root != generator::RootFrame::heading)
     throw Error("--heading-seconds needs --root-frame heading");
   if (!a.tempo.empty()) {

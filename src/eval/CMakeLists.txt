@@ -11,7 +11,7 @@ motiongen_library(motiongen_eval
 target_include_directories(motiongen_eval PRIVATE ${LIBSVM_INCLUDE})
 if(TARGET motiongen_generator)
   motiongen_library(motiongen_eval_generator
-    SOURCES generator_eval.cpp generator_experiments.cpp generator_benchmark.cpp
+    SOURCES generator_eval.cpp generator_experiments.cpp generator_benchmark.cpp benchmark_selection.cpp
     PUBLIC motiongen_generator motiongen_eval
     PRIVATE nlohmann_json::nlohmann_json)
 endif()

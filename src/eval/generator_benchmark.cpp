@@ -72,7 +72,11 @@ std::vector<BenchmarkChannel> channels_of(const generator::Model& model, const s
 }
 
 BenchmarkSeries load_benchmark_series(const std::string& data, const BenchmarkModelSettings& settings) {
-  std::vector<SplitFile> files = load_split(data, "train");
+  return benchmark_series(load_split(data, "train"), settings);
+}
+
+BenchmarkSeries benchmark_series(std::vector<SplitFile> files, const BenchmarkModelSettings& settings) {
+  if (files.empty()) throw Error("no train files for the benchmark model");
   if (settings.max_train_files > 0) {
     std::vector<SplitFile> keep;
     std::map<std::string, int> count;
@@ -81,7 +85,7 @@ BenchmarkSeries load_benchmark_series(const std::string& data, const BenchmarkMo
     files = std::move(keep);
   }
   const std::vector<int> dims = varying_dims(files);
-  if (dims.empty()) throw Error("every joint value is constant in the train split", data);
+  if (dims.empty()) throw Error("every joint value is constant in the train split", files[0].path);
   const std::vector<BenchmarkChannel> channels = benchmark_channels(dims, settings.velocity_inputs);
   std::vector<std::string> names;
   for (const BenchmarkChannel& c : channels) names.push_back(channel_name(c));

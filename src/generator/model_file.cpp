@@ -53,7 +53,8 @@ json settings_json(const Settings& s) {
           {"tempo", s.tempo},
           {"mirror", s.mirror},
           {"heading_seconds", s.heading_seconds},
-          {"ema", s.ema}};
+          {"ema", s.ema},
+          {"loss", loss_name(s.loss)}};
 }
 
 Settings settings_from(const json& js) {
@@ -81,6 +82,7 @@ Settings settings_from(const json& js) {
   s.mirror = js.value("mirror", false);
   s.heading_seconds = js.value("heading_seconds", 1.0);
   s.ema = js.value("ema", 0.0);
+  s.loss = loss_from_name(js.value("loss", std::string("mse")));  // absent in older files
   require_finite(std::vector<double>{s.dropout, s.clip_grad, s.lr, s.weight_decay, s.heading_seconds, s.ema},
                  "settings");
   s.validate();

@@ -20,6 +20,13 @@ RootFrame root_frame_from_name(const std::string& s) {
   throw Error("unknown root frame '" + s + "' (world or heading)");
 }
 
+std::string loss_name(Loss l) { return l == Loss::mse ? "mse" : "l2"; }
+Loss loss_from_name(const std::string& s) {
+  if (s == "mse") return Loss::mse;
+  if (s == "l2") return Loss::frame_l2;
+  throw Error("unknown loss '" + s + "' (mse or l2)");
+}
+
 std::string preset_name(Preset p) { return p == Preset::paper ? "paper" : p == Preset::residual ? "residual" : "dct"; }
 Preset preset_from_name(const std::string& s) {
   if (s == "paper") return Preset::paper;

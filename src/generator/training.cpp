@@ -181,12 +181,19 @@ torch::Tensor batch_tensor(const Windows& w, const std::vector<int>& pick, int l
   return t;
 }
 
-// Loss of one batch: one-step (paper) or rollout of R steps fed back.
+// The loss between predicted and true frames [B, R, F] (Settings::loss).
+torch::Tensor frames_loss(const torch::Tensor& pred, const torch::Tensor& truth, Loss loss) {
+  if (loss == Loss::mse) return torch::mse_loss(pred, truth);
+  // (the small constant keeps the gradient of the norm finite at zero error)
+  return ((pred - truth).pow(2).sum(-1) + 1e-12).sqrt().mean();
+}
+
+// Loss of one batch: one-step (paper) or rollout of R steps fed back; Arch::dct, its block.
 torch::Tensor batch_loss(Net& net, const torch::Tensor& seq, const Settings& s) {
   const int window_frames = s.model_window();
   torch::Tensor x = seq.slice(1, 0, window_frames);
   torch::Tensor y = seq.slice(1, window_frames, window_frames + s.rollout);
-  if (s.arch == Arch::dct) return torch::mse_loss(net->forward_block(x), y);  // shift-invariant: no mean
+  if (s.arch == Arch::dct) return frames_loss(net->forward_block(x), y, s.loss);  // shift-invariant: no mean
   if (s.relative_to_seed_mean) {
     const torch::Tensor mean = x.mean(1, true);
     x = x - mean;
@@ -200,7 +207,7 @@ torch::Tensor batch_loss(Net& net, const torch::Tensor& seq, const Settings& s) 
     h = next.second;
     preds.push_back(pred);
   }
-  return torch::mse_loss(torch::stack(preds, 1), y);
+  return frames_loss(torch::stack(preds, 1), y, s.loss);
 }
 
 // A fresh module (torch's generator draws its initial weights).
@@ -276,6 +283,21 @@ void set_weights(Net& net, const std::vector<torch::Tensor>& weights) {
   for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(weights[i]);
 }
 
+// A frozen copy of the model being trained, with `weights` (a snapshot).
+Model snapshot_of(const Model::Impl& m, const std::vector<torch::Tensor>& weights) {
+  Model snap;
+  Model::Impl& c = *snap.impl();
+  c.settings = m.settings;
+  c.style = m.style;
+  c.fps = m.fps;
+  c.names = m.names;
+  c.norm = m.norm;
+  c.net = Net(static_cast<int>(m.names.size()), m.settings);
+  set_weights(c.net, weights);
+  c.freeze();
+  return snap;
+}
+
 }  // namespace
 
 int resolve_rollout(const Settings& s, const std::vector<TrainingClip>& clips) {
@@ -306,7 +328,8 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
 }
 
 Model train_series(const std::vector<TrainingSeries>& series, const std::string& style, const Settings& settings,
-                   TrainReport* report, const Progress& progress, const std::string& resume) {
+                   TrainReport* report, const Progress& progress, const std::string& resume,
+                   const Snapshots& snapshots) {
   settings.validate();
   if (series.empty()) throw Error("no training clips for style '" + style + "'");
   Settings s = settings;
@@ -347,6 +370,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   const int batches_per_epoch =
       static_cast<int>((tw.starts.size() + static_cast<std::size_t>(s.batch) - 1) / static_cast<std::size_t>(s.batch));
   int last_epoch_batches = 0;
+  std::size_t next_snapshot = 0;
   for (int epoch = state.epoch + 1; epoch <= s.epochs; ++epoch) {
     EpochReport er;
     er.epoch = epoch;
@@ -358,6 +382,10 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
     state.average.swap_out(m.net);
     if (!s.checkpoint.empty()) write_checkpoint(s.checkpoint, state, m.net, opt);
     if (progress) progress(er, s.epochs);
+    while (next_snapshot < snapshots.minutes.size() && er.seconds >= snapshots.minutes[next_snapshot] * 60) {
+      if (snapshots.take) snapshots.take(snapshot_of(m, state.best), snapshots.minutes[next_snapshot], er);
+      ++next_snapshot;
+    }
     if (out_of_time()) {
       stopped_by_budget = true;
       break;

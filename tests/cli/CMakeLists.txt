@@ -213,6 +213,20 @@ cli_test(benchmark_cmu_mocap_given_model 0 "^walking$" EMPTY
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --model ${FIX}/cmu_bench/cmu_mocap.gen)
 set_tests_properties(cli.benchmark_cmu_mocap_reuse cli.benchmark_cmu_mocap_reuse_other_settings cli.benchmark_cmu_mocap_given_model PROPERTIES
                      FIXTURES_REQUIRED "cli_fixtures;cli_cmu_bench")
+# The DCT predictor on the benchmark, and the selection on carved validation files.
+cli_test(benchmark_cmu_mocap_dct 0 "model_info.:[{].*.arch.:.dct.*.layers.:1,.*.loss.:.l2.*.window.:10"
+         EMPTY -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch dct --layers 1 --loss l2 --epochs 1
+         --window-stride 40 --max-train-files 1 --threads 1 --json)
+cli_test(benchmark_cmu_mocap_select 0
+         "selection.:[{].*candidates.:.*.chosen.:.[a-z].*.validation.:[{].*files.:.*train/basketball/.*the test split was not read"
+         "select: chose "
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --select --candidate-minutes 0.005 --max-minutes 0.005
+         --epochs 1 --window-stride 40 --max-train-files 1 --val-stride 400 --threads 1 --json)
+cli_test(benchmark_cmu_mocap_curve 0 "points.:.[{].epochs.:[0-9]+,.mean.:[0-9].*.minutes.:0[.]002.*.minutes.:0[.]004" EMPTY
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch dct --layers 1 --curve 0.002,0.004
+         --window-stride 40 --max-train-files 1 --val-stride 400 --threads 1 --json)
+cli_test(benchmark_cmu_mocap_select_excludes 2 - "excludes --arch|--arch excludes"
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --select --arch dct)
 cli_gen_test(benchmark_cmu_mocap_not_a_benchmark_model 2 - "^motiongen: error: .*not a CMU-Mocap benchmark model"
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --model ${FIX}/walk.gen)
 cli_test(benchmark_cmu_mocap_missing_data 2 - "^motiongen: error: [^ ]*basketball_1\\.txt: cannot open"

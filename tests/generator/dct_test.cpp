@@ -134,9 +134,9 @@ TEST(DctRollout, BlocksFedBackAgreeOnBothPathsAndContinueTheFirstBlock) {
   const std::vector<float> block = m.next_frame(window, 6);
   for (std::size_t k = 0; k < block.size(); ++k) EXPECT_NEAR(fast[k], block[k], 1e-5) << k;
   // A shorter context is front-padded with its first frame.
-  std::vector<float> padded(window.begin(), window.begin() + 3);
-  padded.insert(padded.end(), window.begin(), window.begin() + 3);
-  padded.insert(padded.end(), window.begin(), window.begin() + 3 * 4);
+  std::vector<float> padded;
+  for (int frame : {0, 0, 0, 1, 2, 3})
+    for (int c = 0; c < 3; ++c) padded.push_back(window[static_cast<std::size_t>(frame * 3 + c)]);
   m.set_inference(Inference::fast);
   const std::vector<float> short_ctx = m.predict_series(window.data(), 4, 4, inf);
   const std::vector<float> full = m.next_frame(padded, 6);
@@ -188,6 +188,32 @@ TEST(DctTraining, LearnsSinesBetterThanZeroVelocity) {
     zero += std::abs(window[window.size() - 6 + k % 6] - truth[k]);
   }
   EXPECT_LT(err, 0.5 * zero);
+}
+
+// The frame-L2 loss: the untrained (zero-velocity) model's validation loss is
+// the mean per-frame error norm, which training lowers; the file keeps it.
+TEST(DctTraining, TheFrameL2LossTrainsAndIsStored) {
+  std::vector<TrainingSeries> series;
+  for (int id = 0; id < 5; ++id) {
+    std::vector<float> v;
+    for (int t = 0; t < 200; ++t)
+      for (int c = 0; c < 4; ++c) v.push_back(std::sin(0.07f * static_cast<float>(t * (c + 1) + id * 5)));
+    series.push_back({"s" + std::to_string(id), Clip(nullptr, feature_names(4), 25.0, v, AngleUnit::radians)});
+  }
+  Settings s = dct_settings(2, 8, 6);
+  s.loss = Loss::frame_l2;
+  s.epochs = 10;
+  s.threads = 1;
+  TrainReport rep;
+  const Model m = train_series(series, "sine", s, &rep);
+  EXPECT_LT(rep.epochs.back().val_loss, 0.7 * rep.epochs.front().val_loss);
+  const std::string path = (std::filesystem::temp_directory_path() / "motiongen_dct_l2.gen").string();
+  m.save(path);
+  EXPECT_EQ(Model::load(path).settings().loss, Loss::frame_l2);
+  std::filesystem::remove(path);
+  EXPECT_EQ(loss_from_name("l2"), Loss::frame_l2);
+  EXPECT_EQ(loss_name(Loss::mse), "mse");
+  EXPECT_THROW(loss_from_name("l1"), Error);
 }
 
 TEST(DctSettings, AreValidatedAndNamed) {

@@ -50,6 +50,8 @@ struct BenchmarkSeries {
   std::size_t files = 0;
 };
 BenchmarkSeries load_benchmark_series(const std::string& data, const BenchmarkModelSettings& settings);
+// The same on given train files.
+BenchmarkSeries benchmark_series(std::vector<SplitFile> files, const BenchmarkModelSettings& settings);
 
 // Trains on the series; settings.generator's checkpoint is written as it goes.
 generator::Model train_benchmark_model(const BenchmarkSeries& series, const BenchmarkModelSettings& settings,

@@ -62,6 +62,14 @@ enum class RootFrame { world, heading };
 std::string root_frame_name(RootFrame r);
 RootFrame root_frame_from_name(const std::string& s);  // throws Error
 
+// The training loss over the predicted frames: mse, the mean squared error
+// of every value; frame_l2, the mean over frames of each frame's Euclidean
+// norm of the error (the form of the benchmark's Euler metric: a large error
+// at a far horizon weighs less against the near frames than under mse).
+enum class Loss { mse, frame_l2 };
+std::string loss_name(Loss l);
+Loss loss_from_name(const std::string& s);  // throws Error ("mse" or "l2")
+
 // Named training recipes: paper, the paper's architecture and settings;
 // residual, the style generators' recipe (Settings' defaults); dct, the same
 // features and rates with the DCT-domain predictor (Settings::dct()).
@@ -115,6 +123,7 @@ struct Settings {
   // use instead of the last step's weights; 0: off (the raw weights). The
   // decay warms up as (1 + t) / (10 + t) over the first steps t.
   double ema = 0;
+  Loss loss = Loss::mse;
   std::string checkpoint;            // written (atomically) after every epoch; "" for none
   void validate() const;             // throws Error
   static Settings paper();           // the paper's architecture and settings
@@ -272,6 +281,16 @@ Clip repair(const Model& model, const Clip& clip, const std::vector<std::string>
 
 using Progress = std::function<void(const EpochReport&, int total_epochs)>;
 
+// Snapshots of a training run (a learning curve): after the first epoch that
+// ends at or past each of `minutes` (elapsed training time, ascending),
+// `take` gets the model training would give if it stopped then (the best
+// epoch so far by validation loss, frozen as a saved model is) and the epoch
+// just finished.
+struct Snapshots {
+  std::vector<double> minutes;
+  std::function<void(const Model& model, double minutes, const EpochReport& last)> take;
+};
+
 // `resume`: a checkpoint written by an earlier run with the same clips and
 // settings; training continues after its epoch and ends with the same weights
 // as an uninterrupted run. settings.rollout == kAutoRollout is resolved by
@@ -286,7 +305,8 @@ Model train(const std::vector<TrainingClip>& clips, const std::string& style, co
 // rate times rate_step. kAutoRollout resolves as in resolve_rollout, on the
 // series' frames.
 Model train_series(const std::vector<TrainingSeries>& series, const std::string& style, const Settings& settings,
-                   TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
+                   TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {},
+                   const Snapshots& snapshots = {});
 
 // Generator features of an AMC clip (frames x (rotational DOF + 3)).
 Clip generator_features(const Clip& clip, RootFrame root = RootFrame::world, double heading_seconds = 1.0);
