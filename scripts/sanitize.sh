@@ -17,7 +17,9 @@ mode=${1:?usage: scripts/sanitize.sh address|thread [--full]}
 full=${2:-}
 data=${MOTIONGEN_DATA_DIR:+-DMOTIONGEN_DATA_DIR=$MOTIONGEN_DATA_DIR}
 # -O1 with assertions on: quick to compile, and the checks stay in.
-flags=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1")
+# Unity batches of the libraries' and the CLI's sources (tests stay one file
+# per unit): the ASan build in about 60 % of the time.
+flags=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1" -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16)
 launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 

@@ -177,7 +177,8 @@ void add_eval(CLI::App& app, Registry& registry) {
   cm->add_option("--data", b->data,
                  "folder with train/ and test/<action>/<action>_N.txt (e.g. ../shared/mocap/prediction/cmu_mocap)")
       ->required();
-  cm->add_option("--arch", b->arch, "residual (default), paper or dct (the DCT-domain predictor)")
+  cm->add_option("--arch", b->arch,
+                 "dct (default: the DCT-domain predictor, chosen with --select), residual (the GRU recipe) or paper")
       ->check(CLI::IsMember(preset_names()));
   cm->add_option("--seed", b->seed, "training seed (default " + number_text(b->seed) + ")");
   cm->add_option("--out", b->out, "folder: the trained model is saved there as cmu_mocap.gen and reused on a re-run");
@@ -186,17 +187,15 @@ void add_eval(CLI::App& app, Registry& registry) {
                  "training time budget in minutes (default " + number_text(b->max_minutes) + ")");
   cm->add_option("--threads", b->threads, "torch threads (default " + number_text(b->threads) + ")")
       ->check(CLI::PositiveNumber);
-  const eval::BenchmarkModelSettings dct = eval::benchmark_model_settings(generator::Settings::dct());
-  const generator::Settings& res = CmuBenchmarkArgs::recipe().generator;
+  const generator::Settings& dct = CmuBenchmarkArgs::recipe().generator;
+  const generator::Settings gru = eval::benchmark_model_settings(generator::Settings{}).generator;
   cm->add_option("--layers", b->layers,
-                 "GRU layers, or the DCT predictor's blocks (default " + number_text(res.layers) + ", dct " +
-                     number_text(dct.generator.layers) + ")")
+                 "the DCT predictor's blocks, or GRU layers (default " + number_text(dct.layers) + ", GRU " +
+                     number_text(gru.layers) + ")")
       ->check(CLI::PositiveNumber);
-  cm->add_option("--hidden", b->hidden, "GRU units (default " + number_text(res.hidden) + "; unused by dct)")
+  cm->add_option("--hidden", b->hidden, "GRU units (default " + number_text(gru.hidden) + "; unused by dct)")
       ->check(CLI::PositiveNumber);
-  cm->add_option("--window", b->window,
-                 "observed frames the model sees (default " + number_text(res.window) + ", dct " +
-                     number_text(dct.generator.window) + ")")
+  cm->add_option("--window", b->window, "observed frames the model sees (default " + number_text(dct.window) + ")")
       ->check(CLI::PositiveNumber);
   cm->add_option("--epochs", b->epochs,
                  "maximum epochs (default " + number_text(b->epochs) + "; the time budget usually ends training)")
@@ -204,8 +203,8 @@ void add_eval(CLI::App& app, Registry& registry) {
   cm->add_option("--batch", b->batch, "batch size (default " + number_text(b->batch) + ")")->check(CLI::PositiveNumber);
   cm->add_option("--lr", b->lr, "Adam learning rate (default " + number_text(b->lr) + ")");
   cm->add_option("--dropout", b->dropout,
-                 "dropout on the GRU output or the DCT blocks (default " + number_text(res.dropout) + ", dct " +
-                     number_text(dct.generator.dropout) + ")");
+                 "dropout in each DCT block or on the GRU output (default " + number_text(dct.dropout) + ", GRU " +
+                     number_text(gru.dropout) + ")");
   cm->add_option("--loss", b->loss,
                  "mse (default: mean squared error) or l2 (mean over the predicted frames of each frame's error "
                  "norm, the metric's form)")

@@ -58,13 +58,13 @@ struct GenEvalArgs {
 
 // `motiongen eval benchmark cmu-mocap`: train (or load) a generator on the
 // train split, score the test split next to zero-velocity. Defaults: the
-// benchmark recipe on the residual preset.
+// benchmark recipe on the dct preset (chosen with --select).
 struct CmuBenchmarkArgs {
   static const eval::BenchmarkModelSettings& recipe() {
-    static const eval::BenchmarkModelSettings settings = eval::benchmark_model_settings(generator::Settings{});
+    static const eval::BenchmarkModelSettings settings = eval::benchmark_model_settings(generator::Settings::dct());
     return settings;
   }
-  std::string data, arch = "residual", out, model, norm = recipe().generator.uniform_scale ? "uniform" : "minmax";
+  std::string data, arch = "dct", out, model, norm = recipe().generator.uniform_scale ? "uniform" : "minmax";
   unsigned seed = recipe().generator.seed;
   // layers, hidden, window 0 and dropout -1: the arch's recipe value.
   int threads = recipe().generator.threads, layers = 0, hidden = 0, window = 0, epochs = recipe().generator.epochs,

@@ -27,11 +27,16 @@ BenchmarkModelSettings benchmark_model_settings(const generator::Settings& prese
   s.uniform_scale = true;     // one scale for all values: the metric weighs every value in its own units
   s.zero_init_output = true;  // the untrained model is zero-velocity
   if (s.arch == generator::Arch::dct) {
-    // LTD's input length for this benchmark; the horizon is the 25 predicted frames.
-    s.window = kObserved3d;
+    // Chosen on validation files carved from the train split (eval benchmark
+    // cmu-mocap --select, docs/results.md): 12 blocks over the 50 observed
+    // frames, the 25 predicted frames one block, no clamping; 200 epochs end
+    // training before the budget does.
+    s.window = kObserved;
     s.rollout = kPredicted;
     s.layers = 12;
     s.dropout = 0;
+    s.max_minutes = 60;
+    settings.clamp_margin = 0;
   }
   return settings;
 }

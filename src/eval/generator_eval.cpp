@@ -7,6 +7,7 @@
 
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/foot_skating.h"
+#include "motiongen/mocap/math.h"
 
 namespace motiongen::eval {
 
@@ -14,8 +15,6 @@ namespace {
 
 constexpr const char* kMethods[] = {"model", "zero_velocity", "constant_velocity", "seed_mean", "nearest_neighbour"};
 constexpr int kMethodCount = 5;
-
-double wrap180(double d) { return std::remainder(d, 360.0); }
 
 // Nearest-neighbour continuation: the database window whose last
 // `match` frames (rotations) are closest to the seed's last `match` frames,

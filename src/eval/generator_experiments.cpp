@@ -8,12 +8,11 @@
 #include "motiongen/eval/generator_eval.h"
 #include "motiongen/eval/repair_baselines.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/math.h"
 
 namespace motiongen::eval {
 
 namespace {
-
-double wrap180(double d) { return std::remainder(d, 360.0); }
 
 std::pair<double, double> mean_sd(const std::vector<double>& v) {
   if (v.empty()) return {std::nan(""), std::nan("")};

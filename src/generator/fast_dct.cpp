@@ -4,34 +4,17 @@
 #include <cmath>
 
 #include "generator/dct.h"
+#include "generator/fast_kernels.h"
 
 namespace motiongen::generator {
 
 namespace {
 
-// weight [out][in] row-major to in x out (each input's column contiguous).
-std::vector<float> transposed(const float* w, int out, int in) {
-  std::vector<float> t(static_cast<std::size_t>(out) * static_cast<std::size_t>(in));
-  for (int o = 0; o < out; ++o)
-    for (int i = 0; i < in; ++i)
-      t[static_cast<std::size_t>(i) * static_cast<std::size_t>(out) + static_cast<std::size_t>(o)] =
-          w[static_cast<std::size_t>(o) * static_cast<std::size_t>(in) + static_cast<std::size_t>(i)];
-  return t;
-}
-
-// rows x F: dst[r] = W src[r] + b, with W given as F x F column-major (wt).
+// rows x F: dst[r] = W src[r] + b, with W given transposed (wt: F x F).
 void spatial(const float* src, int rows, int f, const std::vector<float>& wt, const std::vector<float>& b, float* dst) {
   const std::size_t fs = static_cast<std::size_t>(f);
-  for (int r = 0; r < rows; ++r) {
-    const float* s = src + static_cast<std::size_t>(r) * fs;
-    float* d = dst + static_cast<std::size_t>(r) * fs;
-    std::copy(b.begin(), b.end(), d);
-    for (std::size_t i = 0; i < fs; ++i) {
-      const float v = s[i];
-      const float* col = wt.data() + i * fs;
-      for (std::size_t o = 0; o < fs; ++o) d[o] += v * col[o];
-    }
-  }
+  for (int r = 0; r < rows; ++r)
+    affine_t(wt.data(), b.data(), src + static_cast<std::size_t>(r) * fs, f, f, dst + static_cast<std::size_t>(r) * fs);
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ class FastDct {
   };
   int features_ = 0, observed_ = 0, horizon_ = 0, n_ = 0;
   std::vector<float> basis_;        // N x N DCT-II (row k: coefficient k)
-  std::vector<float> in_t_, in_b_;  // F x F (column-major: in_t_[i * F + o] = weight[o][i])
+  std::vector<float> in_t_, in_b_;  // F x F transposed: in_t_[i * F + o] = weight[o][i]
   std::vector<Block> blocks_;
   std::vector<float> out_t_, out_b_;
 };

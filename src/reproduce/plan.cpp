@@ -462,7 +462,7 @@ Plan build_plan(const ReproduceConfig& c, const Layout& layout, const PlanInputs
     if (c.benchmark_minutes > 0)
       args.insert(args.end(), {"--max-minutes", format_g(c.benchmark_minutes)});
     else
-      args.insert(args.end(), {"--hidden", "8", "--epochs", "1", "--max-train-files", "1"});  // a tiny model
+      args.insert(args.end(), {"--layers", "1", "--epochs", "1", "--max-train-files", "1"});  // a tiny model
     b.json_job(kBenchmarkCmuMocap, "CMU-Mocap prediction benchmark (model trained on its train split)", args, {},
                "Euler L2 per action at 80-1000 ms, model and zero-velocity");
   } else {

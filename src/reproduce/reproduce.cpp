@@ -52,7 +52,7 @@ ReproduceConfig ReproduceConfig::preset(ReproduceMode mode) {
       c.disc_variants = true;
       c.recon_stride = 1;
       c.repair_cases = 4;
-      c.benchmark_minutes = 12;
+      c.benchmark_minutes = 60;  // the benchmark recipe's (200 epochs end it sooner)
       break;
     case ReproduceMode::tiny:  // the test config: seconds, not minutes
       c.model_minutes = 0.01;

@@ -197,7 +197,7 @@ set_tests_properties(cli.run_not_in_database PROPERTIES FIXTURES_REQUIRED "cli_f
 set(CMU_MOCAP ${MOTIONGEN_DATA_DIR}/prediction/cmu_mocap)
 cli_test(benchmark_cmu_mocap_json 0 "walking.:..model.:null,.zero_velocity.:.0[.]40[0-9]" EMPTY
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --no-model --json)
-set(TINY_BENCH --hidden 8 --epochs 1 --window-stride 40 --max-train-files 1 --threads 1)
+set(TINY_BENCH --arch residual --hidden 8 --epochs 1 --window-stride 40 --max-train-files 1 --threads 1)
 cli_test(benchmark_cmu_mocap_model 0
          "basketball.:..model.:.[0-9].*jumping.:..model.:.[0-9].*running.:..model.:.[0-9].*soccer.:..model.:.[0-9].*walking.:..model.:.[0-9].*washwindow.:..model.:.[0-9].*.mean.:..model.:.[0-9].*protocol.:.8-sample"
          EMPTY
@@ -207,7 +207,7 @@ set_tests_properties(cli.benchmark_cmu_mocap_model PROPERTIES FIXTURES_SETUP cli
 cli_test(benchmark_cmu_mocap_reuse 0 "trained_in_this_run.:false" "reusing .*cmu_bench/cmu_mocap[.]gen"
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} ${TINY_BENCH} --out ${FIX}/cmu_bench --json)
 # ... but not for other settings: that is an error naming the difference.
-cli_test(benchmark_cmu_mocap_reuse_other_settings 2 - "^motiongen: error: [^ ]*cmu_mocap[.]gen: the saved model was trained with other settings: --hidden 8 .asked 256."
+cli_test(benchmark_cmu_mocap_reuse_other_settings 2 - "^motiongen: error: [^ ]*cmu_mocap[.]gen: the saved model was trained with other settings: --arch residual .asked dct., --layers 1 .asked 12., --hidden 8 .asked 256."
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --out ${FIX}/cmu_bench --json)
 cli_test(benchmark_cmu_mocap_given_model 0 "^walking$" EMPTY
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --model ${FIX}/cmu_bench/cmu_mocap.gen)
@@ -215,7 +215,7 @@ set_tests_properties(cli.benchmark_cmu_mocap_reuse cli.benchmark_cmu_mocap_reuse
                      FIXTURES_REQUIRED "cli_fixtures;cli_cmu_bench")
 # The DCT predictor on the benchmark, and the selection on carved validation files.
 cli_test(benchmark_cmu_mocap_dct 0 "model_info.:[{].*.arch.:.dct.*.layers.:1,.*.loss.:.l2.*.window.:10"
-         EMPTY -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch dct --layers 1 --loss l2 --epochs 1
+         EMPTY -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch dct --layers 1 --window 10 --loss l2 --epochs 1
          --window-stride 40 --max-train-files 1 --threads 1 --json)
 cli_test(benchmark_cmu_mocap_select 0
          "selection.:[{].*candidates.:.*.chosen.:.[a-z].*.validation.:[{].*files.:.*train/basketball/.*the test split was not read"

@@ -46,6 +46,8 @@ inline Vec3 operator*(const Mat3& a, Vec3 v) {
 constexpr double kPi = 3.14159265358979323846;
 inline double deg2rad(double d) { return d * (kPi / 180.0); }
 inline double rad2deg(double r) { return r * (180.0 / kPi); }
+// An angle difference in degrees wrapped to [-180, 180].
+inline double wrap180(double degrees) { return std::remainder(degrees, 360.0); }
 
 // Rotation by `radians` about coordinate axis 0 (x), 1 (y) or 2 (z).
 inline Mat3 axis_rotation(int axis, double radians) {
