@@ -31,30 +31,31 @@ void require_finite(const std::vector<T>& v, const std::string& what) {
 }
 
 json settings_json(const Settings& s) {
-  return {{"arch", arch_name(s.arch)},
-          {"layers", s.layers},
-          {"hidden", s.hidden},
-          {"dropout", s.dropout},
-          {"window", s.window},
-          {"rate_step", s.rate_step},
-          {"rollout", s.rollout},
-          {"relative_to_seed_mean", s.relative_to_seed_mean},
-          {"relu_output", s.relu_output},
-          {"clip_grad", s.clip_grad},
-          {"epochs", s.epochs},
-          {"batch", s.batch},
-          {"lr", s.lr},
-          {"weight_decay", s.weight_decay},
-          {"seed", s.seed},
-          {"window_stride", s.window_stride},
-          {"uniform_scale", s.uniform_scale},
-          {"zero_init_output", s.zero_init_output},
-          {"root", root_frame_name(s.root)},
-          {"tempo", s.tempo},
-          {"mirror", s.mirror},
-          {"heading_seconds", s.heading_seconds},
-          {"ema", s.ema},
-          {"loss", loss_name(s.loss)}};
+  json j = {{"arch", arch_name(s.arch)},
+            {"layers", s.layers},
+            {"hidden", s.hidden},
+            {"dropout", s.dropout},
+            {"window", s.window},
+            {"rate_step", s.rate_step},
+            {"rollout", s.rollout},
+            {"relative_to_seed_mean", s.relative_to_seed_mean},
+            {"relu_output", s.relu_output},
+            {"clip_grad", s.clip_grad},
+            {"epochs", s.epochs},
+            {"batch", s.batch},
+            {"lr", s.lr},
+            {"weight_decay", s.weight_decay},
+            {"seed", s.seed},
+            {"window_stride", s.window_stride},
+            {"uniform_scale", s.uniform_scale},
+            {"zero_init_output", s.zero_init_output},
+            {"root", root_frame_name(s.root)},
+            {"tempo", s.tempo},
+            {"mirror", s.mirror},
+            {"heading_seconds", s.heading_seconds},
+            {"ema", s.ema}};
+  if (s.loss != Loss::mse) j["loss"] = loss_name(s.loss);  // absent: mse (so older recipes' files stay byte for byte)
+  return j;
 }
 
 Settings settings_from(const json& js) {

@@ -114,6 +114,9 @@ add_test(NAME cli.generator_train
                  ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35
                  -o ${FIX}/walk.gen --hidden 8 --layers 1 --epochs 1 --threads 1)
 set_tests_properties(cli.generator_train PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cli_gen LABELS "cli")
+# The DCT predictor as a style generator: trained, then a continuation that loads again.
+cli_test(generator_train_dct_generate 0 - EMPTY --json-has frames=598 --json-has bones=31
+         -- sh -c "${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35 -o ${FIX}/walk_dct.gen --arch dct --layers 1 --epochs 1 --threads 1 >/dev/null && ${MG} generate ${FIX}/walk_dct.gen --seed-clip ${CLIP} --seed-frames 358 --frames 240 -o ${FIX}/cont_dct.amc >/dev/null && ${MG} info ${FIX}/cont_dct.amc --json")
 function(cli_gen_test name)
   add_test(NAME cli.${name} COMMAND ${EXPECT} ${ARGN})
   set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_gen" LABELS "cli")
