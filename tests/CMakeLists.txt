@@ -73,7 +73,7 @@ motiongen_tests(reproduce LIBS motiongen_reproduce TIMEOUT 120)
 # the generator (MOTIONGEN_WITH_GENERATOR=OFF), so are the tests of the
 # commands that need it.
 set(MOTIONGEN_TORCH_CLI_TESTS
-    "^cli[.](train_one_style|generator_|generate_|repair|run_|eval_generator_|benchmark_cmu_mocap_(model|reuse|given|not_a|missing)|reproduce_|crash_)")
+    "^cli[.](train_one_style|generator_|generate_|repair|run_|eval_generator_|benchmark_cmu_mocap_(model|reuse|given|not_a|missing|dct|curve|select$)|reproduce_|crash_)")
 if(NOT EXISTS ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv)
   set(MOTIONGEN_NO_DATA_REASON "needs the shared mocap data: no MANIFEST.tsv in ${MOTIONGEN_DATA_DIR} (-DMOTIONGEN_DATA_DIR=...)")
   message(STATUS "Tests that read the shared data are reported as skipped: ${MOTIONGEN_NO_DATA_REASON}")
