@@ -66,6 +66,19 @@ void carve_validation(const std::vector<SplitFile>& files, const BenchmarkSelect
   for (std::size_t i = 0; i < files.size(); ++i) (is_val[i] ? val : train)->push_back(files[i]);
 }
 
+namespace {
+
+// <data>/train carved; an error naming the folder when nothing could be.
+void carve_train_split(const std::string& data, const BenchmarkSelectionSettings& settings,
+                       std::vector<SplitFile>* train, std::vector<SplitFile>* val) {
+  carve_validation(load_split(data, "train"), settings, train, val);
+  if (val->empty())
+    throw Error("no train action has " + std::to_string(settings.min_files) + " files to carve validation from",
+                data + "/train");
+}
+
+}  // namespace
+
 std::vector<double> validation_error(const std::vector<SplitFile>& val, const Predictor& predict, int stride) {
   std::map<std::string, std::pair<std::vector<double>, int>> per_action;  // summed errors, windows
   for (const SplitFile& f : val) {
@@ -93,10 +106,7 @@ BenchmarkSelection select_benchmark_model(const std::string& data, const std::ve
   settings.validate();
   if (candidates.empty()) throw Error("no candidate models to select from");
   std::vector<SplitFile> train, val;
-  carve_validation(load_split(data, "train"), settings, &train, &val);
-  if (val.empty())
-    throw Error("no train action has " + std::to_string(settings.min_files) + " files to carve validation from",
-                data + "/train");
+  carve_train_split(data, settings, &train, &val);
   BenchmarkSelection out;
   for (const SplitFile& f : val) {
     out.val_files.push_back(f.path);
@@ -144,8 +154,7 @@ LearningCurve benchmark_learning_curve(const std::string& data, const BenchmarkC
     if (!(minutes[k] > 0) || (k > 0 && minutes[k] <= minutes[k - 1]))
       throw Error("learning-curve times must be positive and ascending");
   std::vector<SplitFile> train, val;
-  carve_validation(load_split(data, "train"), settings, &train, &val);
-  if (val.empty()) throw Error("no train action has enough files to carve validation from", data + "/train");
+  carve_train_split(data, settings, &train, &val);
   LearningCurve curve;
   curve.name = candidate.name;
   for (const SplitFile& f : val) curve.val_files.push_back(f.path);
