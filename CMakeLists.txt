@@ -20,6 +20,7 @@ option(MOTIONGEN_WITH_DATA "Build dataset fetching (needs cpp-httplib and OpenSS
 option(MOTIONGEN_BUILD_CLI "Build the motiongen command-line tool" ON)
 option(MOTIONGEN_BUILD_TESTS "Build the test suite" ON)
 option(MOTIONGEN_BUILD_BENCH "Build the benchmarks" ON)
+option(MOTIONGEN_WITH_PYTHON "Build the Python package (needs pybind11 and the Python 3 headers)" ON)
 option(MOTIONGEN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 # Where the shared real data lives (tests, benchmarks and evaluations read it).
@@ -108,9 +109,14 @@ if(MOTIONGEN_WITH_EVAL AND MOTIONGEN_WITH_DATA)
   if(MOTIONGEN_WITH_GENERATOR)
     add_subdirectory(src/pipeline)   # the multi-task pipeline (recognise -> generate)
   endif()
+  add_subdirectory(src/gltf)       # glTF 2.0 output (tinygltf)
+  add_subdirectory(src/render)     # PNG / GIF pictures of clips (libgd)
   add_subdirectory(src/reproduce)  # the reproduction: plan, job runner, report
   if(MOTIONGEN_BUILD_CLI)
     add_subdirectory(src/cli)
+  endif()
+  if(MOTIONGEN_WITH_PYTHON)
+    add_subdirectory(python)  # import motiongen (PYTHONPATH=build/python)
   endif()
   if(MOTIONGEN_BUILD_TESTS AND MOTIONGEN_BUILD_CLI)
     enable_testing()

@@ -35,7 +35,7 @@ case $mode in
       generator=OFF
     fi
     cmake -S "$root" -B "$build" -G Ninja "${flags[@]}" -DMOTIONGEN_SANITIZE=address \
-      -DMOTIONGEN_WITH_GENERATOR=$generator -DMOTIONGEN_BUILD_BENCH=OFF "${launcher[@]}" $data >/dev/null
+      -DMOTIONGEN_WITH_GENERATOR=$generator -DMOTIONGEN_BUILD_BENCH=OFF -DMOTIONGEN_WITH_PYTHON=OFF "${launcher[@]}" $data >/dev/null
     if [ "$full" = "--full" ]; then
       targets=(all)
       # cli.reproduce_tiny, a whole reproduction (4 minutes in Release), takes
@@ -52,7 +52,7 @@ case $mode in
   thread)
     build=$root/build-tsan
     CXX=clang++ cmake -S "$root" -B "$build" -G Ninja "${flags[@]}" -DMOTIONGEN_SANITIZE=thread \
-      -DMOTIONGEN_WITH_GENERATOR=OFF -DMOTIONGEN_BUILD_BENCH=OFF "${launcher[@]}" $data >/dev/null
+      -DMOTIONGEN_WITH_GENERATOR=OFF -DMOTIONGEN_BUILD_BENCH=OFF -DMOTIONGEN_WITH_PYTHON=OFF "${launcher[@]}" $data >/dev/null
     targets=(dtw_tests features_tests discriminator_tests recognition_tests eval_tests)
     select=(-R '^(dtw|features|discriminator|recognition|eval)[.]')
     ;;

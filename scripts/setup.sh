@@ -8,12 +8,15 @@ packages=(
   # libraries
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   libcpp-httplib-dev libssl-dev libtbb-dev libsvm-dev libeigen3-dev libtorch-dev libopenblas0-openmp
+  libtinygltf-dev libgd-dev
+  # the Python package (built for /usr/bin/python3; numpy is its interface), its tests and example
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   # fuzzing (libFuzzer), sanitizers (TSan with libomp)
   clang libclang-rt-14-dev libomp-14-dev
   # formatting rule (scripts/format.sh)
   clang-format-14
   # interop test client, plots, browser test, reference values
-  blender gnuplot-nox chromium python3-numpy python3-torch
+  blender gnuplot-nox chromium python3-torch
   # viewer assets (three.js from npm)
   nodejs
 )

@@ -47,6 +47,11 @@ endfunction()
 
 motiongen_tests(mocap LIBS motiongen_mocap)
 motiongen_tests(retarget LIBS motiongen_retarget)
+if(TARGET motiongen_gltf)
+  find_package(TinyGLTF REQUIRED)  # the tests read the files back
+  motiongen_tests(gltf LIBS motiongen_gltf TinyGLTF::TinyGLTF)
+  motiongen_tests(render LIBS motiongen_render PkgConfig::GD)
+endif()
 motiongen_tests(features LIBS motiongen_features)
 motiongen_tests(dtw LIBS motiongen_dtw)
 # The lane kernel's AVX2 path (taken on CPUs without AVX-512), forced here.
@@ -103,6 +108,21 @@ endif()
 
 add_subdirectory(cli)
 add_subdirectory(interop)
+
+# The Python package (tests/python, pytest), label "python": one CTest test per file.
+if(TARGET motiongen_python_core)
+  set(python_suites clip discriminator)
+  if(TARGET motiongen_python_generator)
+    list(APPEND python_suites generator)
+  endif()
+  foreach(suite IN LISTS python_suites)
+    add_test(NAME python.${suite}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES LABELS "python" TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MOTIONGEN_CLI=$<TARGET_FILE:motiongen>;MOTIONGEN_DATA_DIR=${MOTIONGEN_DATA_DIR};MOTIONGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
 
 # find_package(motiongen) from an installed prefix, label "install".
 set(consumer_args "")

@@ -14,9 +14,10 @@ if(MOTIONGEN_WITH_GENERATOR)
 endif()
 
 add_executable(motiongen
-  main.cpp info.cpp convert.cpp retarget_cmd.cpp discriminator_cmd.cpp eval_cmd.cpp generator_cmd.cpp torch_module.cpp data_cmd.cpp
+  main.cpp info.cpp convert.cpp export_cmd.cpp render_cmd.cpp retarget_cmd.cpp discriminator_cmd.cpp eval_cmd.cpp generator_cmd.cpp torch_module.cpp data_cmd.cpp
   view_cmd.cpp reproduce_cmd.cpp recognizer_cmd.cpp output.cpp)
-target_link_libraries(motiongen PRIVATE motiongen_reproduce motiongen_recognition motiongen_retarget motiongen_generator_file)
+target_link_libraries(motiongen PRIVATE motiongen_reproduce motiongen_recognition motiongen_retarget motiongen_generator_file
+                                        motiongen_gltf motiongen_render)
 target_include_directories(motiongen PRIVATE ${MOTIONGEN_PRIVATE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(motiongen PRIVATE motiongen_eval motiongen_data PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
                                         CLI11::CLI11 ${CMAKE_DL_LIBS})

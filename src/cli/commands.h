@@ -19,6 +19,8 @@ struct Registry {
 
 void add_info(CLI::App& app, Registry& registry);
 void add_convert(CLI::App& app, Registry& registry);
+void add_export(CLI::App& app, Registry& registry);
+void add_render(CLI::App& app, Registry& registry);
 void add_retarget(CLI::App& app, Registry& registry);
 void add_discriminator(CLI::App& app, Registry& registry);
 void add_eval(CLI::App& app, Registry& registry);

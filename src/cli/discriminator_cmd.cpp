@@ -12,6 +12,7 @@
 #include "cli/recognizer_cmd.h"
 #include "cli/rig_args.h"
 #include "motiongen/discriminator/discriminator.h"
+#include "motiongen/discriminator/recognize_clip.h"
 #include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/convert.h"
 #include "motiongen/mocap/dataset.h"
@@ -139,72 +140,18 @@ int run_recognize(const RecognizeArgs& a) {
   const discriminator::Rule rule = enum_from_name(decision_rules(), a.rule);
   for (const std::string& file : a.files) {
     const retarget::RigClip input = read_input(a, manifest.get(), file, model.skeleton);
-    const std::vector<std::string> unmapped = input.unmapped_bones();
-    discriminator::Model seen;
-    discriminator::Recognition r;
-    const bool hides = !input.hidden_bones().empty();
-    try {
-      if (hides) seen = discriminator::without_bones(model, unmapped, input.static_bones);
-      r = discriminator::recognize(hides ? seen : model, input.model, a.threads);
-    } catch (const Error& e) {
-      if (!e.file().empty()) throw;
-      throw Error(e.reason(), file);
-    }
-    const discriminator::Model& use = hides ? seen : model;
-    std::vector<std::string> hidden;  // the bones whose crucial DOF did not vote
-    for (const std::string& j : model.crucial_joints)
-      if (std::find(use.crucial_joints.begin(), use.crucial_joints.end(), j) == use.crucial_joints.end())
-        hidden.push_back(j);
-    const bool accepted = r.accepted(rule);
-    const std::string best = model.styles[static_cast<std::size_t>(r.style(rule))];
+    const discriminator::ClipRecognition c = discriminator::recognize_clip(model, input, rule, a.threads);
+    const discriminator::Recognition& r = c.recognition;
     if (a.json) {
-      nlohmann::json j;
-      j["file"] = file;
-      j["style"] = accepted ? nlohmann::json(best) : nlohmann::json(nullptr);
-      j["accepted"] = accepted;
-      j["nearest_style"] = best;
-      j["rule"] = discriminator::rule_name(rule);
-      nlohmann::json votes = nlohmann::json::object();
-      for (std::size_t i = 0; i < model.styles.size(); ++i) votes[model.styles[i]] = r.votes[i];
-      j["votes"] = votes;
-      // Calibrated: the votes the nearest style needs at this distance.
-      j["threshold"] =
-          rule == discriminator::Rule::paper ? r.paper_threshold : discriminator::calibrated_vote_threshold(model, r);
-      j["paper"] = {{"accepted", r.accepted_paper}, {"threshold", r.paper_threshold}};
-      j["paper"]["style"] = model.styles[static_cast<std::size_t>(r.best)];
-      j["calibrated"] = {{"accepted", r.accepted_calibrated},
-                         {"style", model.styles[static_cast<std::size_t>(r.nearest)]},
-                         {"agreement", r.nearest_agreement},
-                         {"distance", r.nearest_distance},
-                         {"novelty", r.novelty},
-                         {"max_novelty", model.novelty_limit}};
-      if (model.legacy_rule) {  // a version-1 model decides with these
-        j["calibrated"].erase("novelty");
-        j["calibrated"].erase("max_novelty");
-        j["calibrated"]["min_agreement"] = model.agreement_threshold;
-        j["calibrated"]["max_distance"] = model.distance_limit[static_cast<std::size_t>(r.nearest)];
-      }
-      nlohmann::json wins = nlohmann::json::array();
-      for (const auto& w : r.window_votes) {
-        nlohmann::json wv = nlohmann::json::object();
-        for (std::size_t i = 0; i < model.styles.size(); ++i) wv[model.styles[i]] = w.votes[i];
-        wins.push_back({{"start", w.start}, {"style", model.styles[static_cast<std::size_t>(w.style)]}, {"votes", wv}});
-      }
-      j["windows"] = wins;
-      j["rig"] = input.retargeter ? nlohmann::json(input.map_name()) : nlohmann::json(nullptr);
-      j["unmapped_bones"] = unmapped;
-      j["static_bones"] = input.static_bones;
-      j["frames_read"] = input.frames_read;
-      j["frames_dropped"] = input.frames_dropped;
-      std::cout << j.dump() << "\n";
+      std::cout << discriminator::recognition_json(model, c, input).dump() << "\n";
     } else {
       std::printf("%s: %s (%s rule; nearest %s with %d of %d votes, %d window%s)\n", file.c_str(),
-                  accepted ? best.c_str() : "not in the database", discriminator::rule_name(rule).c_str(), best.c_str(),
-                  r.votes[static_cast<std::size_t>(r.style(rule))],
-                  static_cast<int>(use.crucial_channels.size()) * r.windows, r.windows, r.windows == 1 ? "" : "s");
-      if (!hidden.empty()) {
+                  c.accepted ? c.style.c_str() : "not in the database", discriminator::rule_name(rule).c_str(),
+                  c.style.c_str(), r.votes[static_cast<std::size_t>(r.style(rule))], c.crucial_dof * r.windows,
+                  r.windows, r.windows == 1 ? "" : "s");
+      if (!c.hidden_crucial_joints.empty()) {
         std::string list;
-        for (const std::string& b : hidden) list += (list.empty() ? "" : " ") + b;
+        for (const std::string& b : c.hidden_crucial_joints) list += (list.empty() ? "" : " ") + b;
         std::printf("  rig %s: crucial joints it does not show (left out of the vote): %s\n", input.map_name().c_str(),
                     list.c_str());
       }

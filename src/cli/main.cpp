@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   motiongen::cli::Registry registry;
   motiongen::cli::add_info(app, registry);
   motiongen::cli::add_convert(app, registry);
+  motiongen::cli::add_export(app, registry);
+  motiongen::cli::add_render(app, registry);
   motiongen::cli::add_retarget(app, registry);
   motiongen::cli::add_discriminator(app, registry);
   motiongen::cli::add_eval(app, registry);

@@ -35,17 +35,9 @@ void check_motion_output(const std::string& path) {
 }
 
 std::vector<std::string> write_motion(const Clip& clip, const std::string& path, bool asf_given) {
-  std::vector<std::pair<std::string, std::string>> files;
-  if (extension_of(path) == "bvh") {
-    files.emplace_back(path, write_bvh(acclaim_to_bvh(clip)));
-  } else {
-    files.emplace_back(path, write_amc(clip));
-    if (!asf_given) files.emplace_back(replace_extension(path, "asf"), write_asf(*clip.skeleton()));
-  }
-  write_files_atomic(files);
-  std::vector<std::string> written;
-  for (const auto& f : files) written.push_back(f.first);
-  return written;
+  SaveOptions options;
+  options.asf = !asf_given;
+  return save_motion(clip, path, options);
 }
 
 }  // namespace motiongen::cli

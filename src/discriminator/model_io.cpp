@@ -5,9 +5,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "discriminator/settings_json.h"
 #include "mocap/cbor.h"
 #include "motiongen/discriminator/model_io.h"
+#include "motiongen/discriminator/settings_json.h"
 #include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/container.h"
 #include "motiongen/mocap/error.h"

@@ -10,6 +10,12 @@ std::string method_name(TemplateMethod m) { return m == TemplateMethod::paper ? 
 
 std::string rule_name(Rule r) { return r == Rule::paper ? "paper" : "calibrated"; }
 
+Rule rule_from_name(const std::string& name) {
+  if (name == "paper") return Rule::paper;
+  if (name == "calibrated") return Rule::calibrated;
+  throw Error("rule must be paper or calibrated, not '" + name + "'");
+}
+
 int parse_short_crop(const std::string& text, const std::string& what) {
   if (text == "auto") return Settings::kAutoShortCrop;
   std::size_t used = 0;

@@ -1,5 +1,5 @@
 // Discriminator settings as JSON, for the model files that hold them.
-#include "discriminator/settings_json.h"
+#include "motiongen/discriminator/settings_json.h"
 
 #include "mocap/cbor.h"
 #include "motiongen/mocap/error.h"

@@ -7,7 +7,9 @@
 
 namespace motiongen {
 
-JointPositions forward_kinematics(const Clip& clip) {
+JointPositions forward_kinematics(const Clip& clip) { return forward_kinematics(clip, nullptr, nullptr); }
+
+JointPositions forward_kinematics(const Clip& clip, std::vector<Mat3>* local_out, std::vector<Mat3>* world_out) {
   if (!clip.skeleton() || !clip.has_full_layout())
     throw Error("forward kinematics needs every channel of the skeleton, in its order");
   const Skeleton& sk = *clip.skeleton();
@@ -33,8 +35,12 @@ JointPositions forward_kinematics(const Clip& clip) {
   out.points = static_cast<int>(out.names.size());
   out.xyz.resize(static_cast<std::size_t>(out.frames) * static_cast<std::size_t>(out.points));
 
+  const std::size_t frame_bones = static_cast<std::size_t>(out.frames) * static_cast<std::size_t>(nb);
+  if (local_out) local_out->assign(frame_bones, Mat3::identity());
+  if (world_out) world_out->assign(frame_bones, Mat3::identity());
   std::vector<Mat3> global(static_cast<std::size_t>(nb));  // scratch, reused per frame
   for (int f = 0; f < clip.frames(); ++f) {
+    const std::size_t frame_base = static_cast<std::size_t>(f) * static_cast<std::size_t>(nb);
     const float* row = clip.row(f);
     Vec3* pos = out.xyz.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(out.points);
     int end_point = nb;
@@ -61,8 +67,10 @@ JointPositions forward_kinematics(const Clip& clip) {
       const Mat3& parent_rot = root ? Mat3::identity() : global[static_cast<std::size_t>(bone.parent)];
       const Vec3 parent_pos = root ? Vec3{} : pos[bone.parent];
       if (acclaim) {
-        const Mat3 g = parent_rot * bone.axis_matrix * local * bone.axis_matrix_inv;
+        const Mat3 relative = bone.axis_matrix * local * bone.axis_matrix_inv;
+        const Mat3 g = parent_rot * relative;
         global[static_cast<std::size_t>(b)] = g;
+        if (local_out) (*local_out)[frame_base + static_cast<std::size_t>(b)] = relative;
         if (root) {
           pos[b] = bone.offset + translation;
         } else {
@@ -76,9 +84,11 @@ JointPositions forward_kinematics(const Clip& clip) {
         for (int k = 0; k < 3; ++k)
           if (translated[k]) at[k] = translation[k];
         global[static_cast<std::size_t>(b)] = parent_rot * local;
+        if (local_out) (*local_out)[frame_base + static_cast<std::size_t>(b)] = local;
         pos[b] = parent_pos + parent_rot * at;
         if (bone.end_site) pos[end_point++] = pos[b] + global[static_cast<std::size_t>(b)] * *bone.end_site;
       }
+      if (world_out) (*world_out)[frame_base + static_cast<std::size_t>(b)] = global[static_cast<std::size_t>(b)];
     }
   }
   return out;

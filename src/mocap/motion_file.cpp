@@ -5,6 +5,7 @@
 #include "motiongen/mocap/amc.h"
 #include "motiongen/mocap/asf.h"
 #include "motiongen/mocap/bvh.h"
+#include "motiongen/mocap/convert.h"
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/io.h"
 #include "motiongen/mocap/manifest.h"
@@ -76,6 +77,25 @@ Clip load_motion(const std::string& path, const LoadOptions& options, std::strin
     return Clip(skeleton, skeleton->channel_names(), options.fps.value_or(kDefaultAmcFps), {}, skeleton->units().angle);
   }
   throw Error("unknown file type '." + ext + "' (expected .amc, .bvh or .asf)", path);
+}
+
+std::vector<std::string> save_motion(const Clip& clip, const std::string& path, const SaveOptions& options) {
+  const std::string ext = extension_of(path);
+  if (ext != "amc" && ext != "bvh") throw Error("output must end in .amc or .bvh, not '." + ext + "'", path);
+  if (!clip.skeleton()) throw Error("the clip has no skeleton", path);
+  const bool from_bvh = clip.skeleton()->convention() == Convention::bvh;
+  std::vector<std::pair<std::string, std::string>> files;
+  if (ext == "bvh") {
+    files.emplace_back(path, write_bvh(from_bvh ? clip : acclaim_to_bvh(clip)));
+  } else {
+    const Clip amc = from_bvh ? bvh_to_acclaim(clip) : clip;
+    files.emplace_back(path, write_amc(amc));
+    if (from_bvh || options.asf) files.emplace_back(replace_extension(path, "asf"), write_asf(*amc.skeleton()));
+  }
+  write_files_atomic(files);
+  std::vector<std::string> written;
+  for (const auto& f : files) written.push_back(f.first);
+  return written;
 }
 
 }  // namespace motiongen

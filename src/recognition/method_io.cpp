@@ -2,8 +2,8 @@
 // and each kind's state.
 #include <cstring>
 
-#include "discriminator/settings_json.h"
 #include "mocap/cbor.h"
+#include "motiongen/discriminator/settings_json.h"
 #include "motiongen/mocap/error.h"
 #include "recognition/method_state.h"
 

@@ -39,12 +39,33 @@ cli_test(convert_bad_input_writes_nothing 2 - "^motiongen: error: [^ ]*35_91\\.a
          -- ${MG} convert ${FIX}/35_91.amc ${FIX}/out_bad.bvh)
 cli_test(convert_bad_input_keeps_saved_file 2 - "^motiongen: error: " --keeps ${FIX}/saved.bvh "keep me"
          -- ${MG} convert ${FIX}/35_90.amc ${FIX}/saved.bvh)
-cli_test(convert_bad_output_type 2 - "^motiongen: error: [^ ]*out\\.txt: output must end in \\.amc or \\.bvh" --absent ${FIX}/out.txt
+cli_test(convert_bad_output_type 2 - "^motiongen: error: [^ ]*out\\.txt: output must end in \\.amc, \\.bvh, \\.glb or \\.gltf" --absent ${FIX}/out.txt
          -- ${MG} convert ${CLIP} ${FIX}/out.txt)
 cli_test(convert_unwritable 2 - "^motiongen: error: /nonexistent-dir/x\\.bvh: cannot write" -- ${MG} convert ${CLIP} /nonexistent-dir/x.bvh)
 cli_test(convert_amc_to_bvh 0 "^wrote [^ ]*35_01\\.bvh \\(358 frames at 120 fps\\)$" EMPTY -- ${MG} convert ${CLIP} ${FIX}/35_01.bvh)
 cli_test(convert_resample 0 "90 frames at 30 fps" EMPTY -- ${MG} convert ${CLIP} ${FIX}/35_01_30.amc --fps 30 --asf ${FIX}/35.asf)
 cli_test(convert_bad_fps 2 - "^motiongen: error: .*--fps" -- ${MG} convert ${CLIP} ${FIX}/x.bvh --fps -3)
+cli_test(convert_amc_to_glb 0 "^wrote [^ ]*35_01\\.glb \\(358 frames at 120 fps, 31 joints\\)$" EMPTY
+         -- ${MG} convert ${CLIP} ${FIX}/35_01.glb)
+cli_test(convert_bad_input_writes_no_glb 2 - "^motiongen: error: [^ ]*35_91\\.amc:64:" --absent ${FIX}/out_bad.glb
+         -- ${MG} convert ${FIX}/35_91.amc ${FIX}/out_bad.glb)
+# Arrays and pictures.
+cli_test(export_positions 0 "^wrote [^ ]*p\\.npy \\(positions, 358 x 31 x 3 float32\\)$" EMPTY
+         -- ${MG} export ${CLIP} -o ${FIX}/p.npy)
+cli_test(export_rotations_json 0 - EMPTY --json-has what=\"rotations\" --json-has rotation=\"6d\" --json-has dtype=\"float64\"
+         -- ${MG} export ${CLIP} --what rotations --rotation 6d --dtype float64 -o ${FIX}/r.csv --json)
+cli_test(export_bad_output_type 2 - "^motiongen: error: [^ ]*p\\.txt: output must end in \\.npy or \\.csv" --absent ${FIX}/p.txt
+         -- ${MG} export ${CLIP} -o ${FIX}/p.txt)
+cli_test(export_bad_input_writes_nothing 2 - "^motiongen: error: [^ ]*35_91\\.amc:64:" --absent ${FIX}/bad.npy
+         -- ${MG} export ${FIX}/35_91.amc -o ${FIX}/bad.npy)
+cli_test(render_png 0 "^wrote [^ ]*strip\\.png \\(2 clips, 8 frames each\\)$" EMPTY
+         -- ${MG} render ${CLIP} ${MOTIONGEN_DATA_DIR}/cmu/09/09_01.amc -o ${FIX}/strip.png --cell 64)
+cli_test(render_gif 0 "^wrote [^ ]*walk\\.gif \\(1 clip, 4 frames each\\)$" EMPTY
+         -- ${MG} render ${CLIP} -o ${FIX}/walk.gif --frames 1:40:10 --cell 64 --view side)
+cli_test(render_frames_outside 2 - "^motiongen: error: .*not all in the clip's 358" --absent ${FIX}/far.png
+         -- ${MG} render ${CLIP} -o ${FIX}/far.png --frames 300:400)
+cli_test(render_bad_frames 2 - "^motiongen: error: --frames takes A:B:STEP" --absent ${FIX}/x.png
+         -- ${MG} render ${CLIP} -o ${FIX}/x.png --frames a:b)
 # BVH -> AMC writes the ASF beside it, and the pair loads again.
 cli_test(convert_bvh_to_amc_pair 0 - - --json-has frames=358 --json-has bones=31
          -- sh -c "${MG} convert ${CLIP} ${FIX}/pair.bvh >/dev/null && ${MG} convert ${FIX}/pair.bvh ${FIX}/pair.amc >/dev/null && ${MG} info ${FIX}/pair.amc --json")

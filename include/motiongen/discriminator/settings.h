@@ -17,6 +17,7 @@ enum class Rule { paper, calibrated };
 enum class CrucialBy { training, out_of_fold };
 std::string method_name(TemplateMethod m);
 std::string rule_name(Rule r);
+Rule rule_from_name(const std::string& name);  // "paper" | "calibrated"; throws Error
 // "auto" (Settings::kAutoShortCrop), "0" or a frame count >= 2; throws Error
 // whose message starts with `what` (the name the caller knows the value by).
 int parse_short_crop(const std::string& text, const std::string& what = "short crop");

@@ -31,6 +31,12 @@ struct JointPositions {
 
 JointPositions forward_kinematics(const Clip& clip);
 
+// The same pass, also writing each frame's bone rotations (frames * bones,
+// frame-major) where the pointers are not null: `local` the rotation relative
+// to the parent (Acclaim C * R * C^-1, BVH R), `world` the bone's world
+// rotation. See rotations.h for the forms.
+JointPositions forward_kinematics(const Clip& clip, std::vector<Mat3>* local, std::vector<Mat3>* world);
+
 // The root's height above the lowest point of the skeleton's rest pose (all
 // channels zero: Acclaim's bone directions, BVH's OFFSETs and End Sites), in
 // the skeleton's length unit: a leg length for scaling root motion between

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "motiongen/mocap/clip.h"
 
@@ -22,5 +23,17 @@ std::string find_asf_for(const std::string& amc_path);
 
 // `asf_used`, when given, receives the ASF an AMC was read with.
 Clip load_motion(const std::string& path, const LoadOptions& options = {}, std::string* asf_used = nullptr);
+
+struct SaveOptions {
+  // An Acclaim clip saved as .amc: also write its skeleton beside it
+  // (`<name>.asf`). A BVH clip saved as .amc always gets its ASF.
+  bool asf = true;
+};
+
+// Writes `clip` by the extension of `path`: .amc (a BVH clip is converted,
+// bvh_to_acclaim) or .bvh (an Acclaim clip is converted, acclaim_to_bvh).
+// Every file or none (write_files_atomic). Returns the files written, the
+// motion first. Throws Error for another extension.
+std::vector<std::string> save_motion(const Clip& clip, const std::string& path, const SaveOptions& options = {});
 
 }  // namespace motiongen

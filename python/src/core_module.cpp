@@ -1,0 +1,15 @@
+// motiongen._core: everything but the generator (no libtorch).
+#include "bindings.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen_version.h"
+
+PYBIND11_MODULE(_core, m) {
+  namespace py = pybind11;
+  using namespace motiongen::python;
+  m.doc() = "motiongen's compiled core: formats, clips, kinematics and the discriminator";
+  m.attr("__version__") = MOTIONGEN_VERSION;
+  py::exception<motiongen::Error> error(m, "Error", PyExc_ValueError);
+  register_errors(error);
+  bind_clip(m);
+  bind_discriminator(m);
+}
