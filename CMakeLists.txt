@@ -110,6 +110,7 @@ if(MOTIONGEN_WITH_EVAL AND MOTIONGEN_WITH_DATA)
     add_subdirectory(src/pipeline)   # the multi-task pipeline (recognise -> generate)
   endif()
   add_subdirectory(src/gltf)       # glTF 2.0 output (tinygltf)
+  add_subdirectory(src/scene)      # FBX / glTF / Collada animation input (assimp)
   add_subdirectory(src/render)     # PNG / GIF pictures of clips (libgd)
   add_subdirectory(src/reproduce)  # the reproduction: plan, job runner, report
   if(MOTIONGEN_BUILD_CLI)

@@ -13,16 +13,16 @@ foreach(file __init__.py __init__.pyi py.typed)
   configure_file(motiongen/${file} ${package_dir}/${file} COPYONLY)
 endforeach()
 
-pybind11_add_module(motiongen_python_core src/core_module.cpp src/clip_bindings.cpp src/discriminator_bindings.cpp
+pybind11_add_module(motiongen_python_core NO_EXTRAS src/core_module.cpp src/clip_bindings.cpp src/discriminator_bindings.cpp
                     src/errors.cpp)
-target_link_libraries(motiongen_python_core PRIVATE motiongen_discriminator nlohmann_json::nlohmann_json)
+target_link_libraries(motiongen_python_core PRIVATE motiongen_discriminator motiongen_scene nlohmann_json::nlohmann_json)
 target_include_directories(motiongen_python_core PRIVATE ${PROJECT_BINARY_DIR}/generated)
 set(python_modules motiongen_python_core)
 set_target_properties(motiongen_python_core PROPERTIES OUTPUT_NAME _core)
 
 if(TARGET motiongen_pipeline)
-  pybind11_add_module(motiongen_python_generator src/generator_module.cpp src/errors.cpp)
-  target_link_libraries(motiongen_python_generator PRIVATE motiongen_pipeline nlohmann_json::nlohmann_json)
+  pybind11_add_module(motiongen_python_generator NO_EXTRAS src/generator_module.cpp src/errors.cpp)
+  target_link_libraries(motiongen_python_generator PRIVATE motiongen_pipeline motiongen_scene nlohmann_json::nlohmann_json)
   set_target_properties(motiongen_python_generator PROPERTIES OUTPUT_NAME _generator)
   list(APPEND python_modules motiongen_python_generator)
 endif()

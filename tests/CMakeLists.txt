@@ -51,6 +51,7 @@ if(TARGET motiongen_gltf)
   find_package(TinyGLTF REQUIRED)  # the tests read the files back
   motiongen_tests(gltf LIBS motiongen_gltf TinyGLTF::TinyGLTF)
   motiongen_tests(render LIBS motiongen_render PkgConfig::GD)
+  motiongen_tests(scene LIBS motiongen_scene motiongen_gltf)
 endif()
 motiongen_tests(features LIBS motiongen_features)
 motiongen_tests(dtw LIBS motiongen_dtw)

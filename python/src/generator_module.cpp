@@ -7,6 +7,7 @@
 #include "motiongen/mocap/error.h"
 #include "motiongen/pipeline/pipeline.h"
 #include "motiongen/retarget/rig_clip.h"
+#include "motiongen/scene/scene.h"
 
 namespace motiongen::python {
 namespace {
@@ -57,6 +58,7 @@ PYBIND11_MODULE(_generator, m) {
   m.doc() = "motiongen's style generators (libtorch), banks, repair and the pipeline";
   const py::module_ core = py::module_::import("motiongen._core");
   register_errors(core.attr("Error"));
+  scene::register_scene_readers();  // this module's own copy of the readers' registry
 
   py::class_<Model, std::shared_ptr<Model>>(m, "Generator", "A style's generator: continues a clip for any length.")
       .def_static(

@@ -8,7 +8,8 @@ if(MOTIONGEN_WITH_GENERATOR)
                                                torch_benchmark.cpp torch_run.cpp torch_experiments.cpp output.cpp)
   target_include_directories(motiongen_torch_commands PRIVATE ${MOTIONGEN_PRIVATE_DIR})
   target_link_libraries(motiongen_torch_commands PRIVATE motiongen_pipeline motiongen_eval_generator motiongen_eval_cmu motiongen_generator
-                                                         motiongen_discriminator motiongen_retarget nlohmann_json::nlohmann_json)
+                                                         motiongen_discriminator motiongen_retarget motiongen_scene
+                                                         nlohmann_json::nlohmann_json)
   target_compile_options(motiongen_torch_commands PRIVATE ${MOTIONGEN_WARNINGS})
   set_target_properties(motiongen_torch_commands PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
@@ -17,7 +18,7 @@ add_executable(motiongen
   main.cpp info.cpp convert.cpp export_cmd.cpp render_cmd.cpp retarget_cmd.cpp discriminator_cmd.cpp eval_cmd.cpp generator_cmd.cpp torch_module.cpp data_cmd.cpp
   view_cmd.cpp reproduce_cmd.cpp recognizer_cmd.cpp output.cpp)
 target_link_libraries(motiongen PRIVATE motiongen_reproduce motiongen_recognition motiongen_retarget motiongen_generator_file
-                                        motiongen_gltf motiongen_render)
+                                        motiongen_gltf motiongen_render motiongen_scene)
 target_include_directories(motiongen PRIVATE ${MOTIONGEN_PRIVATE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(motiongen PRIVATE motiongen_eval motiongen_data PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
                                         CLI11::CLI11 ${CMAKE_DL_LIBS})

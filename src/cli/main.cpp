@@ -8,9 +8,11 @@
 
 #include "cli/commands.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/scene/scene.h"
 #include "motiongen_version.h"
 
 int main(int argc, char** argv) {
+  motiongen::scene::register_scene_readers();  // FBX, glTF and Collada through assimp
   CLI::App app{"motiongen: recognise, generate and convert human motion capture (ASF/AMC, BVH)", "motiongen"};
   app.set_version_flag("--version", std::string("motiongen ") + MOTIONGEN_VERSION);
   app.require_subcommand(1);

@@ -14,6 +14,7 @@
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/io.h"
 #include "motiongen/mocap/motion_file.h"
+#include "motiongen/scene/scene.h"
 
 namespace motiongen::cli {
 
@@ -45,6 +46,7 @@ std::vector<std::string> write_motion(const Clip& clip, const std::string& path,
 extern "C" int motiongen_torch_command(const char* name, const char* json) {
   using namespace motiongen::cli;
   try {
+    motiongen::scene::register_scene_readers();  // this module's own copy of the readers' registry
     const nlohmann::json j = nlohmann::json::parse(json);
     const std::string n = name;
     if (n == "generator_train") return run_generator_train(j.get<TrainArgs>());

@@ -1,6 +1,7 @@
 #include "motiongen/mocap/motion_file.h"
 
 #include <filesystem>
+#include <map>
 
 #include "motiongen/mocap/amc.h"
 #include "motiongen/mocap/asf.h"
@@ -13,6 +14,13 @@
 namespace motiongen {
 
 namespace fs = std::filesystem;
+
+namespace {
+std::map<std::string, MotionReader>& readers() {
+  static std::map<std::string, MotionReader> r;
+  return r;
+}
+}  // namespace
 
 std::string find_asf_for(const std::string& amc_path) {
   const fs::path amc(amc_path);
@@ -76,8 +84,13 @@ Clip load_motion(const std::string& path, const LoadOptions& options, std::strin
     auto skeleton = load_asf(path);
     return Clip(skeleton, skeleton->channel_names(), options.fps.value_or(kDefaultAmcFps), {}, skeleton->units().angle);
   }
-  throw Error("unknown file type '." + ext + "' (expected .amc, .bvh or .asf)", path);
+  if (const auto it = readers().find(ext); it != readers().end()) return it->second(path, options);
+  std::string known = ".amc, .bvh";
+  for (const auto& [e, reader] : readers()) known += ", ." + e;
+  throw Error("unknown file type '." + ext + "' (expected " + known + " or .asf)", path);
 }
+
+void register_motion_reader(const std::string& ext, MotionReader reader) { readers()[ext] = reader; }
 
 std::vector<std::string> save_motion(const Clip& clip, const std::string& path, const SaveOptions& options) {
   const std::string ext = extension_of(path);

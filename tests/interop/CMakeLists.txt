@@ -17,6 +17,10 @@ if(BLENDER_EXECUTABLE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender_gltf.sh $<TARGET_FILE:motiongen> ${MOTIONGEN_DATA_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/gltf_work)
   set_tests_properties(interop.blender_gltf PROPERTIES LABELS "interop" TIMEOUT 300)
+  add_test(NAME interop.blender_fbx_gltf_in
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender_scene.sh $<TARGET_FILE:motiongen> ${MOTIONGEN_DATA_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/scene_work)
+  set_tests_properties(interop.blender_fbx_gltf_in PROPERTIES LABELS "interop" TIMEOUT 300)
 else()
   message(WARNING "blender not found: the interop test is not registered (run scripts/setup.sh)")
 endif()

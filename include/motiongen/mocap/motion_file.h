@@ -12,7 +12,8 @@ namespace motiongen {
 
 struct LoadOptions {
   std::optional<std::string> asf;  // skeleton for an AMC; otherwise found as below
-  std::optional<double> fps;       // frame rate of an AMC (default: its "# fps" comment, else 120); BVH has its own
+  std::optional<double> fps;       // frame rate of an AMC (default: its "# fps" comment, else 120), or the rate a
+                                   // registered reader samples at (scene files); BVH has its own
 };
 
 // The ASF for an AMC: `<name>.asf` or `<subject>.asf` beside the AMC
@@ -20,6 +21,13 @@ struct LoadOptions {
 // else the `skeleton` column of a MANIFEST.tsv in one of the AMC's parent
 // folders that lists it. Throws Error naming what was tried.
 std::string find_asf_for(const std::string& amc_path);
+
+// Readers of further formats that a higher floor provides (the scene floor's
+// FBX and glTF reader, scene::register_scene_readers): load_motion calls the
+// one registered for a file's extension (lower case, no dot). Register before
+// loading from several threads.
+using MotionReader = Clip (*)(const std::string& path, const LoadOptions& options);
+void register_motion_reader(const std::string& ext, MotionReader reader);
 
 // `asf_used`, when given, receives the ASF an AMC was read with.
 Clip load_motion(const std::string& path, const LoadOptions& options = {}, std::string* asf_used = nullptr);
