@@ -24,3 +24,14 @@ if(BLENDER_EXECUTABLE)
 else()
   message(WARNING "blender not found: the interop test is not registered (run scripts/setup.sh)")
 endif()
+
+# three.js (the viewer's copy from npm, run under Node) loading our glTF, label "interop".
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE AND EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/three/build/three.module.js)
+  add_test(NAME interop.three_gltf
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/three_gltf.sh $<TARGET_FILE:motiongen> ${PROJECT_SOURCE_DIR}/web
+                   ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/three_work)
+  set_tests_properties(interop.three_gltf PROPERTIES LABELS "interop" TIMEOUT 300)
+else()
+  message(WARNING "node or web/node_modules/three missing: interop.three_gltf is not registered (run scripts/setup.sh)")
+endif()
