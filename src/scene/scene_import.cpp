@@ -217,12 +217,20 @@ Clip load_scene(const std::string& path, const SceneOptions& options) {
     }
   }
   if (!std::isfinite(t0)) t0 = t1 = 0;
-  double fps = options.fps;
-  if (fps <= 0) {
-    fps = spacing > 0 ? tps / spacing : 30.0;
-    if (std::abs(fps - std::round(fps)) < 1e-3 * fps) fps = std::round(fps);
+  // Without a rate given, the frames are the keys (sampled at their spacing);
+  // the rate is that spacing's, a whole number when within float rounding of one.
+  double fps = options.fps, step = 0;  // step: ticks between frames
+  int frames = 1;
+  if (fps <= 0 && spacing > 0) {
+    step = spacing;
+    fps = tps / spacing;
+    if (std::abs(fps - std::round(fps)) < 1e-5 * fps) fps = std::round(fps), step = tps / fps;  // exact key times
+    frames = 1 + static_cast<int>(std::lround((t1 - t0) / step));
+  } else {
+    if (fps <= 0) fps = 30;  // a single key: one frame
+    step = tps / fps;
+    frames = 1 + static_cast<int>(std::floor((t1 - t0) / step + 1e-3));  // key times are float
   }
-  const int frames = 1 + static_cast<int>(std::floor((t1 - t0) / tps * fps + 1e-3));  // key times are float
 
   // Rest and per-frame world transforms; offsets and rotations relative to the rest.
   const int nj = static_cast<int>(order.size());
@@ -270,7 +278,7 @@ Clip load_scene(const std::string& path, const SceneOptions& options) {
   std::vector<Mat3> relative(static_cast<std::size_t>(nj));
   std::vector<Vec3> position(static_cast<std::size_t>(nj));
   for (int f = 0; f < frames; ++f) {
-    const double t = t0 + f / fps * tps;
+    const double t = t0 + f * step;
     for (int j = 0; j < nj; ++j) {
       const Affine w = sc.world(order[static_cast<std::size_t>(j)], t, true);
       const Mat3 r = rotation_of(w.m, order[static_cast<std::size_t>(j)]->mName.C_Str(), path);

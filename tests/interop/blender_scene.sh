@@ -3,6 +3,8 @@
 # imports each and exports FBX and glTF binary, and motiongen reads those
 # through assimp; joint positions against the BVH's by joint name, frame for
 # frame (Blender's FBX is in centimetres: 100 x the BVH's units).
+# A rig's BVH (the Xia walk, CMU-as-BVH joint names) through Blender's FBX
+# comes back as that rig: the built-in map is detected from the FBX's joints.
 # usage: blender_scene.sh MOTIONGEN DATA_DIR WORK_DIR
 set -euo pipefail
 motiongen=$1 data=$2 work=$3
@@ -45,4 +47,16 @@ for ext, scale in (("fbx", 100.0), ("glb", 1.0)):
         ok_all = ok_all and ok
 sys.exit(0 if ok_all else 1)
 PY
+done
+xia=$data/third-party/xia-neutral_01_000.bvh
+blender -b --factory-startup --python "$here/blender_export_scene.py" -- "$xia" "$work/xia.fbx" "$work/xia.glb" \
+  > "$work/xia.blender.log" 2>&1 || { cat "$work/xia.blender.log"; exit 1; }
+for f in fbx glb; do
+  "$motiongen" info "$work/xia.$f" --json | /usr/bin/python3 -c '
+import json, sys
+j = json.load(sys.stdin)
+# Blender writes the glTF key times at its scene rate, 120: the BVH says 120.0048
+ok = j["rig"] == "cmu-bvh" and j["frames"] == 327 and abs(j["fps"] - 120.0048) < 0.01
+print("ok  " if ok else "FAIL", "%s: rig %s, %d frames at %.4f fps (the BVH: cmu-bvh, 327 at 120.0048)" % (sys.argv[1], j["rig"], j["frames"], j["fps"]))
+sys.exit(0 if ok else 1)' "$f"
 done

@@ -23,7 +23,7 @@ namespace motiongen::scene {
 
 struct SceneOptions {
   int animation = 0;  // which of the file's animations
-  double fps = 0;     // sampling rate; 0: the spacing of the file's keys (rounded to a whole rate within 0.1 %)
+  double fps = 0;     // sampling rate; 0: one frame per key, at the keys' spacing (a whole rate within float rounding)
 };
 
 // Throws Error naming the file: unreadable, no animation, no joints, or a
