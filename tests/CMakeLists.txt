@@ -114,7 +114,7 @@ add_subdirectory(interop)
 if(TARGET motiongen_python_core)
   set(python_suites clip discriminator)
   if(TARGET motiongen_python_generator)
-    list(APPEND python_suites generator)
+    list(APPEND python_suites generator example)
   endif()
   foreach(suite IN LISTS python_suites)
     add_test(NAME python.${suite}
