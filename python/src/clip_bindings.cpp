@@ -86,24 +86,8 @@ py::array_t<double> rotations(const PyClip& c, const std::string& kind, const st
   }
   py::array_t<double> a(shape);
   double* d = a.mutable_data();
-  for (const Mat3& m : r) {
-    switch (form) {
-      case RotationForm::matrix:
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) *d++ = m.m[i][j];
-        break;
-      case RotationForm::quat:
-        for (double v : quat_from_matrix(m)) *d++ = v;
-        break;
-      case RotationForm::expmap:
-        for (double v : expmap_from_matrix(m)) *d++ = v;
-        break;
-      case RotationForm::sixd:
-        for (int j = 0; j < 2; ++j)
-          for (int i = 0; i < 3; ++i) *d++ = m.m[i][j];
-        break;
-    }
-  }
+  const int k = rotation_form_size(form);
+  for (const Mat3& m : r) rotation_values(m, form, d), d += k;
   return a;
 }
 

@@ -75,25 +75,9 @@ ClipArray clip_array(const Clip& clip, const ArraySettings& s) {
     a.shape.insert(a.shape.end(), {3, 3});
   else
     a.shape.push_back(static_cast<std::size_t>(rotation_form_size(s.rotation)));
-  a.values.reserve(r.size() * static_cast<std::size_t>(rotation_form_size(s.rotation)));
-  for (const Mat3& m : r) {
-    switch (s.rotation) {
-      case RotationForm::matrix:
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) a.values.push_back(m.m[i][j]);
-        break;
-      case RotationForm::quat:
-        for (double v : quat_from_matrix(m)) a.values.push_back(v);
-        break;
-      case RotationForm::expmap:
-        for (double v : expmap_from_matrix(m)) a.values.push_back(v);
-        break;
-      case RotationForm::sixd:
-        for (int j = 0; j < 2; ++j)
-          for (int i = 0; i < 3; ++i) a.values.push_back(m.m[i][j]);
-        break;
-    }
-  }
+  const std::size_t k = static_cast<std::size_t>(rotation_form_size(s.rotation));
+  a.values.resize(r.size() * k);
+  for (std::size_t i = 0; i < r.size(); ++i) rotation_values(r[i], s.rotation, a.values.data() + i * k);
   const std::vector<std::string> suffixes = rotation_suffixes(s.rotation);
   for (const Bone& b : sk.bones()) {
     a.names.push_back(b.name);

@@ -61,26 +61,31 @@ std::vector<float> joint_rotations(const Clip& clip, RotationSpace space, Rotati
   const std::vector<Mat3> rotations = joint_rotations(clip, space);
   const std::size_t k = static_cast<std::size_t>(rotation_form_size(form));
   std::vector<float> out(rotations.size() * k);
-  float* o = out.data();
-  for (const Mat3& r : rotations) {
-    switch (form) {
-      case RotationForm::matrix:
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) *o++ = static_cast<float>(r.m[i][j]);
-        break;
-      case RotationForm::quat:
-        for (double v : quat_from_matrix(r)) *o++ = static_cast<float>(v);
-        break;
-      case RotationForm::expmap:
-        for (double v : expmap_from_matrix(r)) *o++ = static_cast<float>(v);
-        break;
-      case RotationForm::sixd:
-        for (int j = 0; j < 2; ++j)
-          for (int i = 0; i < 3; ++i) *o++ = static_cast<float>(r.m[i][j]);
-        break;
-    }
+  double v[9];
+  for (std::size_t i = 0; i < rotations.size(); ++i) {
+    rotation_values(rotations[i], form, v);
+    for (std::size_t j = 0; j < k; ++j) out[i * k + j] = static_cast<float>(v[j]);
   }
   return out;
+}
+
+void rotation_values(const Mat3& r, RotationForm form, double* out) {
+  switch (form) {
+    case RotationForm::matrix:
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) *out++ = r.m[i][j];
+      break;
+    case RotationForm::quat:
+      for (double v : quat_from_matrix(r)) *out++ = v;
+      break;
+    case RotationForm::expmap:
+      for (double v : expmap_from_matrix(r)) *out++ = v;
+      break;
+    case RotationForm::sixd:
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 3; ++i) *out++ = r.m[i][j];
+      break;
+  }
 }
 
 std::array<double, 4> quat_from_matrix(const Mat3& r) {

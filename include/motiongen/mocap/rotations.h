@@ -39,6 +39,9 @@ std::vector<Mat3> joint_rotations(const Clip& clip, RotationSpace space);
 // frames * bones * rotation_form_size(form) values.
 std::vector<float> joint_rotations(const Clip& clip, RotationSpace space, RotationForm form);
 
+// The rotation_form_size(form) values of one rotation in that form, to `out`.
+void rotation_values(const Mat3& r, RotationForm form, double* out);
+
 std::array<double, 4> quat_from_matrix(const Mat3& r);  // w x y z, w >= 0
 Mat3 matrix_from_quat(const std::array<double, 4>& q);  // q need not be unit
 std::array<double, 3> expmap_from_matrix(const Mat3& r);
