@@ -189,6 +189,10 @@ foreach(crash generator reproduce reproduce_lock)
   math(EXPR crash_timeout "180 * ${MOTIONGEN_TIMEOUT_SCALE}")
   set_tests_properties(cli.crash_${crash} PROPERTIES LABELS "cli" TIMEOUT ${crash_timeout})
 endforeach()
+cli_test(data_index 0 "^wrote [^ ]*index\\.tsv \\(1 ASF, 11 AMC, 0 BVH. 0 skipped\\)$" EMPTY
+         -- ${MG} data index ${PROJECT_SOURCE_DIR}/tests/fixtures/clips -o ${FIX}/index.tsv)
+cli_test(data_index_not_a_folder 2 - "^motiongen: error: [^ ]*nowhere: not a folder$" --absent ${FIX}/none.tsv
+         -- ${MG} data index ${FIX}/nowhere -o ${FIX}/none.tsv)
 add_test(NAME cli.data_fetch_cmu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fetch_work)
 set_tests_properties(cli.data_fetch_cmu PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME cli.data_fetch_cmu_default
