@@ -18,7 +18,7 @@ Errors are motiongen.Error (a ValueError) with .file, .line, .column and
 first use; the rest does not.
 """
 
-from ._core import Clip, Discriminator, Error, Skeleton, __version__, concat, load, load_many, save
+from ._core import Clip, Discriminator, Error, Recognizer, Skeleton, __version__, concat, load, load_many, save
 
 __all__ = [
     "Bank",
@@ -27,6 +27,7 @@ __all__ = [
     "Error",
     "Generator",
     "Recognition",
+    "Recognizer",
     "RunResult",
     "Skeleton",
     "concat",
@@ -87,6 +88,16 @@ def _recognize(self, clip, rule="calibrated", threads=1):
 
 Discriminator._recognize_fields = Discriminator.recognize
 Discriminator.recognize = _recognize
+
+
+def _recognize_with_recognizer(self, clip):
+    """Recognises a clip (on the training skeleton, or of a mapped rig) and returns a
+    Recognition with the fields of `motiongen recognize --json`: method, scores, limit."""
+    return Recognition(self._recognize_fields(clip))
+
+
+Recognizer._recognize_fields = Recognizer.recognize
+Recognizer.recognize = _recognize_with_recognizer
 
 _GENERATOR = ("Generator", "Bank", "repair")
 

@@ -1,4 +1,5 @@
-// motiongen.Discriminator: load, train, save, recognize.
+// motiongen.Discriminator (load, train, save, recognize) and motiongen.Recognizer
+// (the files `discriminator train` chooses by inner cross-validation).
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
@@ -7,6 +8,7 @@
 #include "motiongen/discriminator/recognize_clip.h"
 #include "motiongen/discriminator/settings_json.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/recognition/recognizer.h"
 #include "motiongen/retarget/rig_clip.h"
 
 namespace motiongen::python {
@@ -105,6 +107,33 @@ void bind_discriminator(py::module_& m) {
         for (const std::string& st : model.styles) s += (s.empty() ? "" : ", ") + st;
         return "<motiongen.Discriminator styles: " + s + ">";
       });
+
+  using recognition::Recognizer;
+  py::class_<Recognizer, std::shared_ptr<Recognizer>>(
+      m, "Recognizer", "A recognizer file: the method `discriminator train` chose, with its per-style limits.")
+      .def_static(
+          "load",
+          [](const std::string& path, int threads) {
+            return std::make_shared<Recognizer>(recognition::load_recognizer(path, threads));
+          },
+          py::arg("path"), py::arg("threads") = 1, py::call_guard<py::gil_scoped_release>(),
+          "Reads a recognizer file (`motiongen discriminator train`'s default output).")
+      .def_property_readonly("styles", &Recognizer::styles)
+      .def_property_readonly("method", [](const Recognizer& r) { return r.method->spec().label(); })
+      .def(
+          "recognize",
+          [](const Recognizer& r, const PyClip& clip) {
+            std::string j;
+            {
+              py::gil_scoped_release release;
+              const retarget::RigClip input =
+                  retarget::for_model(clip.clip, clip.path.empty() ? "<clip>" : clip.path, r.skeleton);
+              j = recognition::recognition_json(r, recognition::recognize_rig_clip(r, input), input);
+            }
+            return py::module_::import("json").attr("loads")(j);
+          },
+          py::arg("clip"), "The fields of `motiongen recognize --json` as a dict (Python's Recognition wraps it).")
+      .def("__repr__", [](const Recognizer& r) { return "<motiongen.Recognizer " + r.method->spec().label() + ">"; });
 }
 
 }  // namespace motiongen::python

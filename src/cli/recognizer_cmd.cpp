@@ -13,8 +13,6 @@ namespace motiongen::cli {
 
 namespace {
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 void print_table(const recognition::Recognizer& r) {
   std::printf("%-3s %-64s %9s %9s %7s\n", "", "candidate", "right %", "accepted%", "seconds");
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
@@ -68,32 +66,10 @@ int show_recognizer(const std::string& path, bool json) {
 
 void print_recognition(const recognition::Recognizer& r, const std::string& file, const retarget::RigClip& input,
                        bool json) {
-  recognition::RecognizerResult res;
-  try {
-    res = r.recognize(input.model);
-  } catch (const Error& e) {
-    if (!e.file().empty()) throw;
-    throw Error(e.reason(), file);
-  }
+  const recognition::RecognizerResult res = recognition::recognize_rig_clip(r, input);
   const std::vector<std::string> hidden = input.hidden_bones();
   if (json) {
-    nlohmann::json j;
-    j["file"] = file;
-    j["style"] = res.accepted ? nlohmann::json(res.style) : nlohmann::json(nullptr);
-    j["accepted"] = res.accepted;
-    j["nearest_style"] = res.style;
-    j["method"] = r.method->spec().label();
-    nlohmann::json scores = nlohmann::json::object();
-    for (std::size_t i = 0; i < r.styles().size(); ++i) scores[r.styles()[i]] = number_or_null(res.scores.score[i]);
-    j["scores"] = scores;
-    j["score"] = number_or_null(res.scores.named());
-    j["limit"] = number_or_null(res.limit);
-    j["rig"] = input.retargeter ? nlohmann::json(input.map_name()) : nlohmann::json(nullptr);
-    j["unmapped_bones"] = input.unmapped_bones();
-    j["static_bones"] = input.static_bones;
-    j["frames_read"] = input.frames_read;
-    j["frames_dropped"] = input.frames_dropped;
-    std::cout << j.dump() << "\n";
+    std::cout << recognition::recognition_json(r, res, input) << "\n";
     return;
   }
   std::printf("%s: %s (%s; %s scores %.4f, limit %.4f)\n", file.c_str(),

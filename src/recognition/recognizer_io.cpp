@@ -118,4 +118,34 @@ Recognizer load_recognizer(const std::string& path, int threads) {
 
 bool is_recognizer_file(const std::string& path) { return has_magic(path, kKind); }
 
+RecognizerResult recognize_rig_clip(const Recognizer& recognizer, const retarget::RigClip& input) {
+  try {
+    return recognizer.recognize(input.model);
+  } catch (const Error& e) {
+    if (!e.file().empty()) throw;
+    throw Error(e.reason(), input.file);
+  }
+}
+
+std::string recognition_json(const Recognizer& r, const RecognizerResult& res, const retarget::RigClip& input) {
+  const auto number_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json j;
+  j["file"] = input.file;
+  j["style"] = res.accepted ? nlohmann::json(res.style) : nlohmann::json(nullptr);
+  j["accepted"] = res.accepted;
+  j["nearest_style"] = res.style;
+  j["method"] = r.method->spec().label();
+  nlohmann::json scores = nlohmann::json::object();
+  for (std::size_t i = 0; i < r.styles().size(); ++i) scores[r.styles()[i]] = number_or_null(res.scores.score[i]);
+  j["scores"] = scores;
+  j["score"] = number_or_null(res.scores.named());
+  j["limit"] = number_or_null(res.limit);
+  j["rig"] = input.retargeter ? nlohmann::json(input.map_name()) : nlohmann::json(nullptr);
+  j["unmapped_bones"] = input.unmapped_bones();
+  j["static_bones"] = input.static_bones;
+  j["frames_read"] = input.frames_read;
+  j["frames_dropped"] = input.frames_dropped;
+  return j.dump();
+}
+
 }  // namespace motiongen::recognition

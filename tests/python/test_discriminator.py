@@ -50,3 +50,15 @@ def test_a_model_that_is_not_one(tmp_path):
     with pytest.raises(motiongen.Error) as e:
         motiongen.Discriminator.load(str(bad))
     assert e.value.file == str(bad)
+
+
+def test_a_recognizer_file_equals_the_cli():
+    model = FIXTURES / "models" / "recog_v1_487a0bc.recog"
+    r = motiongen.Recognizer.load(str(model))
+    assert r.styles == list(STYLES)
+    for name in ("query_march.amc", "query_swing.amc"):
+        path = str(CLIPS / name)
+        (want,) = cli_json("recognize", model, path, "--json", "--asf", ASF)
+        got = r.recognize(motiongen.load(path, asf=ASF))
+        assert got.fields == want
+        assert got.method == want["method"] and got.nearest_style == want["nearest_style"]

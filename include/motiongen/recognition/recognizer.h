@@ -18,6 +18,7 @@
 #include "motiongen/recognition/limits.h"
 #include "motiongen/recognition/method.h"
 #include "motiongen/recognition/selection.h"
+#include "motiongen/retarget/rig_clip.h"
 
 namespace motiongen::recognition {
 
@@ -92,5 +93,15 @@ bool is_recognizer_file(const std::string& path);  // by its magic number
 // candidates, limits ({style: {limit, basis}}, null = accepts all),
 // target_false_reject, training_seconds.
 std::string recognizer_summary_json(const Recognizer& recognizer);
+
+// One clip as read for the recognizer (retarget::for_model onto its
+// skeleton): an Error without a file gets `input.file`.
+RecognizerResult recognize_rig_clip(const Recognizer& recognizer, const retarget::RigClip& input);
+// What `motiongen recognize --json` prints for it (one line): file, style
+// (null when not accepted), accepted, nearest_style, method, scores ({style:
+// score}, null where not finite), score, limit, rig, unmapped_bones,
+// static_bones, frames_read, frames_dropped.
+std::string recognition_json(const Recognizer& recognizer, const RecognizerResult& result,
+                             const retarget::RigClip& input);
 
 }  // namespace motiongen::recognition
