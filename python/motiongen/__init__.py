@@ -20,12 +20,11 @@ first use; the rest does not.
 
 from ._core import Clip, Discriminator, Error, Recognizer, Skeleton, __version__, concat, load, load_many, save
 
+# Generator, Bank and repair are left out: `import *` would load libtorch.
 __all__ = [
-    "Bank",
     "Clip",
     "Discriminator",
     "Error",
-    "Generator",
     "Recognition",
     "Recognizer",
     "RunResult",
@@ -33,7 +32,6 @@ __all__ = [
     "concat",
     "load",
     "load_many",
-    "repair",
     "run",
     "save",
 ]

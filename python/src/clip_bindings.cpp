@@ -48,7 +48,10 @@ std::vector<ClipPtr> load_many(const std::vector<std::string>& paths, int thread
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  try {
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  } catch (...) {  // no thread to start: the running ones finish the list with this one
+  }
   work();
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
@@ -92,10 +95,10 @@ py::array_t<double> rotations(const PyClip& c, const std::string& kind, const st
 }
 
 // Python slice bounds: negatives count from the end, clamped to the clip.
-int slice_bound(std::optional<int> v, int frames, int fallback) {
+int slice_bound(std::optional<long long> v, int frames, int fallback) {
   if (!v) return fallback;
-  int x = *v < 0 ? *v + frames : *v;
-  return std::clamp(x, 0, frames);
+  const long long x = *v < 0 ? *v + frames : *v;
+  return static_cast<int>(std::clamp<long long>(x, 0, frames));
 }
 
 ClipPtr from_values(const SkeletonPtr& skeleton, py::array_t<float, py::array::c_style | py::array::forcecast> values,
@@ -206,7 +209,7 @@ void bind_clip(py::module_& m) {
           py::arg("fps"), "the clip linearly resampled to `fps` (angles unwrapped first)")
       .def(
           "trim",
-          [](const PyClip& c, std::optional<int> start, std::optional<int> stop) {
+          [](const PyClip& c, std::optional<long long> start, std::optional<long long> stop) {
             const int n = c.clip.frames();
             const int a = slice_bound(start, n, 0), b = std::max(a, slice_bound(stop, n, n));
             return make_clip(frame_range(c.clip, a, b - a), c.path);

@@ -34,7 +34,8 @@ void parse_frames(const std::string& text, render::RenderSettings& s) {
     if (p.empty()) return fallback;
     char* end = nullptr;
     const long v = std::strtol(p.c_str(), &end, 10);
-    if (*end != '\0' || v < 1) throw Error("--frames takes A:B:STEP (frame numbers from 1), not '" + text + "'");
+    if (*end != '\0' || v < 1 || v > 1000000000)
+      throw Error("--frames takes A:B:STEP (frame numbers from 1), not '" + text + "'");
     return static_cast<int>(v);
   };
   if (parts.size() > 3) throw Error("--frames takes A:B:STEP, not '" + text + "'");
@@ -59,7 +60,7 @@ int run_render(const RenderArgs& a) {
   for (const std::string& f : a.clips) clips.push_back(load_motion(f, opt));
   std::vector<render::LabeledClip> labeled;
   for (std::size_t i = 0; i < clips.size(); ++i)
-    labeled.push_back({std::filesystem::path(a.clips[i]).filename().string(), &clips[i]});
+    labeled.push_back({std::filesystem::path(a.clips[i]).filename().string(), &clips[i], a.clips[i]});
   const std::string bytes = ext == "png" ? render::render_png(labeled, s) : render::render_gif(labeled, s);
   write_file_atomic(a.out, bytes);
   const std::vector<int> drawn = render::frames_drawn(s, clips.front().frames(), clips.front().fps(), ext == "gif");

@@ -97,9 +97,10 @@ IndexReport index_folder(const IndexSettings& s, const std::function<void(int, i
     if (ext != "asf" && ext != "amc" && ext != "bvh") continue;
     const std::string rel = fs::relative(entry.path(), s.dir).generic_string();
     files.push_back(rel);
-    if (ext == "asf") asf_by_stem.emplace(entry.path().stem().string(), rel);
   }
   std::sort(files.begin(), files.end());
+  for (const std::string& rel : files)  // in path order, so the same tree gives the same choices everywhere
+    if (extension_of(rel) == "asf") asf_by_stem.emplace(fs::path(rel).stem().string(), rel);
   std::vector<std::string> asf_paths;
   for (const auto& [stem, path] : asf_by_stem) asf_paths.push_back(path);
   std::sort(asf_paths.begin(), asf_paths.end());
@@ -165,6 +166,8 @@ IndexReport index_folder(const IndexSettings& s, const std::function<void(int, i
         }
       } catch (const Error& e) {
         r.error = (e.file().empty() ? full + ": " : "") + e.what();
+      } catch (const std::exception& e) {
+        r.error = full + ": " + e.what();
       }
       const int d = ++done;
       if (progress) {
@@ -174,7 +177,10 @@ IndexReport index_folder(const IndexSettings& s, const std::function<void(int, i
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(s.threads, std::max(total, 1)); ++t) pool.emplace_back(work);
+  try {
+    for (int t = 1; t < std::min(s.threads, std::max(total, 1)); ++t) pool.emplace_back(work);
+  } catch (...) {  // no thread to start: the running ones finish the list with this one
+  }
   work();
   for (std::thread& t : pool) t.join();
 

@@ -55,6 +55,7 @@ struct Projected {
   std::vector<int> frames;
   double scale = 1;  // pixels per unit
   double ground = 0;
+  double center = 0;  // the middle of the body's horizontal extent (where a fixed view box is centred)
 };
 
 // Screen coordinates of a point: u to the right, v up.
@@ -98,6 +99,7 @@ void fit(Projected& pr, const RenderSettings& s) {
   const double span = std::max({umax - umin, vmax - vmin, 1e-9});
   pr.scale = 0.85 * (s.cell - kLabel) / span;
   pr.ground = vmin;
+  pr.center = (umin + umax) / 2;
 }
 
 void draw(gdImage* im, const Projected& pr, int frame, const RenderSettings& s, int x0, int y0, int color,
@@ -109,7 +111,7 @@ void draw(gdImage* im, const Projected& pr, int frame, const RenderSettings& s, 
   const auto at = [&](int k, int& px, int& py) {
     double u = 0, v = 0;
     project(s.view, pr.p.at(frame, k), u, v);
-    px = static_cast<int>(std::lround(cx + (u - (s.follow_root ? ru : 0)) * pr.scale));
+    px = static_cast<int>(std::lround(cx + (u - (s.follow_root ? ru : pr.center)) * pr.scale));
     py = static_cast<int>(std::lround(base - (v - pr.ground) * pr.scale));
   };
   if (s.view != View::top)
@@ -134,14 +136,21 @@ void label(gdImage* im, int x, int y, const std::string& text, int color) {
 std::vector<Projected> prepare(const std::vector<LabeledClip>& clips, const RenderSettings& s, bool gif) {
   if (clips.empty()) throw Error("nothing to render");
   std::vector<Projected> out;
-  for (const LabeledClip& c : clips) {
+  for (std::size_t k = 0; k < clips.size(); ++k) {
+    const LabeledClip& c = clips[k];
     Projected pr;
     try {
       pr.p = forward_kinematics(*c.clip);
-      pr.frames = frames_drawn(s, c.clip->frames(), c.clip->fps(), gif);
+      RenderSettings own = s;
+      if (gif && k > 0) {  // the first clip sets the frames; a shorter one holds its last
+        const int last = c.clip->frames() - 1;
+        own.first = std::min(own.first, last);
+        own.last = std::min(own.last < 0 ? last : own.last, last);
+      }
+      pr.frames = frames_drawn(own, c.clip->frames(), c.clip->fps(), gif);
     } catch (const Error& e) {
       if (!e.file().empty()) throw;
-      throw Error(e.reason(), c.label);
+      throw Error(e.reason(), c.source.empty() ? c.label : c.source);
     }
     fit(pr, s);
     out.push_back(std::move(pr));

@@ -55,11 +55,11 @@ Affine from_trs(const aiVector3D& t, const aiQuaternion& q, const aiVector3D& s)
   return from_ai(m);
 }
 
+// The last key at or before t (the first when t comes before them all).
 template <class Key>
 std::size_t key_before(const Key* keys, unsigned n, double t) {
-  std::size_t i = 0;
-  while (i + 1 < n && keys[i + 1].mTime <= t) ++i;
-  return i;
+  const Key* after = std::upper_bound(keys, keys + n, t, [](double time, const Key& k) { return time < k.mTime; });
+  return after == keys ? 0 : static_cast<std::size_t>(after - keys - 1);
 }
 
 aiVector3D lerp_keys(const aiVectorKey* keys, unsigned n, double t, const aiVector3D& fallback) {
@@ -203,18 +203,24 @@ Clip load_scene(const std::string& path, const SceneOptions& options) {
 
   // Frame times: from the first key to the last, at the keys' rate.
   const double tps = sc.anim->mTicksPerSecond > 0 ? sc.anim->mTicksPerSecond : 25.0;
+  // Every kind of key counts; the spacing is the densest channel's mean spacing
+  // (first to last key over the gaps: float rounding of single times averages out).
   double t0 = std::numeric_limits<double>::infinity(), t1 = -t0, spacing = 0;
-  for (const auto& [node, ch] : sc.channel) {
-    if (ch->mNumRotationKeys == 0) continue;
-    t0 = std::min(t0, ch->mRotationKeys[0].mTime);
-    t1 = std::max(t1, ch->mRotationKeys[ch->mNumRotationKeys - 1].mTime);
-    if (ch->mNumRotationKeys > 1) {
-      std::vector<double> d;
-      for (unsigned i = 1; i < ch->mNumRotationKeys; ++i)
-        d.push_back(ch->mRotationKeys[i].mTime - ch->mRotationKeys[i - 1].mTime);
-      std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
-      spacing = std::max(spacing, d[d.size() / 2]);
+  const auto span = [&](double first, double last, unsigned n) {
+    t0 = std::min(t0, first);
+    t1 = std::max(t1, last);
+    if (n > 1 && last > first) {
+      const double mean = (last - first) / (n - 1);
+      spacing = spacing > 0 ? std::min(spacing, mean) : mean;
     }
+  };
+  for (const auto& [node, ch] : sc.channel) {
+    if (ch->mNumRotationKeys)
+      span(ch->mRotationKeys[0].mTime, ch->mRotationKeys[ch->mNumRotationKeys - 1].mTime, ch->mNumRotationKeys);
+    if (ch->mNumPositionKeys)
+      span(ch->mPositionKeys[0].mTime, ch->mPositionKeys[ch->mNumPositionKeys - 1].mTime, ch->mNumPositionKeys);
+    if (ch->mNumScalingKeys)
+      span(ch->mScalingKeys[0].mTime, ch->mScalingKeys[ch->mNumScalingKeys - 1].mTime, ch->mNumScalingKeys);
   }
   if (!std::isfinite(t0)) t0 = t1 = 0;
   // Without a rate given, the frames are the keys (sampled at their spacing);
@@ -224,7 +230,7 @@ Clip load_scene(const std::string& path, const SceneOptions& options) {
   if (fps <= 0 && spacing > 0) {
     step = spacing;
     fps = tps / spacing;
-    if (std::abs(fps - std::round(fps)) < 1e-5 * fps) fps = std::round(fps), step = tps / fps;  // exact key times
+    if (std::abs(fps - std::round(fps)) < 1e-4 * fps) fps = std::round(fps), step = tps / fps;  // exact key times
     frames = 1 + static_cast<int>(std::lround((t1 - t0) / step));
   } else {
     if (fps <= 0) fps = 30;  // a single key: one frame
@@ -277,10 +283,15 @@ Clip load_scene(const std::string& path, const SceneOptions& options) {
   std::vector<std::array<double, 3>> near(static_cast<std::size_t>(nj), std::array<double, 3>{0, 0, 0});
   std::vector<Mat3> relative(static_cast<std::size_t>(nj));
   std::vector<Vec3> position(static_cast<std::size_t>(nj));
+  std::vector<Affine> world(static_cast<std::size_t>(nj));
   for (int f = 0; f < frames; ++f) {
     const double t = t0 + f * step;
-    for (int j = 0; j < nj; ++j) {
-      const Affine w = sc.world(order[static_cast<std::size_t>(j)], t, true);
+    for (int j = 0; j < nj; ++j) {  // parents first: one local transform per joint
+      const aiNode* node = order[static_cast<std::size_t>(j)];
+      const int pj = parent[static_cast<std::size_t>(j)];
+      world[static_cast<std::size_t>(j)] =
+          pj < 0 ? sc.world(node, t, true) : world[static_cast<std::size_t>(pj)] * sc.local(node, t, true);
+      const Affine& w = world[static_cast<std::size_t>(j)];
       const Mat3 r = rotation_of(w.m, order[static_cast<std::size_t>(j)]->mName.C_Str(), path);
       relative[static_cast<std::size_t>(j)] = r * rest_rot[static_cast<std::size_t>(j)].transposed();
       position[static_cast<std::size_t>(j)] = w.t;

@@ -6,7 +6,8 @@
 // parent, named as the joint; a skin over all of them with inverse bind
 // matrices of the rest pose (every rotation zero); no mesh. The animation
 // holds one rotation channel per joint that rotates (unit quaternions x y z w,
-// the joint's local rotation R) and a translation channel for the root, keyed
+// the joint's local rotation R) and a translation channel per joint with
+// position channels (the root), keyed
 // at every frame time f / fps with LINEAR interpolation. Lengths stay in the
 // skeleton's units (glTF reads them as metres).
 #pragma once

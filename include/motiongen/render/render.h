@@ -29,6 +29,7 @@ struct RenderSettings {
 struct LabeledClip {
   std::string label;  // drawn above the clip's drawings
   const Clip* clip = nullptr;
+  std::string source;  // the file, for errors ("" : the label)
 };
 
 // The frame numbers the settings give for a clip of `frames` frames at `fps`
