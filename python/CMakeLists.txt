@@ -15,7 +15,7 @@ endforeach()
 
 pybind11_add_module(motiongen_python_core NO_EXTRAS src/core_module.cpp src/clip_bindings.cpp src/discriminator_bindings.cpp
                     src/errors.cpp)
-target_link_libraries(motiongen_python_core PRIVATE motiongen_recognition motiongen_scene nlohmann_json::nlohmann_json)
+target_link_libraries(motiongen_python_core PRIVATE motiongen_recognition motiongen_scene motiongen_gltf motiongen_render nlohmann_json::nlohmann_json)
 target_include_directories(motiongen_python_core PRIVATE ${PROJECT_BINARY_DIR}/generated)
 set(python_modules motiongen_python_core)
 set_target_properties(motiongen_python_core PROPERTIES OUTPUT_NAME _core)

@@ -18,7 +18,7 @@ Errors are motiongen.Error (a ValueError) with .file, .line, .column and
 first use; the rest does not.
 """
 
-from ._core import Clip, Discriminator, Error, Recognizer, Skeleton, __version__, concat, load, load_many, save
+from ._core import Clip, Discriminator, Error, Recognizer, Skeleton, __version__, concat, load, load_many, render, save
 
 # Generator, Bank and repair are left out: `import *` would load libtorch.
 __all__ = [
@@ -32,6 +32,7 @@ __all__ = [
     "concat",
     "load",
     "load_many",
+    "render",
     "run",
     "save",
 ]

@@ -70,6 +70,15 @@ def load_many(
 ) -> list[Clip]: ...
 def save(clip: Clip, path: str, asf: bool = True) -> list[str]: ...
 def concat(clips: Sequence[Clip]) -> Clip: ...
+def render(
+    clips: Sequence[Clip],
+    path: str,
+    frames: Optional[Sequence[int]] = None,
+    view: str = "front",
+    cell: int = 240,
+    fixed: bool = False,
+    labels: Optional[Sequence[str]] = None,
+) -> None: ...
 
 class Recognition:
     fields: dict[str, Any]

@@ -3,15 +3,19 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 
 #include "bindings.h"
+#include "motiongen/gltf/gltf.h"
 #include "motiongen/mocap/convert.h"
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/fk.h"
+#include "motiongen/mocap/io.h"
 #include "motiongen/mocap/motion_file.h"
 #include "motiongen/mocap/rotations.h"
+#include "motiongen/render/render.h"
 
 namespace motiongen::python {
 namespace {
@@ -239,13 +243,55 @@ void bind_clip(py::module_& m) {
   m.def(
       "save",
       [](const PyClip& c, const std::string& path, bool asf) {
+        const std::string ext = extension_of(path);
+        if (ext == "glb" || ext == "gltf") {
+          gltf::GltfSettings settings;
+          settings.binary = ext == "glb";
+          write_file_atomic(path, gltf::write_gltf(c.clip, settings));
+          return std::vector<std::string>{path};
+        }
         SaveOptions options;
         options.asf = asf;
         return save_motion(c.clip, path, options);
       },
       py::arg("clip"), py::arg("path"), py::arg("asf") = true, py::call_guard<py::gil_scoped_release>(),
-      "Writes .amc (and, with asf=True or from a BVH, its .asf beside it) or .bvh, converting between the "
-      "conventions; every file or none. Returns the paths written.");
+      "Writes .amc (and, with asf=True or from a BVH, its .asf beside it), .bvh, or glTF 2.0 (.glb, .gltf: "
+      "what `motiongen convert` writes), converting between the conventions; every file or none. Returns the "
+      "paths written.");
+  m.def(
+      "render",
+      [](const std::vector<ClipPtr>& clips, const std::string& path, const std::optional<std::vector<int>>& frames,
+         const std::string& view, int cell, bool fixed, const std::optional<std::vector<std::string>>& labels) {
+        const std::string ext = extension_of(path);
+        if (ext != "png" && ext != "gif") throw Error("output must end in .png or .gif, not '." + ext + "'", path);
+        render::RenderSettings s;
+        if (frames) {  // (first, last[, step]), 0-based, last inclusive
+          if (frames->size() < 2 || frames->size() > 3)
+            throw Error("frames takes (first, last) or (first, last, step)");
+          s.first = (*frames)[0];
+          s.last = (*frames)[1];
+          if (frames->size() == 3) s.step = (*frames)[2];
+        }
+        s.view = render::view_from_name(view);
+        s.cell = cell;
+        s.follow_root = !fixed;
+        if (labels && labels->size() != clips.size()) throw Error("render: one label per clip");
+        std::vector<render::LabeledClip> drawn;
+        for (std::size_t i = 0; i < clips.size(); ++i) {
+          const std::string& p = clips[i]->path;
+          const std::string label = labels      ? (*labels)[i]
+                                    : p.empty() ? "clip " + std::to_string(i + 1)
+                                                : std::filesystem::path(p).filename().string();
+          drawn.push_back({label, &clips[i]->clip, p});
+        }
+        py::gil_scoped_release release;
+        write_file_atomic(path, ext == "png" ? render::render_png(drawn, s) : render::render_gif(drawn, s));
+      },
+      py::arg("clips"), py::arg("path"), py::arg("frames") = py::none(), py::arg("view") = "front",
+      py::arg("cell") = 240, py::arg("fixed") = false, py::arg("labels") = py::none(),
+      "Draws the clips' skeletons side by side, as `motiongen render` does: a filmstrip .png (8 frames evenly "
+      "spread, or frames=(first, last, step), 0-based and inclusive) or an animated .gif; view 'front', 'side' "
+      "or 'top'; cell pixels per drawing; fixed: one view box instead of following the root.");
   m.def(
       "concat",
       [](const std::vector<ClipPtr>& clips) {

@@ -181,3 +181,18 @@ def test_help_reads_well():
     doc = motiongen.load.__doc__
     assert "motiongen.Error" in doc and "asf" in doc
     assert "view" in motiongen.Clip.values.__doc__
+
+
+def test_save_gltf_and_render_equal_the_cli(walk, tmp_path):
+    motiongen.save(walk, str(tmp_path / "py.glb"))
+    cli("convert", walk.path, tmp_path / "cli.glb")
+    assert (tmp_path / "py.glb").read_bytes() == (tmp_path / "cli.glb").read_bytes()
+    motiongen.render([walk, walk.mirror()], str(tmp_path / "py.png"), frames=(0, 39, 10), cell=64)
+    cli("render", walk.path, walk.path, "-o", tmp_path / "cli.png", "--frames", "1:40:10", "--cell", 64)
+    png = (tmp_path / "py.png").read_bytes()
+    assert png[1:4] == b"PNG" and len(png) > 500
+    motiongen.render([walk], str(tmp_path / "py.gif"), frames=(0, 39, 10), cell=64, labels=["walk"])
+    assert (tmp_path / "py.gif").read_bytes()[:6] == b"GIF89a"
+    with pytest.raises(motiongen.Error, match="not all in the clip"):
+        motiongen.render([walk], str(tmp_path / "far.png"), frames=(300, 400))
+    assert not (tmp_path / "far.png").exists()
