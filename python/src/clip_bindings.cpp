@@ -244,6 +244,8 @@ void bind_clip(py::module_& m) {
       "save",
       [](const PyClip& c, const std::string& path, bool asf) {
         const std::string ext = extension_of(path);
+        if (ext != "amc" && ext != "bvh" && ext != "glb" && ext != "gltf")
+          throw Error("output must end in .amc, .bvh, .glb or .gltf, not '." + ext + "'", path);
         if (ext == "glb" || ext == "gltf") {
           gltf::GltfSettings settings;
           settings.binary = ext == "glb";

@@ -53,7 +53,7 @@ void add_convert(CLI::App& app, Registry& registry) {
   auto args = std::make_shared<ConvertArgs>();
   CLI::App* sub =
       app.add_subcommand("convert", "Convert between AMC and BVH, or to glTF (by extension), optionally resampling");
-  sub->add_option("IN", args->in, "input .amc or .bvh")->required();
+  sub->add_option("IN", args->in, "input .amc or .bvh (or .fbx, .glb, .gltf, .dae)")->required();
   sub->add_option("OUT", args->out, "output .amc, .bvh, .glb or .gltf (BVH -> AMC also writes OUT.asf)")->required();
   sub->add_option("--asf", args->asf, "skeleton for an AMC input (default: found beside it or via MANIFEST.tsv)");
   sub->add_option("--fps", args->fps, "resample to this frame rate")->check(CLI::PositiveNumber);

@@ -39,7 +39,7 @@ for ext, scale in (("fbx", 100.0), ("glb", 1.0)):
         (len(meta["names"]) == len(joints), f"{ext}: {len(meta['names'])} joints read for {len(joints)}"),
         (not missing, f"{ext}: {len(missing)} joints missing by name"),
         (len(theirs) == len(ours), f"{ext}: {len(theirs)} frames read for {len(ours)}"),
-        (meta["fps"] == json.load(open(base + ".bvh.json"))["fps"], f"{ext}: sampled at {meta['fps']} fps"),
+        (abs(meta["fps"] - json.load(open(base + ".bvh.json"))["fps"]) < 1e-6, f"{ext}: sampled at {meta['fps']} fps"),
         (worst < 1e-3, f"{ext}: joint positions agree within {worst:.2e} units (limit 1e-3)"),
     ]
     for ok, what in checks:
@@ -55,7 +55,8 @@ for f in fbx glb; do
   "$motiongen" info "$work/xia.$f" --json | /usr/bin/python3 -c '
 import json, sys
 j = json.load(sys.stdin)
-# Blender writes the glTF key times at its scene rate, 120: the BVH says 120.0048
+# The BVH says 120.0048 fps; the FBX keys come at that rate and read as 120 (a whole rate within 1e-4),
+# the glTF keys at the Blender scene rate, 120
 ok = j["rig"] == "cmu-bvh" and j["frames"] == 327 and abs(j["fps"] - 120.0048) < 0.01
 print("ok  " if ok else "FAIL", "%s: rig %s, %d frames at %.4f fps (the BVH: cmu-bvh, 327 at 120.0048)" % (sys.argv[1], j["rig"], j["frames"], j["fps"]))
 sys.exit(0 if ok else 1)' "$f"
