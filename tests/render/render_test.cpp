@@ -31,7 +31,7 @@ TEST(Render, PngFilmstrip) {
   const Clip a = small_clip(20), b = small_clip(12);
   RenderSettings s;
   s.cell = 100;
-  const std::string png = render_png({{"a", &a}, {"b", &b}}, s);
+  const std::string png = render_png({{"a", &a, ""}, {"b", &b, ""}}, s);
   ASSERT_EQ(png.compare(1, 3, "PNG"), 0);
   gdImagePtr im = gdImageCreateFromPngPtr(static_cast<int>(png.size()), const_cast<char*>(png.data()));
   ASSERT_NE(im, nullptr);
@@ -50,7 +50,7 @@ TEST(Render, AnimatedGif) {
   RenderSettings s;
   s.cell = 64;
   s.step = 5;
-  const std::string gif = render_gif({{"a", &a}, {"a again", &a}}, s);
+  const std::string gif = render_gif({{"a", &a, ""}, {"a again", &a, ""}}, s);
   ASSERT_EQ(gif.compare(0, 6, "GIF89a"), 0);
   // One image descriptor (0x2c after a graphic control extension) per frame drawn.
   int frames = 0;
