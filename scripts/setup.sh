@@ -8,7 +8,7 @@ packages=(
   # libraries
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   libcpp-httplib-dev libssl-dev libtbb-dev libsvm-dev libeigen3-dev libtorch-dev libopenblas0-openmp
-  libtinygltf-dev libgd-dev libassimp-dev
+  libtinygltf-dev libgd-dev libassimp-dev libgloo-dev
   # the Python package (built for /usr/bin/python3; numpy is its interface), its tests and example
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   # fuzzing (libFuzzer), sanitizers (TSan with libomp)

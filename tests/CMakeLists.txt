@@ -61,6 +61,10 @@ set_tests_properties(dtw.Avx2Path PROPERTIES LABELS "unit" ENVIRONMENT "MOTIONGE
 motiongen_tests(discriminator LIBS motiongen_discriminator)
 if(MOTIONGEN_WITH_GENERATOR)
   motiongen_tests(generator LIBS motiongen_generator TIMEOUT 120)
+  if(MOTIONGEN_BUILD_CLI)  # the data-parallel tests run the executable's ranks
+    target_compile_definitions(generator_tests PRIVATE MOTIONGEN_CLI="$<TARGET_FILE:motiongen>")
+    add_dependencies(generator_tests motiongen motiongen_torch_commands)
+  endif()
 endif()
 motiongen_tests(data LIBS motiongen_data PkgConfig::HTTPLIB)
 # eval/: the torch-free protocols in one binary, the generator's in another.

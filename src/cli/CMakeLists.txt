@@ -15,7 +15,7 @@ if(MOTIONGEN_WITH_GENERATOR)
 endif()
 
 add_executable(motiongen
-  main.cpp info.cpp convert.cpp export_cmd.cpp render_cmd.cpp retarget_cmd.cpp discriminator_cmd.cpp eval_cmd.cpp generator_cmd.cpp torch_module.cpp data_cmd.cpp
+  main.cpp info.cpp convert.cpp export_cmd.cpp render_cmd.cpp retarget_cmd.cpp discriminator_cmd.cpp eval_cmd.cpp generator_cmd.cpp torch_module.cpp data_cmd.cpp launch_cmd.cpp
   view_cmd.cpp reproduce_cmd.cpp recognizer_cmd.cpp output.cpp)
 target_link_libraries(motiongen PRIVATE motiongen_reproduce motiongen_recognition motiongen_retarget motiongen_generator_file
                                         motiongen_gltf motiongen_render motiongen_scene)

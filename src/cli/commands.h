@@ -28,5 +28,6 @@ void add_generator(CLI::App& app, Registry& registry);
 void add_data(CLI::App& app, Registry& registry);
 void add_view(CLI::App& app, Registry& registry);
 void add_reproduce(CLI::App& app, Registry& registry);
+void add_launch(CLI::App& app, Registry& registry);
 
 }  // namespace motiongen::cli

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/distributed_args.h"
 #include "cli/discriminator_options.h"
 #include "cli/experiment_args.h"
 #include "cli/torch_args.h"
@@ -246,6 +247,7 @@ void add_eval(CLI::App& app, Registry& registry) {
   cm->add_flag("--no-model", b->no_model, "zero-velocity and the LTD row only (no torch, no training)")
       ->excludes(select);
   cm->add_flag("--log", b->log, "one line per training epoch on stderr");
+  add_distributed_options(cm, &b->distributed);
   cm->add_flag("--json", b->json, "one JSON object");
   registry.commands.emplace_back(
       cm, [b] { return b->no_model ? run_benchmark_zero_velocity(*b) : run_torch_command("benchmark_cmu_mocap", *b); });

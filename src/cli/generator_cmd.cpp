@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/distributed_args.h"
 #include "cli/rig_args.h"
 #include "cli/torch_args.h"
 
@@ -96,7 +97,10 @@ void add_generator(CLI::App& app, Registry& registry) {
       ->check(CLI::PositiveNumber);
   train->add_option("--max-minutes", t->max_minutes,
                     "time budget, checked after every batch (the epoch it cuts short is validated and counts)");
-  train->add_option("--resume", t->resume, "continue from a checkpoint (OUT.ckpt is written after every epoch)");
+  train->add_option("--resume", t->resume,
+                    "continue from a checkpoint (OUT.ckpt is written after every epoch; in a data-parallel run, by "
+                    "rank 0, which gives it to the others)");
+  add_distributed_options(train, &t->distributed);
   registry.commands.emplace_back(train, [t] { return run_torch_command("generator_train", *t); });
 
   auto gen = std::make_shared<GenerateArgs>();

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   motiongen::cli::add_data(app, registry);
   motiongen::cli::add_view(app, registry);
   motiongen::cli::add_reproduce(app, registry);
+  motiongen::cli::add_launch(app, registry);
   for (CLI::App* sub : app.get_subcommands({}))
     sub->set_version_flag("--version", std::string("motiongen ") + MOTIONGEN_VERSION);
   if (argc > 1 && argv[1][0] != '-') {

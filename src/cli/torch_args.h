@@ -16,6 +16,22 @@
 
 namespace motiongen::cli {
 
+// Data-parallel training (generator::Distributed): one process per rank.
+struct DistributedArgs {
+  int world_size = 1, rank = 0;
+  std::string rendezvous, interface;
+  double timeout = generator::Distributed{}.timeout_seconds;
+  generator::Distributed settings() const {
+    generator::Distributed d;
+    d.world_size = world_size;
+    d.rank = rank;
+    d.rendezvous = rendezvous;
+    d.interface = interface;
+    d.timeout_seconds = timeout;
+    return d;
+  }
+};
+
 // Defaults: the residual preset's (Settings{}); sentinels where the arch's
 // preset decides.
 struct TrainArgs {
@@ -35,6 +51,7 @@ struct TrainArgs {
   double heading_seconds = 0;  // 0: the default
   double ema = -1;             // -1: the default
   std::string loss;            // "" : the default
+  DistributedArgs distributed;
 };
 
 struct GenerateArgs {
@@ -80,6 +97,7 @@ struct CmuBenchmarkArgs {
   double candidate_minutes = eval::BenchmarkSelectionSettings{}.candidate_minutes;
   int val_stride = eval::BenchmarkSelectionSettings{}.window_stride;
   std::string curve;  // --curve: minutes of the learning curve's snapshots ("" : none)
+  DistributedArgs distributed;
 };
 
 // `motiongen run`: recognise, then continue in the recognised style.
@@ -91,18 +109,19 @@ struct RunArgs {
   ClipArgs input;  // rig and frame-rate options of the clip
 };
 
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DistributedArgs, world_size, rank, rendezvous, interface, timeout)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out, style, rule, frames, json, rule_given,
                                    input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume,
                                    layers, hidden, window, epochs, batch, threads, dropout, lr, weight_decay,
                                    max_minutes, seed, rollout, rate_step, relative_mean, clip_grad, root_frame, tempo,
-                                   mirror, heading_seconds, ema, loss)
+                                   mirror, heading_seconds, ema, loss, distributed)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames, json, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, window,
                                    epochs, batch, window_stride, max_train_files, dropout, lr, max_minutes, json,
                                    no_model, log, norm, zero_init, velocity_inputs, no_clamp, clamp_margin, select,
-                                   candidate_minutes, val_stride, loss, curve)
+                                   candidate_minutes, val_stride, loss, curve, distributed)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, database, horizons, seed_frames, json)
 
 // Runs a torch command ("generator_train", "generate", "repair",

@@ -40,6 +40,7 @@ eval::BenchmarkModelSettings benchmark_settings(const CmuBenchmarkArgs& a) {
   settings.velocity_inputs = a.velocity_inputs;
   settings.max_train_files = a.max_train_files;
   settings.clamp_margin = a.no_clamp ? std::numeric_limits<double>::infinity() : a.clamp_margin;
+  s.distributed = a.distributed.settings();
   return settings;
 }
 
@@ -126,6 +127,11 @@ generator::Model train_model(const CmuBenchmarkArgs& a, eval::BenchmarkModelSett
   info["best_val_loss"] = best.val_loss;
   info["train_seconds"] = rep.epochs.back().seconds;
   info["stopped_by_budget"] = rep.stopped_by_budget;
+  info["world_size"] = rep.world_size;
+  info["global_batch"] = rep.global_batch;
+  info["steps"] = rep.steps;
+  info["step_seconds"] = rep.step_seconds;
+  info["allreduce_seconds"] = rep.allreduce_seconds;
   return model;
 }
 
@@ -182,6 +188,9 @@ int run_learning_curve(const CmuBenchmarkArgs& a) {
 }
 
 int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
+  const bool spread = a.distributed.world_size > 1;
+  if (spread && (a.select || !a.curve.empty() || !a.model.empty()))
+    throw Error("--world-size above 1 trains the benchmark model itself: not with --select, --curve or --model");
   if (!a.curve.empty()) return run_learning_curve(a);
   eval::check_test_split(a.data);
   eval::BenchmarkSelection selection;
@@ -200,7 +209,12 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
     info["file"] = path;
     info["trained_in_this_run"] = false;
   } else {
-    model = train_model(a, settings, saved, info);
+    model = train_model(a, settings, a.distributed.rank == 0 ? saved : "", info);
+  }
+  if (a.distributed.rank != 0) {  // rank 0 scores and writes
+    std::printf("rank %d of %d: trained in step with rank 0 (which scores the model and writes it)\n",
+                a.distributed.rank, a.distributed.world_size);
+    return 0;
   }
   describe_model(model, info);
   const std::vector<eval::BenchmarkChannel> channels = eval::channels_of(model, a.model.empty() ? saved : a.model);

@@ -45,6 +45,7 @@ generator::Settings train_settings(const TrainArgs& a) {
     for (const std::string& t : split_list(a.tempo)) s.tempo.push_back(parse_number(t, "--tempo"));
   }
   s.checkpoint = a.out + ".ckpt";
+  s.distributed = a.distributed.settings();
   return s;
 }
 
@@ -79,13 +80,22 @@ int run_generator_train(const TrainArgs& a) {
   const generator::Settings s = train_settings(a);
   generator::keep_training_buffers_resident();
   generator::TrainReport rep;
-  const bool tty = stderr_is_terminal();
+  const bool lead = s.distributed.rank == 0;  // of a data-parallel run: the one that writes
+  const bool tty = lead && stderr_is_terminal();
   const generator::Model model = generator::train(
       clips, a.style, s, &rep,
       [tty](const generator::EpochReport& e, int total) {
         if (tty) show_progress(e, total);
       },
       a.resume);
+  const double steps_per_second = rep.step_seconds > 0 ? static_cast<double>(rep.steps) / rep.step_seconds : 0;
+  if (!lead) {
+    std::printf("rank %d of %d: %ld steps in step with rank 0, %.2f steps/s, all-reduce %.0f%% of step time (rank 0 "
+                "writes the model)\n",
+                s.distributed.rank, rep.world_size, rep.steps, steps_per_second,
+                rep.step_seconds > 0 ? 100 * rep.allreduce_seconds / rep.step_seconds : 0.0);
+    return 0;
+  }
   model.save(a.out);
   std::string val;
   for (const std::string& v : rep.val_clips) val += (val.empty() ? ": " : ", ") + v;
@@ -109,6 +119,12 @@ int run_generator_train(const TrainArgs& a) {
   }
   std::printf("best epoch %d of %zu: train loss %.6f, validation loss %.6f%s\n", rep.best_epoch, rep.epochs.size(),
               best.train_loss, best.val_loss, budget.c_str());
+  std::printf("steps %ld, %.2f steps/s, global batch %d", rep.steps, steps_per_second, rep.global_batch);
+  if (rep.world_size > 1)
+    std::printf(" (%d ranks x %d), all-reduce %.1f%% of step time (%.2f ms per step)", rep.world_size, s.batch,
+                rep.step_seconds > 0 ? 100 * rep.allreduce_seconds / rep.step_seconds : 0.0,
+                rep.steps > 0 ? 1000 * rep.allreduce_seconds / static_cast<double>(rep.steps) : 0.0);
+  std::printf("\n");
   std::printf("wrote %s (checkpoint of the last epoch: %s)\n", a.out.c_str(), s.checkpoint.c_str());
   return 0;
 }

@@ -122,4 +122,13 @@ Model Model::from_parameters(const Settings& settings, const std::vector<std::st
   return model;
 }
 
+std::vector<std::pair<std::string, std::vector<float>>> Model::parameters() const {
+  std::vector<std::pair<std::string, std::vector<float>>> out;
+  for (const auto& item : impl_->net->named_parameters()) {
+    const torch::Tensor t = item.value().detach().contiguous();
+    out.emplace_back(item.key(), std::vector<float>(t.data_ptr<float>(), t.data_ptr<float>() + t.numel()));
+  }
+  return out;
+}
+
 }  // namespace motiongen::generator

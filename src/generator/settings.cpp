@@ -62,6 +62,19 @@ void Settings::validate() const {
   for (std::size_t i = 0; i < tempo.size(); ++i)
     for (std::size_t k = i + 1; k < tempo.size(); ++k)
       if (tempo[i] == tempo[k]) throw Error("training tempo " + std::to_string(tempo[i]) + " given twice");
+  distributed.validate();
+}
+
+void Distributed::validate() const {
+  if (world_size < 1 || world_size > 4096) throw Error("world size must be in [1, 4096]");
+  if (rank < 0 || rank >= world_size)
+    throw Error("rank " + std::to_string(rank) + " is not in [0, " + std::to_string(world_size - 1) + "]");
+  if (world_size == 1) return;
+  if (rendezvous.rfind("tcp://", 0) != 0 && rendezvous.rfind("file://", 0) != 0)
+    throw Error("rendezvous must be tcp://HOST:PORT or file://PATH, not '" + rendezvous + "'");
+  if (rendezvous.rfind("file://", 0) == 0 && rendezvous.size() == 7) throw Error("file:// rendezvous without a path");
+  if (!(timeout_seconds > 0 && timeout_seconds <= 86400)) throw Error("timeout must be in (0, 86400] seconds");
+  if (bucket_mib < 1 || bucket_mib > 4096) throw Error("all-reduce bucket must be in [1, 4096] MiB");
 }
 
 Settings Settings::paper() {

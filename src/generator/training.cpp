@@ -1,20 +1,24 @@
 // Training: AMC clips to feature series (train), and the training core on
 // feature series (train_series), each a short list of the stages below.
 #include <malloc.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <initializer_list>
 #include <numeric>
 #include <random>
 
 #include "generator/checkpoint.h"
+#include "generator/distributed.h"
 #include "generator/features.h"
 #include "generator/model_impl.h"
 #include "motiongen/mocap/convert.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
 
 namespace motiongen::generator {
 
@@ -218,30 +222,64 @@ Net make_net(int features, const Settings& s) {
   return net;
 }
 
-// One pass over the training windows in a new shuffled order; the mean batch loss.
-// One pass over the shuffled training windows; stops after the batch at
-// which `out_of_time` first says so (*batches: those run).
+// Optimiser steps and their wall time.
+struct StepClock {
+  long steps = 0;
+  double seconds = 0;
+};
+
+// One pass over the training windows in a new shuffled order; the mean batch
+// loss. Stops after the batch at which `out_of_time` first says so (*batches:
+// those run; *stopped: it said so). With a process group, each step is a
+// global batch of ranks x batch windows, of which this rank runs its slice;
+// the gradients are averaged over all of them before clipping, and the
+// budget's word is the group's (any rank out of time stops every rank).
 double train_epoch(Net& net, torch::optim::Adam& opt, const Windows& tw, int features, const Settings& s,
-                   Checkpoint& state, const std::function<bool()>& out_of_time, int* batches_run) {
+                   Checkpoint& state, const std::function<bool()>& out_of_time, ProcessGroup* group,
+                   StepClock* clock, int* batches_run, bool* stopped) {
+  using Clock = std::chrono::steady_clock;
   const int len = s.model_window() + s.rollout;
   std::vector<int>& idx = state.order;
   net->train();
   std::shuffle(idx.begin(), idx.end(), state.rng);
+  const std::vector<torch::Tensor> params = net->parameters();
+  const std::size_t batch = static_cast<std::size_t>(s.batch);
+  const std::size_t ranks = group ? static_cast<std::size_t>(group->size()) : 1;
+  const std::size_t rank = group ? static_cast<std::size_t>(group->rank()) : 0;
   double sum = 0;
   int batches = 0;
-  for (std::size_t b = 0; b < idx.size(); b += static_cast<std::size_t>(s.batch)) {
-    const std::vector<int> pick(
-        idx.begin() + static_cast<std::ptrdiff_t>(b),
-        idx.begin() + static_cast<std::ptrdiff_t>(std::min(idx.size(), b + static_cast<std::size_t>(s.batch))));
+  *stopped = false;
+  for (std::size_t b = 0; b < idx.size(); b += batch * ranks) {
+    const auto t0 = Clock::now();
+    const std::size_t lo = std::min(idx.size(), b + rank * batch), hi = std::min(idx.size(), lo + batch);
+    const std::vector<int> pick(idx.begin() + static_cast<std::ptrdiff_t>(lo),
+                                idx.begin() + static_cast<std::ptrdiff_t>(hi));
     opt.zero_grad();
-    torch::Tensor loss = batch_loss(net, batch_tensor(tw, pick, len, features), s);
-    loss.backward();
-    if (s.clip_grad > 0) torch::nn::utils::clip_grad_norm_(net->parameters(), s.clip_grad);
+    double loss = 0;
+    if (!pick.empty()) {
+      torch::Tensor l = batch_loss(net, batch_tensor(tw, pick, len, features), s);
+      l.backward();
+      loss = l.item<double>();
+    }
+    bool stop = false;
+    if (group) {
+      const ProcessGroup::StepTotals t =
+          group->average_gradients(params, static_cast<long>(pick.size()), loss, out_of_time());
+      loss = t.loss_sum / static_cast<double>(std::max(1L, t.windows));
+      stop = t.stop;
+    }
+    if (s.clip_grad > 0) torch::nn::utils::clip_grad_norm_(params, s.clip_grad);
     opt.step();
     state.average.update(net);
-    sum += loss.item<double>();
+    sum += loss;
     ++batches;
-    if (out_of_time()) break;
+    if (!group) stop = out_of_time();
+    ++clock->steps;
+    clock->seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (stop) {
+      *stopped = true;
+      break;
+    }
   }
   *batches_run = batches;
   return sum / std::max(1, batches);
@@ -296,6 +334,27 @@ Model snapshot_of(const Model::Impl& m, const std::vector<torch::Tensor>& weight
   set_weights(c.net, weights);
   c.freeze();
   return snap;
+}
+
+// Reads the checkpoint `path`; in a process group rank 0 reads the file and
+// every other rank the same bytes from it.
+void resume_from(const std::string& path, ProcessGroup* group, Checkpoint& state, Net& net,
+                 torch::optim::Adam& opt) {
+  if (!group) return read_checkpoint(path, state, net, opt);
+  const std::string bytes = group->share("checkpoint", group->rank() == 0 ? read_file(path) : std::string());
+  if (group->rank() == 0) return read_checkpoint(path, state, net, opt);
+  char tmp[] = "/tmp/motiongen-resume-XXXXXX";
+  const int fd = ::mkstemp(tmp);
+  if (fd < 0) throw Error("cannot make a temporary file for rank 0's checkpoint", path);
+  ::close(fd);
+  try {
+    write_file_atomic(tmp, bytes);
+    read_checkpoint(tmp, state, net, opt);
+  } catch (...) {
+    std::remove(tmp);
+    throw;
+  }
+  std::remove(tmp);
 }
 
 }  // namespace
@@ -360,33 +419,44 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   state.windows = static_cast<int>(tw.starts.size());
   state.order.resize(tw.starts.size());
   std::iota(state.order.begin(), state.order.end(), 0);
-  if (!resume.empty()) read_checkpoint(resume, state, m.net, opt);
+  // Joined after the data is ready (ranks prepare it at their own pace).
+  const std::unique_ptr<ProcessGroup> group =
+      s.distributed.active() ? std::make_unique<ProcessGroup>(s.distributed) : nullptr;
+  const bool lead = !group || group->rank() == 0;  // validates, checkpoints, snapshots
+  if (!resume.empty()) resume_from(resume, group.get(), state, m.net, opt);
+  if (group) group->broadcast(m.net->parameters());  // one start, whatever each rank drew
   const int resumed_epoch = state.epoch;
   bool stopped_by_budget = false;
   const auto out_of_time = [&] {
     return s.max_minutes > 0 &&
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > s.max_minutes * 60;
   };
-  const int batches_per_epoch =
-      static_cast<int>((tw.starts.size() + static_cast<std::size_t>(s.batch) - 1) / static_cast<std::size_t>(s.batch));
+  const std::size_t global_batch = static_cast<std::size_t>(s.batch) * (group ? group->size() : 1);
+  const int batches_per_epoch = static_cast<int>((tw.starts.size() + global_batch - 1) / global_batch);
+  StepClock clock;
   int last_epoch_batches = 0;
   std::size_t next_snapshot = 0;
   for (int epoch = state.epoch + 1; epoch <= s.epochs; ++epoch) {
     EpochReport er;
     er.epoch = epoch;
-    er.train_loss = train_epoch(m.net, opt, tw, feature_count, s, state, out_of_time, &last_epoch_batches);
+    bool budget_spent = false;
+    er.train_loss = train_epoch(m.net, opt, tw, feature_count, s, state, out_of_time, group.get(), &clock,
+                                &last_epoch_batches, &budget_spent);
     state.average.swap_in(m.net);  // validated, and kept as the best, instead of the raw weights
-    er.val_loss = validation_loss(m.net, vw, feature_count, s, er.train_loss);
+    er.val_loss = lead ? validation_loss(m.net, vw, feature_count, s, er.train_loss) : er.train_loss;
     er.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     record_epoch(state, er, m.net);
     state.average.swap_out(m.net);
-    if (!s.checkpoint.empty()) write_checkpoint(s.checkpoint, state, m.net, opt);
+    if (!s.checkpoint.empty() && lead) write_checkpoint(s.checkpoint, state, m.net, opt);
     if (progress) progress(er, s.epochs);
-    while (next_snapshot < snapshots.minutes.size() && er.seconds >= snapshots.minutes[next_snapshot] * 60) {
+    while (lead && next_snapshot < snapshots.minutes.size() &&
+           er.seconds >= snapshots.minutes[next_snapshot] * 60) {
       if (snapshots.take) snapshots.take(snapshot_of(m, state.best), snapshots.minutes[next_snapshot], er);
       ++next_snapshot;
     }
-    if (out_of_time()) {
+    budget_spent = budget_spent || out_of_time();
+    if (group) budget_spent = group->any(budget_spent);  // every rank ends at the same epoch
+    if (budget_spent) {
       stopped_by_budget = true;
       break;
     }
@@ -405,6 +475,11 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
     rep.last_epoch_batches = last_epoch_batches;
     rep.rollout = s.rollout;
     rep.resumed_epoch = resumed_epoch;
+    rep.world_size = group ? group->size() : 1;
+    rep.global_batch = static_cast<int>(global_batch);
+    rep.steps = clock.steps;
+    rep.step_seconds = clock.seconds;
+    rep.allreduce_seconds = group ? group->allreduce_seconds() : 0;
     *report = rep;
   }
   return model;

@@ -77,6 +77,30 @@ enum class Preset { paper, residual, dct };
 std::string preset_name(Preset p);
 Preset preset_from_name(const std::string& s);  // throws Error
 
+// Data-parallel training on torch.distributed (c10d with Gloo): `world_size`
+// processes (ranks) train one model. All ranks hold the same windows and
+// draw the same shuffled order; each step, rank r runs its slice of a global
+// batch of world_size x Settings::batch windows, the gradients are averaged
+// over the global batch by an all-reduce (bucketed), clipped, and every rank
+// takes the same optimiser step, so N ranks at batch B train the model one
+// rank trains at batch N x B. Rank 0 validates, writes the checkpoint and
+// holds the model to keep. How a run is spread, so never saved with a model.
+struct Distributed {
+  int world_size = 1;      // 1: no process group (the other fields unused)
+  int rank = 0;            // 0 .. world_size - 1
+  std::string rendezvous;  // tcp://HOST:PORT (rank 0 serves it on PORT) or file://PATH (a new file on a shared folder)
+  // A rendezvous, collective or peer that takes longer fails the run with an
+  // error naming the rank that stopped answering.
+  double timeout_seconds = 300;
+  // The network interface Gloo uses ("": the environment's GLOO_SOCKET_IFNAME,
+  // else loopback for file:// and a loopback host, else the address this
+  // machine's hostname resolves to).
+  std::string interface;
+  int bucket_mib = 25;  // gradients are all-reduced in buckets of at most this size
+  bool active() const { return world_size > 1; }
+  void validate() const;  // throws Error
+};
+
 struct Settings {
   // Settings::rollout == kAutoRollout: train() resolves it from the training
   // clips (resolve_rollout).
@@ -125,6 +149,7 @@ struct Settings {
   double ema = 0;
   Loss loss = Loss::mse;
   std::string checkpoint;            // written (atomically) after every epoch; "" for none
+  Distributed distributed;           // one process unless world_size > 1 (rank 0 writes `checkpoint`)
   void validate() const;             // throws Error
   static Settings paper();           // the paper's architecture and settings
   static Settings dct();             // the DCT-domain predictor on the residual recipe's features
@@ -190,6 +215,13 @@ struct TrainReport {
   int batches_per_epoch = 0, last_epoch_batches = 0;
   int rollout = 0;        // the rollout trained with (kAutoRollout resolved)
   int resumed_epoch = 0;  // epochs the checkpoint resumed from held (0: not resumed)
+  // Throughput of this run: ranks, windows per optimiser step over all ranks,
+  // optimiser steps, their wall time (batches, backward, all-reduce,
+  // clipping, optimiser, averaging) and the part spent in the gradient
+  // all-reduce (0 for one rank).
+  int world_size = 1, global_batch = 0;
+  long steps = 0;
+  double step_seconds = 0, allreduce_seconds = 0;
 };
 
 class Model {
@@ -247,6 +279,9 @@ class Model {
   // dense.weight, dense.bias); feature names and ranges as given.
   static Model from_parameters(const Settings& settings, const std::vector<std::string>& feature_names,
                                const std::vector<std::pair<std::string, std::vector<float>>>& tensors);
+  // The network's tensors by those names, in the module's order, each
+  // flattened row-major (what from_parameters takes).
+  std::vector<std::pair<std::string, std::vector<float>>> parameters() const;
 
   struct Impl;
   Impl* impl() const { return impl_.get(); }

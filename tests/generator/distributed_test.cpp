@@ -1,0 +1,108 @@
+// Data-parallel training: ranks are separate processes (the motiongen
+// executable, as a user runs them), their model files compared here.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "motiongen/generator/generator.h"
+#include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
+#include "support/test_data.h"
+
+namespace motiongen::generator {
+namespace {
+
+#ifdef MOTIONGEN_CLI
+
+std::string dir() { return ::testing::TempDir() + "/distributed"; }
+
+// `motiongen ARGS` (stdout and stderr to LOG); its exit status.
+int motiongen(const std::string& args, const std::string& log) {
+  const std::string cmd = std::string(MOTIONGEN_CLI) + " " + args + " >" + log + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+// A small model trained on three walks: dropout 0 (its masks would differ per rank).
+std::string train_args(const std::string& out, int batch) {
+  return "generator train --manifest " + test::data_path("MANIFEST.tsv") +
+         " --style walk --trials 35_01,35_02,35_03 --hidden 24 --layers 1 --rollout 3 --window 20 --epochs 3"
+         " --threads 1 --seed 11 --dropout 0 --batch " +
+         std::to_string(batch) + " -o " + out;
+}
+
+// The largest difference between two models' parameters.
+double max_difference(const Model& a, const Model& b) {
+  const auto pa = a.parameters(), pb = b.parameters();
+  EXPECT_EQ(pa.size(), pb.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < pa.size() && i < pb.size(); ++i) {
+    EXPECT_EQ(pa[i].first, pb[i].first);
+    EXPECT_EQ(pa[i].second.size(), pb[i].second.size());
+    for (std::size_t k = 0; k < pa[i].second.size() && k < pb[i].second.size(); ++k)
+      worst = std::max(worst, static_cast<double>(std::abs(pa[i].second[k] - pb[i].second[k])));
+  }
+  return worst;
+}
+
+TEST(Distributed, TwoRanksTrainTheModelOneRankTrainsWithTheDoubledBatch) {
+  MOTIONGEN_REQUIRE_DATA();
+  std::system(("rm -rf " + dir() + " && mkdir -p " + dir()).c_str());
+  const std::string d = dir();
+  ASSERT_EQ(motiongen("launch --nproc 2 -- " + train_args(d + "/two.gen", 4), d + "/two.log"), 0)
+      << read_file(d + "/two.log");
+  ASSERT_EQ(motiongen(train_args(d + "/one.gen", 8), d + "/one.log"), 0) << read_file(d + "/one.log");
+  ASSERT_EQ(motiongen(train_args(d + "/half.gen", 4), d + "/half.log"), 0) << read_file(d + "/half.log");
+  const Model two = Model::load(d + "/two.gen"), one = Model::load(d + "/one.gen"), half = Model::load(d + "/half.gen");
+  EXPECT_LT(max_difference(two, one), 1e-5);
+  // What the test tells apart: one rank at the per-rank batch trains another model.
+  EXPECT_GT(max_difference(two, half), 1e-3);
+  const std::string log = read_file(d + "/two.log");
+  EXPECT_NE(log.find("global batch 8 (2 ranks x 4)"), std::string::npos) << log;
+  EXPECT_NE(log.find("rank 1 of 2: "), std::string::npos) << log;
+  // Only rank 0 writes: the one model file and its checkpoint.
+  EXPECT_TRUE(std::filesystem::exists(d + "/two.gen.ckpt"));
+}
+
+TEST(Distributed, ARankAloneAtTheRendezvousFailsWithinTheTimeoutNamingIt) {
+  MOTIONGEN_REQUIRE_DATA();
+  std::system(("rm -rf " + dir() + "-alone && mkdir -p " + dir() + "-alone").c_str());
+  const std::string d = dir() + "-alone";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = motiongen(train_args(d + "/m.gen", 4) + " --world-size 2 --rank 0 --timeout 2 --rendezvous file://" +
+                               d + "/store",
+                           d + "/log");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_NE(rc, 0);
+  EXPECT_LT(seconds, 30);
+  const std::string log = read_file(d + "/log");
+  EXPECT_NE(log.find("rank 0 of 2: rendezvous failed within 2 s, 1 of 2 ranks joined"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(d + "/m.gen"));
+}
+
+#endif
+
+TEST(Distributed, SettingsAreValidated) {
+  Settings s;
+  s.distributed.world_size = 2;
+  s.distributed.rank = 2;
+  s.distributed.rendezvous = "file:///tmp/x";
+  EXPECT_THROW(s.validate(), Error);
+  s.distributed.rank = 1;
+  EXPECT_NO_THROW(s.validate());
+  s.distributed.rendezvous = "udp://host:1";
+  EXPECT_THROW(s.validate(), Error);
+  s.distributed.rendezvous = "tcp://127.0.0.1:29500";
+  s.distributed.timeout_seconds = 0;
+  EXPECT_THROW(s.validate(), Error);
+  s.distributed = Distributed{};
+  EXPECT_NO_THROW(s.validate());  // one process: no rendezvous needed
+}
+
+}  // namespace
+}  // namespace motiongen::generator
