@@ -82,6 +82,11 @@ struct ProcessGroup::Impl {
   std::chrono::milliseconds timeout() const {
     return std::chrono::milliseconds(static_cast<long>(settings.timeout_seconds * 1000));
   }
+  // A file store the ranks that left could not clean up: removed, so that a
+  // new run can meet at the same path.
+  void remove_file_store() const {
+    if (settings.rendezvous.rfind("file://", 0) == 0) std::remove(settings.rendezvous.substr(7).c_str());
+  }
   std::string who() const {
     return "rank " + std::to_string(settings.rank) + " of " + std::to_string(settings.world_size);
   }
@@ -106,6 +111,7 @@ struct ProcessGroup::Impl {
       missing = "rank 0 (which serves the rendezvous)";
     }
     if (missing.empty()) missing = "a rank";
+    remove_file_store();
     throw Error(who() + ": " + missing + " stopped answering during " + during + " (" + why + ")",
                 settings.rendezvous);
   }
@@ -155,6 +161,7 @@ ProcessGroup::ProcessGroup(const Distributed& d) : impl_(std::make_unique<Impl>(
                             " ranks joined";
     } catch (const std::exception&) {
     }
+    m.remove_file_store();
     throw Error(m.who() + ": rendezvous failed within " + seconds_text(d.timeout_seconds) + joined + " (" +
                     first_line(ex) + ")",
                 d.rendezvous);

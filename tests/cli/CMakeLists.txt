@@ -184,7 +184,7 @@ add_test(NAME cli.reproduce_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_c
 math(EXPR long_timeout "600 * ${MOTIONGEN_TIMEOUT_SCALE}")
 set_tests_properties(cli.reproduce_tiny PROPERTIES LABELS "cli" TIMEOUT ${long_timeout})
 # SIGKILL at random moments: no partial output at a final name, resume and reuse after it; one run per folder.
-foreach(crash generator reproduce reproduce_lock)
+foreach(crash generator distributed reproduce reproduce_lock)
   add_test(NAME cli.crash_${crash} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crash_${crash}.sh ${MG} ${MOTIONGEN_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/crash_${crash}_work)
   math(EXPR crash_timeout "180 * ${MOTIONGEN_TIMEOUT_SCALE}")
   set_tests_properties(cli.crash_${crash} PROPERTIES LABELS "cli" TIMEOUT ${crash_timeout})
