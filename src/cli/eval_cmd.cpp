@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "cli/distributed_args.h"
 #include "cli/discriminator_options.h"
+#include "cli/distributed_args.h"
 #include "cli/experiment_args.h"
 #include "cli/torch_args.h"
 #include "motiongen/eval/cmu_mocap.h"

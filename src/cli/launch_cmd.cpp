@@ -110,8 +110,7 @@ int run_launch(const LaunchArgs& a) {
         first_failed = r;
         code = exit_code(status);
         std::fprintf(stderr, "motiongen launch: rank %d %s\n", r, status_text(status).c_str());
-        deadline = std::chrono::steady_clock::now() +
-                   std::chrono::milliseconds(static_cast<long>(grace * 1000));
+        deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(grace * 1000));
       }
       continue;
     }
@@ -141,9 +140,10 @@ void add_launch(CLI::App& app, Registry& registry) {
       "Run a data-parallel training on this machine: N ranks of `generator train` or `eval benchmark cmu-mocap`");
   launch->add_option("--nproc", a->nproc, "ranks to start (default " + std::to_string(a->nproc) + ")")
       ->check(CLI::Range(1, 256));
-  launch->add_option("--grace", a->grace,
-                     "seconds the other ranks get to end after one fails, before they are stopped (default: the "
-                     "command's --timeout plus 10)")
+  launch
+      ->add_option("--grace", a->grace,
+                   "seconds the other ranks get to end after one fails, before they are stopped (default: the "
+                   "command's --timeout plus 10)")
       ->check(CLI::NonNegativeNumber);
   launch->add_option("COMMAND", a->command, "-- then the training command and its options, without `motiongen`")
       ->required();

@@ -90,10 +90,11 @@ int run_generator_train(const TrainArgs& a) {
       a.resume);
   const double steps_per_second = rep.step_seconds > 0 ? static_cast<double>(rep.steps) / rep.step_seconds : 0;
   if (!lead) {
-    std::printf("rank %d of %d: %ld steps in step with rank 0, %.2f steps/s, all-reduce %.0f%% of step time (rank 0 "
-                "writes the model)\n",
-                s.distributed.rank, rep.world_size, rep.steps, steps_per_second,
-                rep.step_seconds > 0 ? 100 * rep.allreduce_seconds / rep.step_seconds : 0.0);
+    std::printf(
+        "rank %d of %d: %ld steps in step with rank 0, %.2f steps/s, all-reduce %.0f%% of step time (rank 0 "
+        "writes the model)\n",
+        s.distributed.rank, rep.world_size, rep.steps, steps_per_second,
+        rep.step_seconds > 0 ? 100 * rep.allreduce_seconds / rep.step_seconds : 0.0);
     return 0;
   }
   model.save(a.out);

@@ -112,8 +112,7 @@ struct ProcessGroup::Impl {
     }
     if (missing.empty()) missing = "a rank";
     remove_file_store();
-    throw Error(who() + ": " + missing + " stopped answering during " + during + " (" + why + ")",
-                settings.rendezvous);
+    throw Error(who() + ": " + missing + " stopped answering during " + during + " (" + why + ")", settings.rendezvous);
   }
 
   void run(at::Tensor& t, const std::string& during) {
@@ -157,8 +156,9 @@ ProcessGroup::ProcessGroup(const Distributed& d) : impl_(std::make_unique<Impl>(
   } catch (const std::exception& ex) {
     std::string joined;
     try {
-      if (m.store) joined = ", " + std::to_string(m.store->add("joined", 0)) + " of " + std::to_string(d.world_size) +
-                            " ranks joined";
+      if (m.store)
+        joined =
+            ", " + std::to_string(m.store->add("joined", 0)) + " of " + std::to_string(d.world_size) + " ranks joined";
     } catch (const std::exception&) {
     }
     m.remove_file_store();

@@ -235,8 +235,8 @@ struct StepClock {
 // the gradients are averaged over all of them before clipping, and the
 // budget's word is the group's (any rank out of time stops every rank).
 double train_epoch(Net& net, torch::optim::Adam& opt, const Windows& tw, int features, const Settings& s,
-                   Checkpoint& state, const std::function<bool()>& out_of_time, ProcessGroup* group,
-                   StepClock* clock, int* batches_run, bool* stopped) {
+                   Checkpoint& state, const std::function<bool()>& out_of_time, ProcessGroup* group, StepClock* clock,
+                   int* batches_run, bool* stopped) {
   using Clock = std::chrono::steady_clock;
   const int len = s.model_window() + s.rollout;
   std::vector<int>& idx = state.order;
@@ -338,8 +338,7 @@ Model snapshot_of(const Model::Impl& m, const std::vector<torch::Tensor>& weight
 
 // Reads the checkpoint `path`; in a process group rank 0 reads the file and
 // every other rank the same bytes from it.
-void resume_from(const std::string& path, ProcessGroup* group, Checkpoint& state, Net& net,
-                 torch::optim::Adam& opt) {
+void resume_from(const std::string& path, ProcessGroup* group, Checkpoint& state, Net& net, torch::optim::Adam& opt) {
   if (!group) return read_checkpoint(path, state, net, opt);
   const std::string bytes = group->share("checkpoint", group->rank() == 0 ? read_file(path) : std::string());
   if (group->rank() == 0) return read_checkpoint(path, state, net, opt);
@@ -449,8 +448,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
     state.average.swap_out(m.net);
     if (!s.checkpoint.empty() && lead) write_checkpoint(s.checkpoint, state, m.net, opt);
     if (progress) progress(er, s.epochs);
-    while (lead && next_snapshot < snapshots.minutes.size() &&
-           er.seconds >= snapshots.minutes[next_snapshot] * 60) {
+    while (lead && next_snapshot < snapshots.minutes.size() && er.seconds >= snapshots.minutes[next_snapshot] * 60) {
       if (snapshots.take) snapshots.take(snapshot_of(m, state.best), snapshots.minutes[next_snapshot], er);
       ++next_snapshot;
     }

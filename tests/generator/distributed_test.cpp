@@ -74,9 +74,9 @@ TEST(Distributed, ARankAloneAtTheRendezvousFailsWithinTheTimeoutNamingIt) {
   std::system(("rm -rf " + dir() + "-alone && mkdir -p " + dir() + "-alone").c_str());
   const std::string d = dir() + "-alone";
   const auto t0 = std::chrono::steady_clock::now();
-  const int rc = motiongen(train_args(d + "/m.gen", 4) + " --world-size 2 --rank 0 --timeout 2 --rendezvous file://" +
-                               d + "/store",
-                           d + "/log");
+  const int rc = motiongen(
+      train_args(d + "/m.gen", 4) + " --world-size 2 --rank 0 --timeout 2 --rendezvous file://" + d + "/store",
+      d + "/log");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_NE(rc, 0);
   EXPECT_LT(seconds, 30);
