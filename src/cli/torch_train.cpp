@@ -58,6 +58,18 @@ void show_progress(const generator::EpochReport& e, int total) {
   if (e.epoch == total) std::fprintf(stderr, "\n");
 }
 
+// The process's peak resident memory (VmHWM), 0 when unknown.
+double peak_memory_mib() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return 0;
+  char line[256];
+  double kib = 0;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "VmHWM: %lf kB", &kib) == 1) break;
+  std::fclose(f);
+  return kib / 1024;
+}
+
 }  // namespace
 
 int run_generator_train(const TrainArgs& a) {
@@ -126,6 +138,11 @@ int run_generator_train(const TrainArgs& a) {
                 rep.step_seconds > 0 ? 100 * rep.allreduce_seconds / rep.step_seconds : 0.0,
                 rep.steps > 0 ? 1000 * rep.allreduce_seconds / static_cast<double>(rep.steps) : 0.0);
   std::printf("\n");
+  std::printf(
+      "memory: %ld feature frames, %.1f MiB of features held (%.0f MiB per million frames), peak %.0f MiB\n",
+      rep.feature_frames, rep.feature_bytes / (1 << 20),
+      rep.feature_frames > 0 ? rep.feature_bytes / (1 << 20) * 1e6 / static_cast<double>(rep.feature_frames) : 0,
+      peak_memory_mib());
   std::printf("wrote %s (checkpoint of the last epoch: %s)\n", a.out.c_str(), s.checkpoint.c_str());
   return 0;
 }

@@ -11,7 +11,10 @@
 #include <cstdlib>
 #include <thread>
 
+#include <unistd.h>
+
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
 
 namespace motiongen::generator {
 
@@ -273,5 +276,26 @@ std::string ProcessGroup::share(const std::string& key, const std::string& bytes
 }
 
 double ProcessGroup::allreduce_seconds() const { return impl_->allreduce_seconds; }
+
+// Reads the checkpoint `path`; in a process group rank 0 reads the file and
+// every other rank the same bytes from it.
+void read_checkpoint(const std::string& path, ProcessGroup* group, Checkpoint& state, Net& net,
+                     torch::optim::Adam& opt) {
+  if (!group) return read_checkpoint(path, state, net, opt);
+  const std::string bytes = group->share("checkpoint", group->rank() == 0 ? read_file(path) : std::string());
+  if (group->rank() == 0) return read_checkpoint(path, state, net, opt);
+  char tmp[] = "/tmp/motiongen-resume-XXXXXX";
+  const int fd = ::mkstemp(tmp);
+  if (fd < 0) throw Error("cannot make a temporary file for rank 0's checkpoint", path);
+  ::close(fd);
+  try {
+    write_file_atomic(tmp, bytes);
+    read_checkpoint(tmp, state, net, opt);
+  } catch (...) {
+    std::remove(tmp);
+    throw;
+  }
+  std::remove(tmp);
+}
 
 }  // namespace motiongen::generator

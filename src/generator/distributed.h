@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "generator/checkpoint.h"
 #include "generator/net.h"
 #include "motiongen/generator/generator.h"
 
@@ -52,5 +53,10 @@ class ProcessGroup {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// read_checkpoint() of `path` in a process group (nullptr: this process
+// alone): rank 0 reads the file and every other rank the same bytes from it.
+void read_checkpoint(const std::string& path, ProcessGroup* group, Checkpoint& state, Net& net,
+                     torch::optim::Adam& optimizer);
 
 }  // namespace motiongen::generator

@@ -1,12 +1,10 @@
 // Training: AMC clips to feature series (train), and the training core on
 // feature series (train_series), each a short list of the stages below.
 #include <malloc.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <initializer_list>
 #include <numeric>
@@ -18,7 +16,6 @@
 #include "generator/model_impl.h"
 #include "motiongen/mocap/convert.h"
 #include "motiongen/mocap/error.h"
-#include "motiongen/mocap/io.h"
 
 namespace motiongen::generator {
 
@@ -336,26 +333,6 @@ Model snapshot_of(const Model::Impl& m, const std::vector<torch::Tensor>& weight
   return snap;
 }
 
-// Reads the checkpoint `path`; in a process group rank 0 reads the file and
-// every other rank the same bytes from it.
-void resume_from(const std::string& path, ProcessGroup* group, Checkpoint& state, Net& net, torch::optim::Adam& opt) {
-  if (!group) return read_checkpoint(path, state, net, opt);
-  const std::string bytes = group->share("checkpoint", group->rank() == 0 ? read_file(path) : std::string());
-  if (group->rank() == 0) return read_checkpoint(path, state, net, opt);
-  char tmp[] = "/tmp/motiongen-resume-XXXXXX";
-  const int fd = ::mkstemp(tmp);
-  if (fd < 0) throw Error("cannot make a temporary file for rank 0's checkpoint", path);
-  ::close(fd);
-  try {
-    write_file_atomic(tmp, bytes);
-    read_checkpoint(tmp, state, net, opt);
-  } catch (...) {
-    std::remove(tmp);
-    throw;
-  }
-  std::remove(tmp);
-}
-
 }  // namespace
 
 int resolve_rollout(const Settings& s, const std::vector<TrainingClip>& clips) {
@@ -422,7 +399,7 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
   const std::unique_ptr<ProcessGroup> group =
       s.distributed.active() ? std::make_unique<ProcessGroup>(s.distributed) : nullptr;
   const bool lead = !group || group->rank() == 0;  // validates, checkpoints, snapshots
-  if (!resume.empty()) resume_from(resume, group.get(), state, m.net, opt);
+  if (!resume.empty()) read_checkpoint(resume, group.get(), state, m.net, opt);
   if (group) group->broadcast(m.net->parameters());  // one start, whatever each rank drew
   const int resumed_epoch = state.epoch;
   bool stopped_by_budget = false;
@@ -478,6 +455,13 @@ Model train_series(const std::vector<TrainingSeries>& series, const std::string&
     rep.steps = clock.steps;
     rep.step_seconds = clock.seconds;
     rep.allreduce_seconds = group ? group->allreduce_seconds() : 0;
+    for (const std::vector<Clip>* part : {&split.train, &split.val})
+      for (const Clip& c : *part) {
+        rep.feature_frames += c.frames();
+        rep.feature_bytes += static_cast<double>(c.data().size() * sizeof(float));
+      }
+    for (const Windows* w : {&tw, &vw})
+      for (const std::vector<float>& v : w->series) rep.feature_bytes += static_cast<double>(v.size() * sizeof(float));
     *report = rep;
   }
   return model;

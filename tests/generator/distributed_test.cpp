@@ -1,6 +1,7 @@
 // Data-parallel training: ranks are separate processes (the motiongen
 // executable, as a user runs them), their model files compared here.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -67,6 +68,24 @@ TEST(Distributed, TwoRanksTrainTheModelOneRankTrainsWithTheDoubledBatch) {
   EXPECT_NE(log.find("rank 1 of 2: "), std::string::npos) << log;
   // Only rank 0 writes: the one model file and its checkpoint.
   EXPECT_TRUE(std::filesystem::exists(d + "/two.gen.ckpt"));
+}
+
+// One command per rank, meeting at rank 0's TCP store (as on two hosts): the
+// model of the same run through `launch` (a file store).
+TEST(Distributed, RanksMeetingOverTcpTrainTheSameModelAsLaunch) {
+  MOTIONGEN_REQUIRE_DATA();
+  std::system(("rm -rf " + dir() + "-tcp && mkdir -p " + dir() + "-tcp").c_str());
+  const std::string d = dir() + "-tcp";
+  const std::string port = std::to_string(20000 + ::getpid() % 30000);
+  const std::string rank =
+      train_args(d + "/tcp.gen", 4) + " --world-size 2 --rendezvous tcp://127.0.0.1:" + port + " --timeout 30 --rank ";
+  const std::string both = "(" + std::string(MOTIONGEN_CLI) + " " + rank + "1 >" + d + "/r1.log 2>&1 &); " +
+                           std::string(MOTIONGEN_CLI) + " " + rank + "0 >" + d + "/r0.log 2>&1";
+  const int rc = std::system(both.c_str());
+  ASSERT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : 128, 0) << read_file(d + "/r0.log");
+  ASSERT_EQ(motiongen("launch --nproc 2 -- " + train_args(d + "/launch.gen", 4), d + "/launch.log"), 0)
+      << read_file(d + "/launch.log");
+  EXPECT_EQ(read_file(d + "/tcp.gen"), read_file(d + "/launch.gen"));
 }
 
 TEST(Distributed, ARankAloneAtTheRendezvousFailsWithinTheTimeoutNamingIt) {

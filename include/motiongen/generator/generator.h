@@ -222,6 +222,12 @@ struct TrainReport {
   int world_size = 1, global_batch = 0;
   long steps = 0;
   double step_seconds = 0, allreduce_seconds = 0;
+  // Feature frames (all training copies, training and validation, at the
+  // model's rate) and the bytes training holds for them: the split's
+  // feature series and their normalised windows (the caller's series not
+  // counted; train() holds those too).
+  long feature_frames = 0;
+  double feature_bytes = 0;
 };
 
 class Model {
