@@ -100,6 +100,11 @@ void add_generator(CLI::App& app, Registry& registry) {
   train->add_option("--resume", t->resume,
                     "continue from a checkpoint (OUT.ckpt is written after every epoch; in a data-parallel run, by "
                     "rank 0, which gives it to the others)");
+  train
+      ->add_option("--max-memory", t->max_memory,
+                   "GB of training windows to hold at most: the clips are read from their files a chunk at a time, "
+                   "every epoch (default: every clip held)")
+      ->check(CLI::PositiveNumber);
   add_distributed_options(train, &t->distributed);
   registry.commands.emplace_back(train, [t] { return run_torch_command("generator_train", *t); });
 

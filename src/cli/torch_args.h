@@ -51,6 +51,7 @@ struct TrainArgs {
   double heading_seconds = 0;  // 0: the default
   double ema = -1;             // -1: the default
   std::string loss;            // "" : the default
+  double max_memory = 0;       // GB; 0: every clip held (no streaming)
   DistributedArgs distributed;
 };
 
@@ -115,7 +116,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out,
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume,
                                    layers, hidden, window, epochs, batch, threads, dropout, lr, weight_decay,
                                    max_minutes, seed, rollout, rate_step, relative_mean, clip_grad, root_frame, tempo,
-                                   mirror, heading_seconds, ema, loss, distributed)
+                                   mirror, heading_seconds, ema, loss, max_memory, distributed)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames, json, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, window,

@@ -9,6 +9,7 @@
 #include "motiongen/generator/generator.h"
 #include "motiongen/mocap/dataset.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
 #include "motiongen/mocap/manifest.h"
 #include "motiongen/retarget/rig_clip.h"
 
@@ -80,26 +81,53 @@ int run_generator_train(const TrainArgs& a) {
   f.exclude_subjects = split_list(a.exclude);
   f.trials = split_list(a.trials);
   const std::string root = a.root.empty() ? m.root : a.root;
-  std::vector<generator::TrainingClip> clips;
   f.with_bvh = true;  // rows of other rigs, carried onto the AMC rows' skeleton
-  std::vector<DatasetClip> rows = load_dataset(m, root, f);
-  retarget::onto_model(rows);
-  for (auto& c : rows) {  // a rig's clip at another rate: resampled to the first clip's
-    if (std::abs(c.clip.fps() - rows.front().clip.fps()) > 1e-6) c.clip = resample(c.clip, rows.front().clip.fps());
-    clips.push_back({trial_id(*c.row), std::move(c.clip)});
-  }
-  if (clips.empty()) throw Error("no AMC or BVH clip of style '" + a.style + "' matches", a.manifest);
   const generator::Settings s = train_settings(a);
   generator::keep_training_buffers_resident();
   generator::TrainReport rep;
   const bool lead = s.distributed.rank == 0;  // of a data-parallel run: the one that writes
   const bool tty = lead && stderr_is_terminal();
-  const generator::Model model = generator::train(
-      clips, a.style, s, &rep,
-      [tty](const generator::EpochReport& e, int total) {
-        if (tty) show_progress(e, total);
-      },
-      a.resume);
+  const generator::Progress progress = [tty](const generator::EpochReport& e, int total) {
+    if (tty) show_progress(e, total);
+  };
+  std::size_t clip_count = 0;
+  generator::Model model;
+  if (a.max_memory > 0) {  // streamed: each row read when training needs it
+    const std::vector<const ManifestRow*> rows = select_rows(m, f);
+    if (rows.empty()) throw Error("no AMC or BVH clip of style '" + a.style + "' matches", a.manifest);
+    auto skeletons = std::make_shared<SkeletonCache>();
+    std::shared_ptr<const Skeleton> model_skeleton;
+    for (const ManifestRow* row : rows)
+      if (extension_of(row->path) == "amc") {
+        model_skeleton = load_row(*row, root, *skeletons).skeleton();
+        break;
+      }
+    // A row as load_dataset + onto_model give it, at the first row's rate.
+    auto read = [=](const ManifestRow* row, double fps) {
+      std::vector<DatasetClip> one;
+      one.push_back({row, load_row(*row, root, *skeletons)});
+      retarget::onto_model(one, model_skeleton);
+      if (fps > 0 && std::abs(one[0].clip.fps() - fps) > 1e-6) one[0].clip = resample(one[0].clip, fps);
+      return std::move(one[0].clip);
+    };
+    const double fps = read(rows.front(), 0).fps();
+    std::vector<generator::ClipSource> sources;
+    for (const ManifestRow* row : rows)
+      sources.push_back({trial_id(*row), [read, row, fps] { return read(row, fps); }});
+    clip_count = sources.size();
+    model = generator::train_streamed(sources, a.style, s, a.max_memory, &rep, progress, a.resume);
+  } else {
+    std::vector<generator::TrainingClip> clips;
+    std::vector<DatasetClip> rows = load_dataset(m, root, f);
+    retarget::onto_model(rows);
+    for (auto& c : rows) {  // a rig's clip at another rate: resampled to the first clip's
+      if (std::abs(c.clip.fps() - rows.front().clip.fps()) > 1e-6) c.clip = resample(c.clip, rows.front().clip.fps());
+      clips.push_back({trial_id(*c.row), std::move(c.clip)});
+    }
+    if (clips.empty()) throw Error("no AMC or BVH clip of style '" + a.style + "' matches", a.manifest);
+    clip_count = clips.size();
+    model = generator::train(clips, a.style, s, &rep, progress, a.resume);
+  }
   const double steps_per_second = rep.step_seconds > 0 ? static_cast<double>(rep.steps) / rep.step_seconds : 0;
   if (!lead) {
     std::printf(
@@ -115,7 +143,7 @@ int run_generator_train(const TrainArgs& a) {
   std::printf(
       "style %s: %zu clips (%zu for validation%s), %d training windows, %s arch %dx%d, window %d frames, "
       "rollout %d, rate step %d, %s, clip %g, root frame %s, tempo %s%s\n",
-      a.style.c_str(), clips.size(), rep.val_clips.size(), val.c_str(), rep.train_windows,
+      a.style.c_str(), clip_count, rep.val_clips.size(), val.c_str(), rep.train_windows,
       generator::arch_name(s.arch).c_str(), s.layers, s.hidden, s.window, rep.rollout, s.rate_step,
       s.relative_to_seed_mean ? "relative to the window mean" : "absolute", s.clip_grad,
       generator::root_frame_name(s.root).c_str(), nlohmann::json(s.tempo).dump().c_str(),
@@ -139,10 +167,13 @@ int run_generator_train(const TrainArgs& a) {
                 rep.steps > 0 ? 1000 * rep.allreduce_seconds / static_cast<double>(rep.steps) : 0.0);
   std::printf("\n");
   std::printf(
-      "memory: %ld feature frames, %.1f MiB of features held (%.0f MiB per million frames), peak %.0f MiB\n",
+      "memory: %ld feature frames, %.1f MiB of features held (%.0f MiB per million frames), peak %.0f MiB",
       rep.feature_frames, rep.feature_bytes / (1 << 20),
       rep.feature_frames > 0 ? rep.feature_bytes / (1 << 20) * 1e6 / static_cast<double>(rep.feature_frames) : 0,
       peak_memory_mib());
+  if (a.max_memory > 0)
+    std::printf("; streamed under --max-memory %g GB, %d training chunks", a.max_memory, rep.chunks);
+  std::printf("\n");
   std::printf("wrote %s (checkpoint of the last epoch: %s)\n", a.out.c_str(), s.checkpoint.c_str());
   return 0;
 }

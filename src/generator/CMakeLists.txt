@@ -10,7 +10,7 @@ endif()
 # --- generator: the BOGRU on libtorch (the only place torch lives) ---
 motiongen_library(motiongen_generator
   SOURCES features.cpp net.cpp dct.cpp fast_dct.cpp fast_gru.cpp weight_averaging.cpp checkpoint.cpp training.cpp
-          rollout.cpp model_io.cpp sequence.cpp bench_probes.cpp fast_kernels.cpp distributed.cpp
+          rollout.cpp model_io.cpp sequence.cpp bench_probes.cpp fast_kernels.cpp distributed.cpp training_data.cpp streaming.cpp
   PUBLIC motiongen_features motiongen_generator_file
   PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 

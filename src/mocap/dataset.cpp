@@ -38,9 +38,8 @@ std::string lower(std::string s) {
 
 std::string trial_id(const ManifestRow& row) { return row.subject + "_" + row.trial; }
 
-std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::string& root, const DatasetFilter& filter) {
-  std::map<std::string, std::shared_ptr<const Skeleton>> skeletons;
-  std::vector<DatasetClip> out;
+std::vector<const ManifestRow*> select_rows(const Manifest& manifest, const DatasetFilter& filter) {
+  std::vector<const ManifestRow*> out;
   for (const ManifestRow& row : manifest.rows) {
     const std::string ext = extension_of(row.path);
     if (ext != "amc" && !(filter.with_bvh && ext == "bvh")) continue;
@@ -49,15 +48,23 @@ std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::strin
     if (!filter.subjects.empty() && !contains(filter.subjects, row.subject)) continue;
     if (contains(filter.exclude_subjects, row.subject)) continue;
     if (!filter.trials.empty() && !contains(filter.trials, trial_id(row))) continue;
-    if (ext == "bvh") {
-      out.push_back({&row, load_bvh(root + "/" + row.path)});
-      continue;
-    }
-    if (row.skeleton.empty()) throw Error("manifest row has no skeleton column", row.path);
-    auto& sk = skeletons[row.skeleton];
-    if (!sk) sk = load_asf(root + "/" + row.skeleton);
-    out.push_back({&row, load_amc(root + "/" + row.path, sk, row.fps)});
+    out.push_back(&row);
   }
+  return out;
+}
+
+Clip load_row(const ManifestRow& row, const std::string& root, SkeletonCache& skeletons) {
+  if (extension_of(row.path) == "bvh") return load_bvh(root + "/" + row.path);
+  if (row.skeleton.empty()) throw Error("manifest row has no skeleton column", row.path);
+  auto& sk = skeletons[row.skeleton];
+  if (!sk) sk = load_asf(root + "/" + row.skeleton);
+  return load_amc(root + "/" + row.path, sk, row.fps);
+}
+
+std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::string& root, const DatasetFilter& filter) {
+  SkeletonCache skeletons;
+  std::vector<DatasetClip> out;
+  for (const ManifestRow* row : select_rows(manifest, filter)) out.push_back({row, load_row(*row, root, skeletons)});
   return out;
 }
 

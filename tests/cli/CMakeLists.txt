@@ -168,6 +168,17 @@ cli_gen_test(eval_generator_horizon_suffix 2 - "^motiongen: error: --horizons ta
 # --rollout 0 is the automatic rollout (the residual preset's default), and the help says so.
 cli_test(generator_train_rollout_auto_help 0 "rollout INT:NONNEGATIVE +model steps of the rollout loss [(]dct: the predicted horizon[)]. 0 [(]default[)]: auto" EMPTY
          -- ${MG} generator train --help)
+# --max-memory: the clips streamed from their files; a cap that holds them all gives the model of the plain run.
+cli_test(generator_train_streamed_is_held 0 "streamed under --max-memory 4 GB, 1 training chunks" EMPTY
+         -- sh -c "${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35 -o ${FIX}/held.gen --hidden 8 --layers 1 --epochs 2 --threads 1 >/dev/null && ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35 -o ${FIX}/streamed.gen --hidden 8 --layers 1 --epochs 2 --threads 1 --max-memory 4 && cmp ${FIX}/held.gen ${FIX}/streamed.gen")
+cli_test(generator_train_streamed_small_cap 0 "streamed under --max-memory 0.001 GB, ([2-9]|[1-9][0-9]+) training chunks" EMPTY
+         -- ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35 -o ${FIX}/small_cap.gen --hidden 8 --layers 1 --epochs 2 --threads 1 --max-memory 0.001)
+cli_test(launch_not_training 2 - "^motiongen: error: launch runs `generator train ...` or `eval benchmark cmu-mocap ...`"
+         -- ${MG} launch --nproc 2 -- info ${CLIP})
+cli_test(launch_sets_rank 2 - "^motiongen: error: launch sets --rank itself" --absent ${FIX}/never_launch.gen
+         -- ${MG} launch --nproc 2 -- generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --rank 1 -o ${FIX}/never_launch.gen)
+cli_test(generator_train_bad_rendezvous 2 - "^motiongen: error: rendezvous must be tcp://HOST:PORT or file://PATH" --absent ${FIX}/never_rdv.gen
+         -- ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35 --world-size 2 --rendezvous udp://x:1 -o ${FIX}/never_rdv.gen --epochs 1)
 cli_test(generator_train_bad_tempo 2 - "^motiongen: error: training tempo must be in \\[0.25, 4\\]" --absent ${FIX}/never5.gen
          -- ${MG} generator train --manifest ${MOTIONGEN_DATA_DIR}/MANIFEST.tsv --style walk --subjects 35 --tempo 1,9 -o ${FIX}/never5.gen --epochs 1)
 cli_gen_test(generate_bank_sequence 0 "^wrote [^ ]*seq\\.amc \\(200 seed frames \\+ 150 generated, walk 100 -> walk 50, 120 fps\\)" EMPTY

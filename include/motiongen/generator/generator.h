@@ -223,11 +223,13 @@ struct TrainReport {
   long steps = 0;
   double step_seconds = 0, allreduce_seconds = 0;
   // Feature frames (all training copies, training and validation, at the
-  // model's rate) and the bytes training holds for them: the split's
-  // feature series and their normalised windows (the caller's series not
-  // counted; train() holds those too).
+  // model's rate) and the most bytes training held for them at once:
+  // train_series, the split's feature series and their normalised windows
+  // (the caller's series not counted; train() holds those too);
+  // train_streamed, the windows of the chunks held.
   long feature_frames = 0;
   double feature_bytes = 0;
+  int chunks = 1;  // train_streamed: chunks of the training part (1: held whole)
 };
 
 class Model {
@@ -338,6 +340,28 @@ struct Snapshots {
 // resolve_rollout (the model's settings() and report->rollout hold the value).
 Model train(const std::vector<TrainingClip>& clips, const std::string& style, const Settings& settings,
             TrainReport* report = nullptr, const Progress& progress = {}, const std::string& resume = {});
+
+// A training clip that train_streamed reads when it needs it: `load` returns
+// what a TrainingClip holds (an AMC clip, full layout; every source at one
+// frame rate), the same clip every time.
+struct ClipSource {
+  std::string id;  // trial id; the validation split never splits one
+  std::function<Clip()> load;
+};
+
+// train() on clips read from their files as needed, so that the training
+// windows held stay within `max_memory_gb` (half of it for the training
+// part, half for the validation part). A first pass reads every clip once
+// (the rollout, the normaliser, the window counts); each part's clips are then
+// grouped, in order, into chunks whose windows fit (a clip above it makes a
+// chunk alone), and every epoch visits the training chunks in a new shuffled
+// order, reading each chunk's clips again, one chunk held at a time. With a
+// cap that holds each part whole there is one chunk per part, read once, and
+// the model is the one train() makes of the same clips. report->chunks: the
+// training part's chunks.
+Model train_streamed(const std::vector<ClipSource>& sources, const std::string& style, const Settings& settings,
+                     double max_memory_gb, TrainReport* report = nullptr, const Progress& progress = {},
+                     const std::string& resume = {});
 
 // The training core: `series` already holds the features (validation split
 // by id, about 20 % of the ids when there are 3+; min-max normalisation fit

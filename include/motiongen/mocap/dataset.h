@@ -2,6 +2,8 @@
 // named in each row's `skeleton` column (paths relative to `root`).
 #pragma once
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,14 @@ std::string trial_id(const ManifestRow& row);
 // Every AMC row (and BVH row, with_bvh) matching the filter. Throws Error
 // naming a file that fails.
 std::vector<DatasetClip> load_dataset(const Manifest& manifest, const std::string& root, const DatasetFilter& filter);
+
+// The rows load_dataset() loads, in its order, without reading them.
+std::vector<const ManifestRow*> select_rows(const Manifest& manifest, const DatasetFilter& filter);
+
+// The ASFs read so far, by the manifest's `skeleton` path.
+using SkeletonCache = std::map<std::string, std::shared_ptr<const Skeleton>>;
+// One row's clip as load_dataset() reads it (an AMC with its ASF, from or into `skeletons`).
+Clip load_row(const ManifestRow& row, const std::string& root, SkeletonCache& skeletons);
 
 // Splits "a,b,c" (empty parts dropped).
 std::vector<std::string> split_list(const std::string& s);
