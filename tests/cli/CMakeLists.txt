@@ -256,6 +256,12 @@ cli_test(benchmark_cmu_mocap_given_model 0 "^walking$" EMPTY
 set_tests_properties(cli.benchmark_cmu_mocap_reuse cli.benchmark_cmu_mocap_reuse_other_settings cli.benchmark_cmu_mocap_given_model PROPERTIES
                      FIXTURES_REQUIRED "cli_fixtures;cli_cmu_bench")
 # The DCT predictor on the benchmark, and the selection on carved validation files.
+# Trained data-parallel on two local ranks: rank 0 scores and says so in the JSON.
+cli_test(benchmark_cmu_mocap_dct_two_ranks 0 "model_info.:[{].*.allreduce_seconds.:[0-9.e-]+,.*.global_batch.:64,.*.world_size.:2"
+         EMPTY -- ${MG} launch --nproc 2 -- eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch dct --layers 1 --window 10
+         --epochs 1 --window-stride 40 --max-train-files 1 --threads 1 --json)
+cli_test(benchmark_cmu_mocap_dct_spread_select 2 - "^motiongen: error: --world-size above 1 trains the benchmark model itself: not with --select"
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --select --world-size 2 --rendezvous file:///tmp/never-store --json)
 cli_test(benchmark_cmu_mocap_dct 0 "model_info.:[{].*.arch.:.dct.*.layers.:1,.*.loss.:.l2.*.window.:10"
          EMPTY -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch dct --layers 1 --window 10 --loss l2 --epochs 1
          --window-stride 40 --max-train-files 1 --threads 1 --json)
