@@ -103,7 +103,7 @@ void add_generator(CLI::App& app, Registry& registry) {
   train
       ->add_option("--max-memory", t->max_memory,
                    "GB of training windows to hold at most: the clips are read from their files a chunk at a time, "
-                   "every epoch (default: every clip held)")
+                   "every epoch (reading a chunk briefly adds its clips; default: every clip held)")
       ->check(CLI::PositiveNumber);
   add_distributed_options(train, &t->distributed);
   registry.commands.emplace_back(train, [t] { return run_torch_command("generator_train", *t); });

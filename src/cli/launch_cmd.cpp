@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <climits>
 #include <cstdio>
@@ -54,26 +56,40 @@ int exit_code(int status) {
 
 double timeout_in(const std::vector<std::string>& cmd) {
   double t = generator::Distributed{}.timeout_seconds;
-  for (std::size_t i = 0; i + 1 < cmd.size(); ++i)
-    if (cmd[i] == "--timeout") t = std::strtod(cmd[i + 1].c_str(), nullptr);
-  return t;
+  for (std::size_t i = 0; i < cmd.size(); ++i) {
+    if (cmd[i] == "--timeout" && i + 1 < cmd.size()) t = std::strtod(cmd[i + 1].c_str(), nullptr);
+    if (cmd[i].rfind("--timeout=", 0) == 0) t = std::strtod(cmd[i].c_str() + 10, nullptr);
+  }
+  return std::clamp(t, 1.0, 86400.0);
+}
+
+// The ranks, for a SIGINT/SIGTERM/SIGHUP to launch to reach them too.
+volatile sig_atomic_t g_ranks = 0;
+pid_t g_pids[256];
+void forward_signal(int sig) {
+  for (sig_atomic_t i = 0; i < g_ranks; ++i) ::kill(g_pids[i], sig);
 }
 
 int run_launch(const LaunchArgs& a) {
   const std::vector<std::string>& cmd = a.command;
   const bool train = cmd.size() >= 2 && cmd[0] == "generator" && cmd[1] == "train";
-  const bool bench = cmd.size() >= 3 && cmd[0] == "eval" && cmd[1] == "benchmark";
+  const bool bench = cmd.size() >= 3 && cmd[0] == "eval" && cmd[1] == "benchmark" && cmd[2] == "cmu-mocap";
   if (!train && !bench)
     throw Error("launch runs `generator train ...` or `eval benchmark cmu-mocap ...` (after --), not '" +
                 (cmd.empty() ? std::string() : cmd[0]) + "'");
   for (const std::string& c : cmd)
-    if (c == "--world-size" || c == "--rank" || c == "--rendezvous")
+    if (c == "--world-size" || c == "--rank" || c == "--rendezvous" || c.rfind("--world-size=", 0) == 0 ||
+        c.rfind("--rank=", 0) == 0 || c.rfind("--rendezvous=", 0) == 0)
       throw Error("launch sets " + c + " itself: leave it out of the command");
   char dir_template[] = "/tmp/motiongen-launch-XXXXXX";
   if (!::mkdtemp(dir_template)) throw Error("cannot make a temporary folder for the rendezvous");
   const std::string dir = dir_template;
   const std::string exe = self_path();
   std::vector<pid_t> pids;
+  struct sigaction sa {};
+  sa.sa_handler = forward_signal;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
   for (int r = 0; r < a.nproc; ++r) {
     std::vector<std::string> args{exe};
     args.insert(args.end(), cmd.begin(), cmd.end());
@@ -85,15 +101,20 @@ int run_launch(const LaunchArgs& a) {
     argv.push_back(nullptr);
     pid_t pid = 0;
     if (::posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-      for (pid_t p : pids) ::kill(p, SIGTERM);
+      for (pid_t p : pids) ::kill(p, SIGKILL);
+      for (pid_t p : pids) ::waitpid(p, nullptr, 0);
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
       throw Error("cannot start rank " + std::to_string(r), exe);
     }
     pids.push_back(pid);
+    g_pids[r] = pid;
+    g_ranks = static_cast<sig_atomic_t>(r + 1);
   }
   // Waits for every rank; after the first failure the others get the grace
   // period to end (they fail within their timeout, naming the rank), then
   // are stopped.
-  const double grace = a.grace > 0 ? a.grace : timeout_in(cmd) + 10;
+  const double grace = std::min(a.grace > 0 ? a.grace : timeout_in(cmd) + 10, 86400.0);
   int first_failed = -1, code = 0, running = a.nproc;
   std::vector<bool> done(static_cast<std::size_t>(a.nproc), false);
   auto deadline = std::chrono::steady_clock::time_point::max();
@@ -114,6 +135,7 @@ int run_launch(const LaunchArgs& a) {
       }
       continue;
     }
+    if (pid < 0 && errno == EINTR) continue;  // a signal, forwarded to the ranks
     if (pid < 0) break;
     if (std::chrono::steady_clock::now() > deadline) {
       for (int r = 0; r < a.nproc; ++r)

@@ -199,7 +199,8 @@ int run_benchmark_cmu_mocap(const CmuBenchmarkArgs& a) {
   nlohmann::json info;
   generator::Model model;
   std::error_code ec;
-  if (!a.model.empty() || (!saved.empty() && std::filesystem::exists(saved, ec))) {
+  // (a data-parallel run trains: each rank would decide on its own host's file)
+  if (!a.model.empty() || (!spread && !saved.empty() && std::filesystem::exists(saved, ec))) {
     const std::string path = a.model.empty() ? saved : a.model;
     model = generator::Model::load(path);
     if (a.model.empty()) {

@@ -101,20 +101,24 @@ struct ProcessGroup::Impl {
   [[noreturn]] void fail(const std::string& during, const std::exception& e) {
     const std::string why = first_line(e);
     std::string missing;
+    int gone = 0;
     try {
       store->set("alive/" + std::to_string(settings.rank), std::vector<std::uint8_t>{1});
       const auto wait = std::chrono::milliseconds(
           std::min<long>(3000, std::max<long>(500, static_cast<long>(settings.timeout_seconds * 250))));
       std::this_thread::sleep_for(wait);
       for (int r = 0; r < settings.world_size; ++r)
-        if (r != settings.rank && !store->check({"alive/" + std::to_string(r)}))
+        if (r != settings.rank && !store->check({"alive/" + std::to_string(r)})) {
           missing += (missing.empty() ? "" : ", ") + std::to_string(r);
+          ++gone;
+        }
       if (!missing.empty()) missing = (missing.find(',') == std::string::npos ? "rank " : "ranks ") + missing;
+      // The last rank left to fail removes a file store (the others still read it).
+      if (gone > 0 && store->add("failed", 1) + gone >= settings.world_size) remove_file_store();
     } catch (const std::exception&) {
       missing = "rank 0 (which serves the rendezvous)";
     }
     if (missing.empty()) missing = "a rank";
-    remove_file_store();
     throw Error(who() + ": " + missing + " stopped answering during " + during + " (" + why + ")", settings.rendezvous);
   }
 
@@ -225,6 +229,7 @@ ProcessGroup::StepTotals ProcessGroup::average_gradients(const std::vector<torch
       const long n = params[i].numel();
       const torch::Tensor& g = params[i].grad();
       if (g.defined() && windows > 0) {
+        if (!g.is_contiguous() || g.scalar_type() != torch::kFloat) throw Error("gradients must be contiguous floats");
         const float* src = g.data_ptr<float>();
         for (long j = 0; j < n; ++j) p[j] = src[j] * w;
       } else {
@@ -282,18 +287,33 @@ double ProcessGroup::allreduce_seconds() const { return impl_->allreduce_seconds
 void read_checkpoint(const std::string& path, ProcessGroup* group, Checkpoint& state, Net& net,
                      torch::optim::Adam& opt) {
   if (!group) return read_checkpoint(path, state, net, opt);
-  const std::string bytes = group->share("checkpoint", group->rank() == 0 ? read_file(path) : std::string());
-  if (group->rank() == 0) return read_checkpoint(path, state, net, opt);
+  // Rank 0's file, or why it could not be read ('1' or '0' first), so that
+  // no rank waits for bytes that will not come.
+  std::string bytes;
+  if (group->rank() == 0) {
+    try {
+      bytes = "1" + read_file(path);
+    } catch (const Error& e) {
+      bytes = "0" + e.reason();
+    }
+  }
+  bytes = group->share("checkpoint", bytes);
+  if (bytes.empty() || bytes[0] != '1') {
+    if (group->rank() == 0) return read_checkpoint(path, state, net, opt);  // throws its own error
+    throw Error("rank " + std::to_string(group->rank()) + ": rank 0 could not read the checkpoint (" +
+                    bytes.substr(bytes.empty() ? 0 : 1) + ")",
+                path);
+  }
   char tmp[] = "/tmp/motiongen-resume-XXXXXX";
   const int fd = ::mkstemp(tmp);
   if (fd < 0) throw Error("cannot make a temporary file for rank 0's checkpoint", path);
   ::close(fd);
   try {
-    write_file_atomic(tmp, bytes);
+    write_file_atomic(tmp, bytes.substr(1));
     read_checkpoint(tmp, state, net, opt);
-  } catch (...) {
+  } catch (const Error& e) {
     std::remove(tmp);
-    throw;
+    throw Error("rank 0's checkpoint: " + e.reason(), path);
   }
   std::remove(tmp);
 }

@@ -213,6 +213,50 @@ Model snapshot_of(const Model::Impl& m, const std::vector<torch::Tensor>& weight
   return snap;
 }
 
+// What every rank of a run must agree on: the windows per chunk, the
+// network's size and the settings that shape the steps.
+std::string run_fingerprint(WindowChunks& tw, Net& net, const Settings& s) {
+  std::string fp = "chunks " + std::to_string(tw.chunks()) + ":";
+  for (int k = 0; k < tw.chunks(); ++k) fp += " " + std::to_string(tw.windows(k));
+  long params = 0;
+  for (const torch::Tensor& p : net->parameters()) params += p.numel();
+  fp += "; parameters " + std::to_string(params) + "; arch " + arch_name(s.arch) + " batch " + std::to_string(s.batch) +
+        " rollout " + std::to_string(s.rollout) + " window " + std::to_string(s.window) + " epochs " +
+        std::to_string(s.epochs) + " seed " + std::to_string(s.seed);
+  return fp;
+}
+
+// Fails on every rank when some rank's fingerprint is not rank 0's (their
+// steps would not pair up).
+void check_same_run(ProcessGroup& group, const std::string& mine) {
+  const std::string lead = group.share("run", mine);
+  if (group.any(lead != mine))
+    throw Error("rank " + std::to_string(group.rank()) + " of " + std::to_string(group.size()) +
+                ": the ranks do not train on the same data and settings" +
+                (lead != mine ? " (rank 0: " + lead + "; this rank: " + mine + ")" : std::string(" as rank 0")));
+}
+
+// A checkpoint's window order is kept when it is, chunk by chunk, an order of
+// that chunk's windows (another --max-memory cuts other chunks); else every
+// chunk starts from its own order again.
+void keep_order_in_chunks(std::vector<int>& order, WindowChunks& tw) {
+  std::size_t at = 0;
+  bool ok = order.size() == tw.total();
+  for (int k = 0; k < tw.chunks() && ok; ++k) {
+    const std::size_t n = tw.windows(k);
+    std::vector<char> seen(n, 0);
+    for (std::size_t i = at; i < at + n && ok; ++i) {
+      ok = order[i] >= 0 && static_cast<std::size_t>(order[i]) < n && !seen[static_cast<std::size_t>(order[i])];
+      if (ok) seen[static_cast<std::size_t>(order[i])] = 1;
+    }
+    at += n;
+  }
+  if (ok) return;
+  order.clear();
+  for (int k = 0; k < tw.chunks(); ++k)
+    for (std::size_t i = 0; i < tw.windows(k); ++i) order.push_back(static_cast<int>(i));
+}
+
 }  // namespace
 
 int resolve_rollout(const Settings& s, const std::vector<TrainingClip>& clips) {
@@ -305,17 +349,23 @@ Model train_core(const RunData& data, const std::string& style, const Settings& 
   m.net = make_net(feature_count, s);
   torch::optim::Adam opt(m.net->parameters(), torch::optim::AdamOptions(s.lr).weight_decay(s.weight_decay));
   state.average.decay = s.ema;
-  state.average.start(m.net);
-  const auto t0 = std::chrono::steady_clock::now();
   state.windows = static_cast<int>(tw.total());
   for (int k = 0; k < tw.chunks(); ++k)  // each chunk's windows by their index in the chunk
     for (std::size_t i = 0; i < tw.windows(k); ++i) state.order.push_back(static_cast<int>(i));
   // Joined after the data is ready (ranks prepare it at their own pace).
   const std::unique_ptr<ProcessGroup> group =
       s.distributed.active() ? std::make_unique<ProcessGroup>(s.distributed) : nullptr;
+  if (group) {
+    check_same_run(*group, run_fingerprint(tw, m.net, s));
+    group->broadcast(m.net->parameters());  // one start, whatever each rank drew
+  }
+  state.average.start(m.net);
+  const auto t0 = std::chrono::steady_clock::now();
   const bool lead = !group || group->rank() == 0;  // validates, checkpoints, snapshots
-  if (!resume.empty()) read_checkpoint(resume, group.get(), state, m.net, opt);
-  if (group) group->broadcast(m.net->parameters());  // one start, whatever each rank drew
+  if (!resume.empty()) {
+    read_checkpoint(resume, group.get(), state, m.net, opt);
+    keep_order_in_chunks(state.order, tw);
+  }
   const int resumed_epoch = state.epoch;
   bool stopped_by_budget = false;
   const auto out_of_time = [&] {
@@ -333,6 +383,9 @@ Model train_core(const RunData& data, const std::string& style, const Settings& 
     EpochReport er;
     er.epoch = epoch;
     bool budget_spent = false;
+    // Rank 0 draws dropout masks from the run's generator (checkpointed); the
+    // others from one of their own per epoch, so that no two ranks share masks.
+    if (group && group->rank() > 0) torch::manual_seed(s.seed + 7919ull * static_cast<unsigned>(group->rank()) + epoch);
     er.train_loss = train_epoch(m.net, opt, tw, feature_count, s, state, out_of_time, group.get(), &clock,
                                 &last_epoch_batches, &budget_spent);
     state.average.swap_in(m.net);  // validated, and kept as the best, instead of the raw weights

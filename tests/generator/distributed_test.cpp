@@ -88,6 +88,28 @@ TEST(Distributed, RanksMeetingOverTcpTrainTheSameModelAsLaunch) {
   EXPECT_EQ(read_file(d + "/tcp.gen"), read_file(d + "/launch.gen"));
 }
 
+// Ranks given other data (or settings) stop before their steps mismatch, each saying why.
+TEST(Distributed, RanksWithOtherDataFailBeforeTheirFirstStep) {
+  MOTIONGEN_REQUIRE_DATA();
+  std::system(("rm -rf " + dir() + "-other && mkdir -p " + dir() + "-other").c_str());
+  const std::string d = dir() + "-other";
+  const std::string spread = " --world-size 2 --timeout 60 --rendezvous file://" + d + "/store --rank ";
+  std::string rank1 = train_args(d + "/m.gen", 4) + spread + "1";
+  rank1.replace(rank1.find("35_01,35_02,35_03"), 17, "35_01,35_02,35_04");
+  const std::string both = "(" + std::string(MOTIONGEN_CLI) + " " + rank1 + " >" + d + "/r1.log 2>&1 &); " +
+                           std::string(MOTIONGEN_CLI) + " " + train_args(d + "/m.gen", 4) + spread + "0 >" + d +
+                           "/r0.log 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = std::system(both.c_str());
+  EXPECT_NE(WIFEXITED(rc) ? WEXITSTATUS(rc) : 128, 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30);
+  const std::string log = read_file(d + "/r0.log");
+  EXPECT_NE(log.find("rank 0 of 2: the ranks do not train on the same data and settings as rank 0"),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(std::filesystem::exists(d + "/m.gen"));
+}
+
 TEST(Distributed, ARankAloneAtTheRendezvousFailsWithinTheTimeoutNamingIt) {
   MOTIONGEN_REQUIRE_DATA();
   std::system(("rm -rf " + dir() + "-alone && mkdir -p " + dir() + "-alone").c_str());
