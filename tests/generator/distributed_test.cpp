@@ -104,8 +104,7 @@ TEST(Distributed, RanksWithOtherDataFailBeforeTheirFirstStep) {
   EXPECT_NE(WIFEXITED(rc) ? WEXITSTATUS(rc) : 128, 0);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30);
   const std::string log = read_file(d + "/r0.log");
-  EXPECT_NE(log.find("rank 0 of 2: the ranks do not train on the same data and settings as rank 0"),
-            std::string::npos)
+  EXPECT_NE(log.find("rank 0 of 2: the ranks do not train on the same data and settings as rank 0"), std::string::npos)
       << log;
   EXPECT_FALSE(std::filesystem::exists(d + "/m.gen"));
 }

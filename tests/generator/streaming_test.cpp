@@ -89,6 +89,31 @@ TEST_F(TinyWalk, StreamedResumeGivesTheUninterruptedModel) {
   expect_same_parameters(full, resumed);
 }
 
+// A checkpoint of one chunk layout resumed under another (held <-> a small
+// cap): the window order starts again per chunk, training continues.
+TEST_F(TinyWalk, ACheckpointResumesUnderAnotherCap) {
+  MOTIONGEN_REQUIRE_DATA();
+  std::map<std::string, int> reads;
+  const std::vector<ClipSource> src = counted_sources(*clips_, &reads);
+  Settings first = tiny();
+  first.epochs = 2;
+  first.checkpoint = ::testing::TempDir() + "/held.ckpt";
+  train(*clips_, "walk", first);
+  Settings s = tiny();
+  s.epochs = 3;
+  TrainReport rep;
+  train_streamed(src, "walk", s, 0.0004, &rep, {}, first.checkpoint);
+  EXPECT_GT(rep.chunks, 1);
+  EXPECT_EQ(rep.resumed_epoch, 2);
+  EXPECT_EQ(rep.epochs.size(), 3u);
+  first.checkpoint = ::testing::TempDir() + "/streamed2.ckpt";
+  train_streamed(src, "walk", first, 0.0004);
+  TrainReport back;
+  train(*clips_, "walk", s, &back, {}, first.checkpoint);
+  EXPECT_EQ(back.resumed_epoch, 2);
+  EXPECT_EQ(back.epochs.size(), 3u);
+}
+
 TEST_F(TinyWalk, StreamedNeedsAPositiveCapAndSources) {
   MOTIONGEN_REQUIRE_DATA();
   EXPECT_THROW(train_streamed({}, "walk", tiny(), 1.0), Error);
