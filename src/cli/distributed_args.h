@@ -12,7 +12,7 @@ inline void add_distributed_options(CLI::App* sub, DistributedArgs* a) {
   sub->add_option("--world-size", a->world_size,
                   "processes (ranks) training one model together, data-parallel (default 1: this one alone)")
       ->check(CLI::Range(1, 4096));
-  sub->add_option("--rank", a->rank, "this process's rank, 0 .. world size - 1 (rank 0 validates and writes the model)")
+  sub->add_option("--rank", a->rank, "this process's rank, 0 .. world size - 1 (rank 0 writes the model)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--rendezvous", a->rendezvous,
                   "where the ranks meet: tcp://HOST:PORT (rank 0 listens on PORT) or file://PATH (a new file in a "

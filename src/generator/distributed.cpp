@@ -260,6 +260,12 @@ ProcessGroup::StepTotals ProcessGroup::average_gradients(const std::vector<torch
   return totals;
 }
 
+std::vector<double> ProcessGroup::sum(const std::vector<double>& values) {
+  at::Tensor t = torch::tensor(values, torch::kDouble);
+  impl_->run(t, "the validation");
+  return std::vector<double>(t.data_ptr<double>(), t.data_ptr<double>() + t.numel());
+}
+
 bool ProcessGroup::any(bool flag) {
   at::Tensor t = torch::full({1}, flag ? 1.0f : 0.0f);
   impl_->run(t, "an epoch's end");

@@ -40,6 +40,9 @@ class ProcessGroup {
   // without a gradient counts as zero (a rank with no window in the step).
   StepTotals average_gradients(const std::vector<torch::Tensor>& params, long windows, double loss, bool stop);
 
+  // The sums over ranks of `values`.
+  std::vector<double> sum(const std::vector<double>& values);
+
   // Whether `flag` is true on any rank.
   bool any(bool flag);
 

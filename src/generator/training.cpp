@@ -160,24 +160,34 @@ double train_epoch(Net& net, torch::optim::Adam& opt, WindowChunks& chunks, int 
 }
 
 // The mean batch loss over the validation windows (eval mode); `fallback` when there are none.
-double validation_loss(Net& net, WindowChunks& chunks, int features, const Settings& s, double fallback) {
+// In a process group each rank scores every size-th batch and the sums are
+// all-reduced, so every rank gets the same loss.
+double validation_loss(Net& net, WindowChunks& chunks, int features, const Settings& s, double fallback,
+                       ProcessGroup* group) {
   torch::NoGradGuard ng;
   net->eval();
   const int len = s.model_window() + s.rollout;
-  double vs = 0;
-  int vb = 0;
+  double vs = 0, vb = 0;
+  long batch = 0;
+  const long ranks = group ? group->size() : 1, rank = group ? group->rank() : 0;
   for (int k = 0; k < chunks.chunks(); ++k) {
     const Windows& vw = chunks.load(k);
     std::vector<int> all(vw.starts.size());
     std::iota(all.begin(), all.end(), 0);
     for (std::size_t b = 0; b < all.size(); b += 256) {
+      if (batch++ % ranks != rank) continue;
       const std::vector<int> pick(all.begin() + static_cast<std::ptrdiff_t>(b),
                                   all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), b + 256)));
       vs += batch_loss(net, batch_tensor(vw, pick, len, features), s).item<double>();
       ++vb;
     }
   }
-  return vb ? vs / vb : fallback;
+  if (group) {
+    const std::vector<double> sums = group->sum({vs, vb});
+    vs = sums[0];
+    vb = sums[1];
+  }
+  return vb > 0 ? vs / vb : fallback;
 }
 
 // Records the epoch; keeps the module's weights when they are the best so far.
@@ -361,7 +371,7 @@ Model train_core(const RunData& data, const std::string& style, const Settings& 
   }
   state.average.start(m.net);
   const auto t0 = std::chrono::steady_clock::now();
-  const bool lead = !group || group->rank() == 0;  // validates, checkpoints, snapshots
+  const bool lead = !group || group->rank() == 0;  // checkpoints, snapshots
   if (!resume.empty()) {
     read_checkpoint(resume, group.get(), state, m.net, opt);
     keep_order_in_chunks(state.order, tw);
@@ -389,7 +399,7 @@ Model train_core(const RunData& data, const std::string& style, const Settings& 
     er.train_loss = train_epoch(m.net, opt, tw, feature_count, s, state, out_of_time, group.get(), &clock,
                                 &last_epoch_batches, &budget_spent);
     state.average.swap_in(m.net);  // validated, and kept as the best, instead of the raw weights
-    er.val_loss = lead ? validation_loss(m.net, vw, feature_count, s, er.train_loss) : er.train_loss;
+    er.val_loss = validation_loss(m.net, vw, feature_count, s, er.train_loss, group.get());
     er.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     record_epoch(state, er, m.net);
     state.average.swap_out(m.net);

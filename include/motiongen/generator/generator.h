@@ -83,8 +83,10 @@ Preset preset_from_name(const std::string& s);  // throws Error
 // batch of world_size x Settings::batch windows, the gradients are averaged
 // over the global batch by an all-reduce (bucketed), clipped, and every rank
 // takes the same optimiser step, so N ranks at batch B train the model one
-// rank trains at batch N x B. Rank 0 validates, writes the checkpoint and
-// holds the model to keep. How a run is spread, so never saved with a model.
+// rank trains at batch N x B (without dropout: each rank draws its own
+// masks). Validation is split over the ranks (each scores every N-th batch),
+// so every rank keeps the same best epoch; rank 0 writes the checkpoint and
+// the model. How a run is spread, so never saved with a model.
 struct Distributed {
   int world_size = 1;      // 1: no process group (the other fields unused)
   int rank = 0;            // 0 .. world_size - 1
