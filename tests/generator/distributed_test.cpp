@@ -70,6 +70,19 @@ TEST(Distributed, TwoRanksTrainTheModelOneRankTrainsWithTheDoubledBatch) {
   EXPECT_TRUE(std::filesystem::exists(d + "/two.gen.ckpt"));
 }
 
+// Three ranks (an odd world size, a last global batch that leaves a rank
+// without windows) against one rank at the tripled batch.
+TEST(Distributed, ThreeRanksTrainTheModelOneRankTrainsWithTheTripledBatch) {
+  MOTIONGEN_REQUIRE_DATA();
+  std::system(("rm -rf " + dir() + "-3 && mkdir -p " + dir() + "-3").c_str());
+  const std::string d = dir() + "-3";
+  ASSERT_EQ(motiongen("launch --nproc 3 -- " + train_args(d + "/three.gen", 4), d + "/three.log"), 0)
+      << read_file(d + "/three.log");
+  ASSERT_EQ(motiongen(train_args(d + "/one.gen", 12), d + "/one.log"), 0) << read_file(d + "/one.log");
+  EXPECT_LT(max_difference(Model::load(d + "/three.gen"), Model::load(d + "/one.gen")), 1e-5);
+  EXPECT_NE(read_file(d + "/three.log").find("global batch 12 (3 ranks x 4)"), std::string::npos);
+}
+
 // One command per rank, meeting at rank 0's TCP store (as on two hosts): the
 // model of the same run through `launch` (a file store).
 TEST(Distributed, RanksMeetingOverTcpTrainTheSameModelAsLaunch) {
