@@ -113,8 +113,16 @@ struct ProcessGroup::Impl {
           ++gone;
         }
       if (!missing.empty()) missing = (missing.find(',') == std::string::npos ? "rank " : "ranks ") + missing;
-      // The last rank left to fail removes a file store (the others still read it).
-      if (gone > 0 && store->add("failed", 1) + gone >= settings.world_size) remove_file_store();
+      // The last rank left to fail removes a file store (the others still read
+      // it); rank 0, which serves a TCP store, stays until the others have
+      // looked (at most the wait again).
+      const std::int64_t failed = store->add("failed", 1);
+      if (gone > 0 && failed + gone >= settings.world_size) remove_file_store();
+      const auto until = std::chrono::steady_clock::now() + wait;
+      const bool tcp = settings.rendezvous.rfind("tcp://", 0) == 0;
+      while (tcp && settings.rank == 0 && gone > 0 && store->add("failed", 0) + gone < settings.world_size &&
+             std::chrono::steady_clock::now() < until)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
     } catch (const std::exception&) {
       missing = "rank 0 (which serves the rendezvous)";
     }
