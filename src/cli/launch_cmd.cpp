@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <climits>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -34,11 +33,9 @@ struct LaunchArgs {
 };
 
 std::string self_path() {
-  char buf[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw Error("cannot find this executable (/proc/self/exe)");
-  buf[n] = '\0';
-  return buf;
+  const std::string exe = executable_path();
+  if (exe.empty()) throw Error("cannot find this executable (/proc/self/exe)");
+  return exe;
 }
 
 // "exited with status 3", "was killed by signal 9".

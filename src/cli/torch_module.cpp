@@ -1,10 +1,9 @@
 // Loads the torch module next to the executable and runs a command in it.
 #include <dlfcn.h>
-#include <unistd.h>
 
-#include <climits>
 #include <string>
 
+#include "cli/output.h"
 #include "cli/torch_args.h"
 #include "motiongen/mocap/error.h"
 
@@ -13,15 +12,9 @@ namespace motiongen::cli {
 namespace {
 
 std::string module_path() {
-  char buf[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  std::string dir = ".";
-  if (n > 0) {
-    buf[n] = '\0';
-    dir = buf;
-    dir = dir.substr(0, dir.rfind('/'));
-  }
-  return dir + "/libmotiongen_torch_commands.so";
+  const std::string exe = executable_path();
+  const std::size_t slash = exe.rfind('/');
+  return (slash == std::string::npos ? std::string(".") : exe.substr(0, slash)) + "/libmotiongen_torch_commands.so";
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "motiongen/mocap/container.h"
 #include "motiongen/mocap/error.h"
+#include "motiongen/mocap/io.h"
 
 namespace motiongen::generator {
 
@@ -85,7 +86,12 @@ void write_checkpoint(const std::string& path, const Checkpoint& state, Net& net
 }
 
 void read_checkpoint(const std::string& path, Checkpoint& state, Net& net, torch::optim::Adam& optimizer) {
-  const std::string payload = read_container(path, kCheckpoint);
+  read_checkpoint_bytes(read_file(path), path, state, net, optimizer);
+}
+
+void read_checkpoint_bytes(const std::string& bytes, const std::string& path, Checkpoint& state, Net& net,
+                           torch::optim::Adam& optimizer) {
+  const std::string payload = parse_container(bytes, path, kCheckpoint);
   try {
     const nlohmann::json j = nlohmann::json::from_cbor(payload);
     if (j.at("style").get<std::string>() != state.style || j.at("windows").get<int>() != state.windows)

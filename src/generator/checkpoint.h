@@ -34,5 +34,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& state, Net& net
 // generator; `state` comes in with the run's style, window count, order and
 // average decay, which the file must match (throws Error otherwise).
 void read_checkpoint(const std::string& path, Checkpoint& state, Net& net, torch::optim::Adam& optimizer);
+// The same on a checkpoint file's bytes already in memory (`path` names it in errors).
+void read_checkpoint_bytes(const std::string& bytes, const std::string& path, Checkpoint& state, Net& net,
+                           torch::optim::Adam& optimizer);
 
 }  // namespace motiongen::generator

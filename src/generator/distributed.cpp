@@ -11,8 +11,6 @@
 #include <cstdlib>
 #include <thread>
 
-#include <unistd.h>
-
 #include "motiongen/mocap/error.h"
 #include "motiongen/mocap/io.h"
 
@@ -296,8 +294,6 @@ std::string ProcessGroup::share(const std::string& key, const std::string& bytes
 
 double ProcessGroup::allreduce_seconds() const { return impl_->allreduce_seconds; }
 
-// Reads the checkpoint `path`; in a process group rank 0 reads the file and
-// every other rank the same bytes from it.
 void read_checkpoint(const std::string& path, ProcessGroup* group, Checkpoint& state, Net& net,
                      torch::optim::Adam& opt) {
   if (!group) return read_checkpoint(path, state, net, opt);
@@ -313,23 +309,12 @@ void read_checkpoint(const std::string& path, ProcessGroup* group, Checkpoint& s
   }
   bytes = group->share("checkpoint", bytes);
   if (bytes.empty() || bytes[0] != '1') {
-    if (group->rank() == 0) return read_checkpoint(path, state, net, opt);  // throws its own error
+    if (group->rank() == 0) throw Error(bytes.substr(1), path);
     throw Error("rank " + std::to_string(group->rank()) + ": rank 0 could not read the checkpoint (" +
                     bytes.substr(bytes.empty() ? 0 : 1) + ")",
                 path);
   }
-  char tmp[] = "/tmp/motiongen-resume-XXXXXX";
-  const int fd = ::mkstemp(tmp);
-  if (fd < 0) throw Error("cannot make a temporary file for rank 0's checkpoint", path);
-  ::close(fd);
-  try {
-    write_file_atomic(tmp, bytes.substr(1));
-    read_checkpoint(tmp, state, net, opt);
-  } catch (const Error& e) {
-    std::remove(tmp);
-    throw Error("rank 0's checkpoint: " + e.reason(), path);
-  }
-  std::remove(tmp);
+  read_checkpoint_bytes(bytes.substr(1), path, state, net, opt);
 }
 
 }  // namespace motiongen::generator
