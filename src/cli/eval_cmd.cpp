@@ -210,6 +210,19 @@ void add_eval(CLI::App& app, Registry& registry) {
                  "mse (default: mean squared error) or l2 (mean over the predicted frames of each frame's error "
                  "norm, the metric's form)")
       ->check(CLI::IsMember({"mse", "l2"}));
+  cm->add_option("--velocity-loss", b->velocity_loss,
+                 "weight of the squared error of the predicted frame-to-frame changes added to the loss (default " +
+                     number_text(b->velocity_loss) + ")")
+      ->check(CLI::Range(0.0, 1e6));
+  cm->add_option("--dct-input", b->dct_input,
+                 "dct: relative (the window relative to its last frame) or absolute (the window as it is; default " +
+                     b->dct_input + ")")
+      ->check(CLI::IsMember({"relative", "absolute"}));
+  cm->add_option("--short-context", b->short_context,
+                 "probability that a training window's observed part is cut to a random length and front-padded, as "
+                 "the 3D protocol's 10 observed frames are (default " +
+                     number_text(b->short_context) + ")")
+      ->check(CLI::Range(0.0, 1.0));
   cm->add_option("--norm", b->norm, "uniform (default: one scale for all values) or minmax (per value, to [0, 1])")
       ->check(CLI::IsMember({"minmax", "uniform"}));
   cm->add_option("--window-stride", b->window_stride,
@@ -230,6 +243,7 @@ void add_eval(CLI::App& app, Registry& registry) {
                    "learning rate, clamp margin; each candidate trained for --candidate-minutes), then train the "
                    "chosen one for --max-minutes on the whole train split and score the test split once");
   for (const char* chosen : {"--arch", "--layers", "--hidden", "--window", "--lr", "--dropout", "--loss",
+                             "--velocity-loss", "--dct-input", "--short-context",
                              "--clamp-margin", "--no-clamp", "--model"})
     select->excludes(cm->get_option(chosen));
   cm->add_option("--candidate-minutes", b->candidate_minutes,

@@ -76,6 +76,21 @@ void add_generator(CLI::App& app, Registry& registry) {
                    "norm)")
       ->check(CLI::IsMember({"mse", "l2"}));
   train
+      ->add_option("--velocity-loss", t->velocity_loss,
+                   "weight of the squared error of the predicted frame-to-frame changes added to the loss (default " +
+                       number_text(residual.velocity_loss) + ": off)")
+      ->check(CLI::Range(0.0, 1e6));
+  train
+      ->add_option("--dct-input", t->dct_input,
+                   "dct: relative (default: the window relative to its last frame) or absolute (the window as it is)")
+      ->check(CLI::IsMember({"relative", "absolute"}));
+  train
+      ->add_option("--short-context", t->short_context,
+                   "probability that a training window's observed part is cut to a random length and front-padded, "
+                   "as a short seed is (default " +
+                       number_text(residual.short_context) + ": off)")
+      ->check(CLI::Range(0.0, 1.0));
+  train
       ->add_option("--ema", t->ema,
                    "decay per step of the weight average that is validated and kept, 0 = off (default " +
                        number_text(residual.ema) + ")")

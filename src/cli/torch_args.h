@@ -51,6 +51,9 @@ struct TrainArgs {
   double heading_seconds = 0;  // 0: the default
   double ema = -1;             // -1: the default
   std::string loss;            // "" : the default
+  double velocity_loss = -1;   // -1: the default
+  std::string dct_input;       // "" : the default
+  double short_context = -1;   // -1: the default
   double max_memory = 0;       // GB; 0: every clip held (no streaming)
   DistributedArgs distributed;
 };
@@ -95,6 +98,9 @@ struct CmuBenchmarkArgs {
   // --select: the model chosen on validation files carved from the train split.
   bool select = false;
   std::string loss = generator::loss_name(recipe().generator.loss);
+  double velocity_loss = recipe().generator.velocity_loss;
+  std::string dct_input = recipe().generator.dct_absolute ? "absolute" : "relative";
+  double short_context = recipe().generator.short_context;
   double candidate_minutes = eval::BenchmarkSelectionSettings{}.candidate_minutes;
   int val_stride = eval::BenchmarkSelectionSettings{}.window_stride;
   std::string curve;  // --curve: minutes of the learning curve's snapshots ("" : none)
@@ -116,13 +122,16 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunArgs, clip, asf, discriminator, bank, out,
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjects, exclude, trials, arch, resume,
                                    layers, hidden, window, epochs, batch, threads, dropout, lr, weight_decay,
                                    max_minutes, seed, rollout, rate_step, relative_mean, clip_grad, root_frame, tempo,
-                                   mirror, heading_seconds, ema, loss, max_memory, distributed)
+                                   mirror, heading_seconds, ema, loss, velocity_loss, dct_input, short_context,
+                                   max_memory,
+                                   distributed)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames, json, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, window,
                                    epochs, batch, window_stride, max_train_files, dropout, lr, max_minutes, json,
                                    no_model, log, norm, zero_init, velocity_inputs, no_clamp, clamp_margin, select,
-                                   candidate_minutes, val_stride, loss, curve, distributed)
+                                   candidate_minutes, val_stride, loss, velocity_loss, dct_input, short_context, curve,
+                                   distributed)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenEvalArgs, model, manifest, style, trials, database, horizons, seed_frames, json)
 
 // Runs a torch command ("generator_train", "generate", "repair",

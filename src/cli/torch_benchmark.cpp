@@ -37,6 +37,9 @@ eval::BenchmarkModelSettings benchmark_settings(const CmuBenchmarkArgs& a) {
   s.uniform_scale = a.norm == "uniform";
   s.zero_init_output = a.zero_init;
   s.loss = generator::loss_from_name(a.loss);
+  s.velocity_loss = a.velocity_loss;
+  s.dct_absolute = a.dct_input == "absolute";
+  s.short_context = a.short_context;
   settings.velocity_inputs = a.velocity_inputs;
   settings.max_train_files = a.max_train_files;
   settings.clamp_margin = a.no_clamp ? std::numeric_limits<double>::infinity() : a.clamp_margin;
@@ -87,6 +90,9 @@ void check_saved_settings(const generator::Settings& saved, const generator::Set
   check("--hidden", std::to_string(saved.hidden), std::to_string(asked.hidden));
   check("--window", std::to_string(saved.window), std::to_string(asked.window));
   check("--loss", generator::loss_name(saved.loss), generator::loss_name(asked.loss));
+  check("--velocity-loss", number_text(saved.velocity_loss), number_text(asked.velocity_loss));
+  check("--short-context", number_text(saved.short_context), number_text(asked.short_context));
+  check("--dct-input", saved.dct_absolute ? "absolute" : "relative", asked.dct_absolute ? "absolute" : "relative");
   check("--seed", std::to_string(saved.seed), std::to_string(asked.seed));
   check("--batch", std::to_string(saved.batch), std::to_string(asked.batch));
   check("--window-stride", std::to_string(saved.window_stride), std::to_string(asked.window_stride));
@@ -143,6 +149,9 @@ void describe_model(const generator::Model& model, nlohmann::json& info) {
   info["dropout"] = s.dropout;
   info["window"] = s.window;
   info["loss"] = generator::loss_name(s.loss);
+  info["velocity_loss"] = s.velocity_loss;
+  info["short_context"] = s.short_context;
+  if (s.arch == generator::Arch::dct) info["dct_input"] = s.dct_absolute ? "absolute" : "relative";
   info["rollout"] = s.rollout;
   info["lr"] = s.lr;
   info["batch"] = s.batch;

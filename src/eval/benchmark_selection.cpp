@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 
 #include "motiongen/mocap/error.h"
 
@@ -23,26 +24,40 @@ void BenchmarkSelectionSettings::validate() const {
 std::vector<BenchmarkCandidate> default_benchmark_candidates() {
   std::vector<BenchmarkCandidate> out;
   out.push_back({"gru-1x256", benchmark_model_settings(generator::Settings{})});
-  const auto dct = [&](int window, int blocks, double lr, double dropout, generator::Loss loss) {
+  // A DCT candidate: 12 blocks, lr 1e-3, no dropout (24 blocks, lr 3e-4 and
+  // dropout 0.1 were worse on the same validation files, docs/results.md);
+  // what varies is the window, the inputs and the loss's terms.
+  struct Dct {
+    int window;
+    bool absolute = false;
+    double velocity_loss = 0;
+    double short_context = 0;
+    generator::Loss loss = generator::Loss::mse;
+  };
+  const auto text = [](double v) {
+    std::ostringstream o;
+    o << v;  // 1, 0.5
+    return o.str();
+  };
+  const auto add = [&out, &text](const Dct& d) {
     BenchmarkModelSettings s = benchmark_model_settings(generator::Settings::dct());
-    s.generator.window = window;
-    s.generator.layers = blocks;
-    s.generator.lr = lr;
-    s.generator.dropout = dropout;
-    s.generator.loss = loss;
-    std::string name = "dct-w" + std::to_string(window) + "-b" + std::to_string(blocks);
-    if (lr != 1e-3) name += "-lr3e-4";
-    if (dropout > 0) name += "-drop0.1";
-    if (loss != generator::Loss::mse) name += "-l2";
+    s.generator.window = d.window;
+    s.generator.dct_absolute = d.absolute;
+    s.generator.velocity_loss = d.velocity_loss;
+    s.generator.short_context = d.short_context;
+    s.generator.loss = d.loss;
+    std::string name = "dct-w" + std::to_string(d.window) + "-b" + std::to_string(s.generator.layers);
+    if (d.absolute) name += "-abs";
+    if (d.velocity_loss > 0) name += "-vel" + text(d.velocity_loss);
+    if (d.short_context > 0) name += "-short" + text(d.short_context);
+    if (d.loss != generator::Loss::mse) name += "-l2";
     out.push_back({name, s});
   };
-  using generator::Loss;
-  dct(10, 12, 1e-3, 0, Loss::mse);
-  dct(25, 12, 1e-3, 0, Loss::mse);
-  dct(50, 12, 1e-3, 0, Loss::mse);
-  dct(10, 24, 1e-3, 0, Loss::mse);
-  dct(10, 12, 3e-4, 0, Loss::mse);
-  dct(10, 12, 1e-3, 0.1, Loss::mse);
+  add({50});  // the recipe chosen before (relative inputs; windows 10 and 25 were worse)
+  for (int window : {10, 25, 50}) add({window, true});
+  add({50, true, 1.0});
+  add({50, true, 0, 0.5});
+  add({50, true, 0, 0, generator::Loss::frame_l2});
   return out;
 }
 

@@ -20,10 +20,17 @@ void spatial(const float* src, int rows, int f, const std::vector<float>& wt, co
 }  // namespace
 
 FastDct::FastDct(int features, int observed, int horizon, const float* fc_in_weight, const float* fc_in_bias,
-                 const std::vector<BlockWeights>& blocks, const float* fc_out_weight, const float* fc_out_bias)
+                 const std::vector<BlockWeights>& blocks, const float* fc_out_weight, const float* fc_out_bias,
+                 bool absolute)
     : features_(features), observed_(observed), horizon_(horizon), n_(observed + horizon) {
   const std::vector<double> d = dct_matrix(n_);
   basis_.assign(d.begin(), d.end());
+  if (absolute) {
+    // Summed in float as the libtorch module sums its float basis.
+    row_sums_.assign(static_cast<std::size_t>(n_), 0.0f);
+    for (std::size_t k = 0; k < row_sums_.size(); ++k)
+      for (std::size_t t = 0; t < row_sums_.size(); ++t) row_sums_[k] += basis_[k * row_sums_.size() + t];
+  }
   in_t_ = transposed(fc_in_weight, features, features);
   in_b_.assign(fc_in_bias, fc_in_bias + features);
   out_t_ = transposed(fc_out_weight, features, features);
@@ -61,6 +68,8 @@ void FastDct::predict(const float* x, State& st, float* y) const {
       const float* z = st.z.data() + t * f;
       for (std::size_t c = 0; c < f; ++c) row[c] += dk * z[c];
     }
+    if (!row_sums_.empty())
+      for (std::size_t c = 0; c < f; ++c) row[c] += row_sums_[k] * last[c];
   }
   spatial(st.t.data(), n_, features_, in_t_, in_b_, st.c.data());
   for (const Block& b : blocks_) {

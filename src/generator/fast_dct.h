@@ -1,6 +1,6 @@
 // A plain batch-1 inference path for the DCT-domain predictor (Arch::dct,
-// eval mode): the observed window relative to its last frame, padded with
-// that frame over the horizon, to DCT coefficients; a spatial dense layer;
+// eval mode): the observed window relative to its last frame (or, absolute,
+// as it is), padded with that frame over the horizon, to DCT coefficients; a spatial dense layer;
 // blocks of a temporal dense layer over the coefficients, LayerNorm over the
 // features and a residual addition; a spatial dense layer; the inverse DCT of
 // the horizon's frames plus the last observed frame. Weights are copied once
@@ -26,7 +26,8 @@ class FastDct {
     const float* norm_bias;
   };
   FastDct(int features, int observed, int horizon, const float* fc_in_weight, const float* fc_in_bias,
-          const std::vector<BlockWeights>& blocks, const float* fc_out_weight, const float* fc_out_bias);
+          const std::vector<BlockWeights>& blocks, const float* fc_out_weight, const float* fc_out_bias,
+          bool absolute = false);
 
   bool empty() const { return features_ == 0; }
   int features() const { return features_; }
@@ -49,6 +50,7 @@ class FastDct {
   };
   int features_ = 0, observed_ = 0, horizon_ = 0, n_ = 0;
   std::vector<float> basis_;        // N x N DCT-II (row k: coefficient k)
+  std::vector<float> row_sums_;     // absolute inputs: D 1 (the padded window's constant part); empty: relative
   std::vector<float> in_t_, in_b_;  // F x F transposed: in_t_[i * F + o] = weight[o][i]
   std::vector<Block> blocks_;
   std::vector<float> out_t_, out_b_;

@@ -54,7 +54,11 @@ json settings_json(const Settings& s) {
             {"mirror", s.mirror},
             {"heading_seconds", s.heading_seconds},
             {"ema", s.ema}};
-  if (s.loss != Loss::mse) j["loss"] = loss_name(s.loss);  // absent: mse (so older recipes' files stay byte for byte)
+  // Absent at their defaults, so older recipes' files stay byte for byte.
+  if (s.loss != Loss::mse) j["loss"] = loss_name(s.loss);
+  if (s.velocity_loss != 0) j["velocity_loss"] = s.velocity_loss;
+  if (s.dct_absolute) j["dct_input"] = "absolute";
+  if (s.short_context != 0) j["short_context"] = s.short_context;
   return j;
 }
 
@@ -84,7 +88,14 @@ Settings settings_from(const json& js) {
   s.heading_seconds = js.value("heading_seconds", 1.0);
   s.ema = js.value("ema", 0.0);
   s.loss = loss_from_name(js.value("loss", std::string("mse")));  // absent in older files
-  require_finite(std::vector<double>{s.dropout, s.clip_grad, s.lr, s.weight_decay, s.heading_seconds, s.ema},
+  s.velocity_loss = js.value("velocity_loss", 0.0);
+  const std::string dct_input = js.value("dct_input", std::string("relative"));
+  if (dct_input != "relative" && dct_input != "absolute")
+    throw Error("generator model's dct_input '" + dct_input + "' is not relative or absolute");
+  s.dct_absolute = dct_input == "absolute";
+  s.short_context = js.value("short_context", 0.0);
+  require_finite(std::vector<double>{s.dropout, s.clip_grad, s.lr, s.weight_decay, s.heading_seconds, s.ema,
+                                     s.velocity_loss, s.short_context},
                  "settings");
   s.validate();
   if (s.arch == Arch::dct && s.rollout == Settings::kAutoRollout)

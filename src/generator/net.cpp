@@ -21,7 +21,7 @@ torch::Tensor DctBlockImpl::forward(const torch::Tensor& c) {
 }
 
 NetImpl::NetImpl(int features, const Settings& s)
-    : dct(s.arch == Arch::dct), residual(s.arch == Arch::residual), relu(s.relu_output) {
+    : dct(s.arch == Arch::dct), residual(s.arch == Arch::residual), relu(s.relu_output), absolute(s.dct_absolute) {
   if (dct) {
     if (s.rollout < 1) throw Error("the DCT predictor needs its horizon (rollout) resolved");
     observed = s.model_window();
@@ -58,6 +58,8 @@ torch::Tensor NetImpl::forward_block(const torch::Tensor& x) {
   // The window relative to its last frame, padded with it over the horizon
   // (zeros): only the observed columns of the basis meet non-zero frames.
   torch::Tensor c = torch::matmul(basis.slice(1, 0, observed), x - last);  // [B, N, F]
+  // Absolute: the padded window itself, D (z + 1 last) = D z + (D 1) last.
+  if (absolute) c = c + basis.sum(1).view({1, -1, 1}) * last;
   c = fc_in->forward(c);
   for (const auto& b : *blocks) c = b->as<DctBlock>()->forward(c);
   c = fc_out->forward(c);
@@ -116,7 +118,8 @@ FastDct fast_dct_net(Net& net, const Settings& s) {
   const float* ib = ptr("fc_in.bias");
   const float* ow = ptr("fc_out.weight");
   const float* ob = ptr("fc_out.bias");
-  return FastDct(static_cast<int>(net->fc_in->weight.size(0)), net->observed, net->horizon, iw, ib, blocks, ow, ob);
+  return FastDct(static_cast<int>(net->fc_in->weight.size(0)), net->observed, net->horizon, iw, ib, blocks, ow, ob,
+                 net->absolute);
 }
 
 }  // namespace motiongen::generator

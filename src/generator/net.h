@@ -35,6 +35,7 @@ struct NetImpl : torch::nn::Module {
   // Arch::dct. x: [B, observed, F] -> [B, horizon, F].
   torch::Tensor forward_block(const torch::Tensor& x);
   bool dct = false, residual = false, relu = false;
+  bool absolute = false;  // Arch::dct: Settings::dct_absolute
   int observed = 0, horizon = 0;
   torch::nn::GRU gru{nullptr};
   torch::nn::Dropout drop{nullptr};

@@ -54,6 +54,8 @@ void Settings::validate() const {
   if (window_stride < 1) throw Error("window stride must be >= 1");
   if (!(heading_seconds > 0 && heading_seconds <= 60)) throw Error("heading time constant must be in (0, 60] seconds");
   if (!(ema >= 0 && ema < 1)) throw Error("weight-average decay must be in [0, 1)");
+  if (!(velocity_loss >= 0 && velocity_loss <= 1e6)) throw Error("velocity loss weight must be in [0, 1e6]");
+  if (!(short_context >= 0 && short_context <= 1)) throw Error("short-context probability must be in [0, 1]");
   if (tempo.empty()) throw Error("at least one training tempo is needed (1 = as recorded)");
   if (tempo.size() > static_cast<std::size_t>(kMaxTempos))
     throw Error("at most " + std::to_string(kMaxTempos) + " training tempos");

@@ -38,24 +38,54 @@ int resolve_series_rollout(const Settings& s, const std::vector<TrainingSeries>&
 }
 
 // Batch [windows, model window + rollout, features] of the given windows.
-torch::Tensor batch_tensor(const Windows& w, const std::vector<int>& pick, int len, int feature_count) {
+// `cut` (optional, one per window): observed frames to drop from the front,
+// each replaced by the first kept frame (Settings::short_context).
+torch::Tensor batch_tensor(const Windows& w, const std::vector<int>& pick, int len, int feature_count,
+                           const int* cut = nullptr) {
   torch::Tensor t = torch::empty({static_cast<long>(pick.size()), len, feature_count});
   float* p = t.data_ptr<float>();
+  const std::size_t f = static_cast<std::size_t>(feature_count);
   for (std::size_t b = 0; b < pick.size(); ++b) {
     const auto [series, start] = w.starts[static_cast<std::size_t>(pick[b])];
-    const float* src = w.series[static_cast<std::size_t>(series)].data() +
-                       static_cast<std::size_t>(start) * static_cast<std::size_t>(feature_count);
-    std::copy(src, src + static_cast<std::size_t>(len) * static_cast<std::size_t>(feature_count),
-              p + b * static_cast<std::size_t>(len) * static_cast<std::size_t>(feature_count));
+    const float* src = w.series[static_cast<std::size_t>(series)].data() + static_cast<std::size_t>(start) * f;
+    float* dst = p + b * static_cast<std::size_t>(len) * f;
+    std::copy(src, src + static_cast<std::size_t>(len) * f, dst);
+    const std::size_t drop = cut ? static_cast<std::size_t>(cut[b]) : 0;
+    for (std::size_t r = 0; r < drop; ++r) std::copy(dst + drop * f, dst + (drop + 1) * f, dst + r * f);
   }
   return t;
 }
 
-// The loss between predicted and true frames [B, R, F] (Settings::loss).
-torch::Tensor frames_loss(const torch::Tensor& pred, const torch::Tensor& truth, Loss loss) {
-  if (loss == Loss::mse) return torch::mse_loss(pred, truth);
-  // (the small constant keeps the gradient of the norm finite at zero error)
-  return ((pred - truth).pow(2).sum(-1) + 1e-12).sqrt().mean();
+// Settings::short_context: the frames each window of a global batch of
+// `count` drops from its front (0: kept whole), drawn from `rng` (every rank
+// draws the same, so a rank's slice is the global batch's).
+std::vector<int> context_cuts(std::size_t count, const Settings& s, std::mt19937& rng) {
+  std::vector<int> cuts(count, 0);
+  const int window = s.model_window();
+  if (s.short_context <= 0 || window < 2) return cuts;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<int> kept(1, window);
+  for (int& c : cuts)
+    if (u(rng) < s.short_context) c = window - kept(rng);
+  return cuts;
+}
+
+// The loss between predicted and true frames [B, R, F] (Settings::loss),
+// plus Settings::velocity_loss times the squared error of their changes from
+// `last` [B, 1, F], the last observed frame, on.
+torch::Tensor frames_loss(const torch::Tensor& pred, const torch::Tensor& truth, const torch::Tensor& last,
+                          const Settings& s) {
+  torch::Tensor l = s.loss == Loss::mse
+                        ? torch::mse_loss(pred, truth)
+                        // (the small constant keeps the gradient of the norm finite at zero error)
+                        : ((pred - truth).pow(2).sum(-1) + 1e-12).sqrt().mean();
+  if (s.velocity_loss > 0) {
+    const auto changes = [&last](const torch::Tensor& frames) {
+      return torch::diff(torch::cat({last, frames}, 1), 1, 1);
+    };
+    l = l + s.velocity_loss * torch::mse_loss(changes(pred), changes(truth));
+  }
+  return l;
 }
 
 // Loss of one batch: one-step (paper) or rollout of R steps fed back; Arch::dct, its block.
@@ -63,7 +93,8 @@ torch::Tensor batch_loss(Net& net, const torch::Tensor& seq, const Settings& s) 
   const int window_frames = s.model_window();
   torch::Tensor x = seq.slice(1, 0, window_frames);
   torch::Tensor y = seq.slice(1, window_frames, window_frames + s.rollout);
-  if (s.arch == Arch::dct) return frames_loss(net->forward_block(x), y, s.loss);  // shift-invariant: no mean
+  // shift-invariant: no mean
+  if (s.arch == Arch::dct) return frames_loss(net->forward_block(x), y, x.slice(1, window_frames - 1), s);
   if (s.relative_to_seed_mean) {
     const torch::Tensor mean = x.mean(1, true);
     x = x - mean;
@@ -77,7 +108,7 @@ torch::Tensor batch_loss(Net& net, const torch::Tensor& seq, const Settings& s) 
     h = next.second;
     preds.push_back(pred);
   }
-  return frames_loss(torch::stack(preds, 1), y, s.loss);
+  return frames_loss(torch::stack(preds, 1), y, x.slice(1, window_frames - 1), s);
 }
 
 // A fresh module (torch's generator draws its initial weights).
@@ -129,10 +160,11 @@ double train_epoch(Net& net, torch::optim::Adam& opt, WindowChunks& chunks, int 
       const auto t0 = Clock::now();
       const std::size_t lo = std::min(n, b + rank * batch), hi = std::min(n, lo + batch);
       const std::vector<int> pick(first + static_cast<std::ptrdiff_t>(lo), first + static_cast<std::ptrdiff_t>(hi));
+      const std::vector<int> cuts = context_cuts(std::min(n, b + batch * ranks) - b, s, state.rng);
       opt.zero_grad();
       double loss = 0;
       if (!pick.empty()) {
-        torch::Tensor l = batch_loss(net, batch_tensor(tw, pick, len, features), s);
+        torch::Tensor l = batch_loss(net, batch_tensor(tw, pick, len, features, cuts.data() + (lo - b)), s);
         l.backward();
         loss = l.item<double>();
       }

@@ -265,6 +265,10 @@ cli_test(benchmark_cmu_mocap_dct_spread_select 2 - "^motiongen: error: --world-s
 cli_test(benchmark_cmu_mocap_dct 0 "model_info.:[{].*.arch.:.dct.*.layers.:1,.*.loss.:.l2.*.window.:10"
          EMPTY -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch dct --layers 1 --window 10 --loss l2 --epochs 1
          --window-stride 40 --max-train-files 1 --threads 1 --json)
+cli_test(benchmark_cmu_mocap_dct_absolute 0
+         "model_info.:[{].*.dct_input.:.absolute.*.short_context.:0[.]3.*.velocity_loss.:0[.]5" EMPTY
+         -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch dct --layers 1 --window 10 --dct-input absolute
+         --velocity-loss 0.5 --short-context 0.3 --epochs 1 --window-stride 40 --max-train-files 1 --threads 1 --json)
 cli_test(benchmark_cmu_mocap_select 0
          "selection.:[{].*candidates.:.*.chosen.:.[a-z].*.validation.:[{].*files.:.*train/basketball/.*the test split was not read"
          "select: chose "

@@ -3,10 +3,12 @@
 // feedback, its model file, and training on a series it can learn.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -76,9 +78,12 @@ TEST(DctGolden, ForwardEqualsPyTorch) {
   std::ifstream in(std::string(MOTIONGEN_SOURCE_DIR) + "/tests/golden/dct_tiny.json");
   ASSERT_TRUE(in);
   const nlohmann::json j = nlohmann::json::parse(in);
-  ASSERT_EQ(j["cases"].size(), 3u);
+  ASSERT_EQ(j["cases"].size(), 4u);
+  int absolute = 0;
   for (const auto& c : j["cases"]) {
-    const Settings s = dct_settings(c["blocks"].get<int>(), c["observed"].get<int>(), c["horizon"].get<int>());
+    Settings s = dct_settings(c["blocks"].get<int>(), c["observed"].get<int>(), c["horizon"].get<int>());
+    s.dct_absolute = c.value("absolute", false);
+    absolute += s.dct_absolute ? 1 : 0;
     std::vector<std::pair<std::string, std::vector<float>>> tensors;
     for (const auto& [name, data] : c["tensors"].items()) tensors.emplace_back(name, data.get<std::vector<float>>());
     Model m = Model::from_parameters(s, feature_names(c["features"].get<int>()), tensors);
@@ -91,6 +96,7 @@ TEST(DctGolden, ForwardEqualsPyTorch) {
         EXPECT_NEAR(got[k], want[k], 1e-5) << "output " << k << (inf == Inference::fast ? " (fast)" : " (libtorch)");
     }
   }
+  EXPECT_EQ(absolute, 1);
 }
 
 // A model with random weights of every tensor (so no layer is the identity).
@@ -142,6 +148,50 @@ TEST(DctRollout, BlocksFedBackAgreeOnBothPathsAndContinueTheFirstBlock) {
   const std::vector<float> full = m.next_frame(padded, 6);
   for (std::size_t k = 0; k < full.size(); ++k) EXPECT_NEAR(short_ctx[k], full[k], 1e-5) << k;
   EXPECT_THROW(m.next_frame(window, 5), Error);
+}
+
+// Absolute inputs see the pose itself: a window and the same window shifted
+// by a constant predict differently (relative inputs: the same shifted
+// prediction), on both inference paths, and the setting survives the file.
+TEST(DctAbsolute, InputsSeeThePoseAndTheFileKeepsThem) {
+  Settings s = dct_settings(2, 6, 4);
+  s.dct_absolute = true;
+  Model m = random_model(s, 3, 21);
+  Settings r = s;
+  r.dct_absolute = false;
+  Model rel = random_model(r, 3, 21);  // the same weights
+  std::vector<float> window(6 * 3), shifted(6 * 3);
+  for (std::size_t k = 0; k < window.size(); ++k) {
+    window[k] = 0.2f + 0.07f * static_cast<float>(k % 5);
+    shifted[k] = window[k] + 0.5f;
+  }
+  const float inf = std::numeric_limits<float>::infinity();
+  for (const Inference i : {Inference::fast, Inference::libtorch}) {
+    m.set_inference(i);
+    rel.set_inference(i);
+    const std::vector<float> a = m.predict_series(window.data(), 6, 4, inf);
+    const std::vector<float> b = m.predict_series(shifted.data(), 6, 4, inf);
+    const std::vector<float> ra = rel.predict_series(window.data(), 6, 4, inf);
+    const std::vector<float> rb = rel.predict_series(shifted.data(), 6, 4, inf);
+    double moved = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_NEAR(rb[k] - ra[k], 0.5f, 1e-5) << k;
+      moved = std::max(moved, static_cast<double>(std::abs(b[k] - a[k] - 0.5f)));
+    }
+    EXPECT_GT(moved, 1e-3);
+  }
+  m.set_inference(Inference::fast);
+  const std::vector<float> fast = m.predict_series(window.data(), 6, 9, inf);
+  m.set_inference(Inference::libtorch);
+  const std::vector<float> ref = m.predict_series(window.data(), 6, 9, inf);
+  for (std::size_t k = 0; k < fast.size(); ++k) EXPECT_NEAR(fast[k], ref[k], 1e-5) << k;
+  m.set_inference(Inference::fast);  // as a loaded model runs
+  const std::string path = (std::filesystem::temp_directory_path() / "motiongen_dct_abs.gen").string();
+  m.save(path);
+  const Model back = Model::load(path);
+  std::filesystem::remove(path);
+  EXPECT_TRUE(back.settings().dct_absolute);
+  EXPECT_EQ(back.next_frame(window, 6), m.next_frame(window, 6));
 }
 
 TEST(DctModelFile, SavesAndLoadsWithIdenticalPredictions) {
@@ -214,6 +264,77 @@ TEST(DctTraining, TheFrameL2LossTrainsAndIsStored) {
   EXPECT_EQ(loss_from_name("l2"), Loss::frame_l2);
   EXPECT_EQ(loss_name(Loss::mse), "mse");
   EXPECT_THROW(loss_from_name("l1"), Error);
+}
+
+// The velocity term: zero-velocity's loss grows by the weight times the
+// squared error of the changes, training lowers it, the file keeps it.
+TEST(DctTraining, TheVelocityLossTrainsAndIsStored) {
+  std::vector<TrainingSeries> series;
+  for (int id = 0; id < 5; ++id) {
+    std::vector<float> v;
+    for (int t = 0; t < 200; ++t)
+      for (int c = 0; c < 4; ++c) v.push_back(std::sin(0.07f * static_cast<float>(t * (c + 1) + id * 5)));
+    series.push_back({"s" + std::to_string(id), Clip(nullptr, feature_names(4), 25.0, v, AngleUnit::radians)});
+  }
+  Settings s = dct_settings(2, 8, 6);
+  s.epochs = 1;
+  s.lr = 1e-12;  // (one epoch that leaves the zero-velocity model as it is)
+  s.threads = 1;
+  TrainReport plain, with;
+  train_series(series, "sine", s, &plain);
+  s.velocity_loss = 2.0;
+  train_series(series, "sine", s, &with);
+  EXPECT_GT(with.epochs.front().val_loss, plain.epochs.front().val_loss * 1.01);
+  s.lr = 1e-3;
+  s.epochs = 10;
+  TrainReport rep;
+  const Model m = train_series(series, "sine", s, &rep);
+  EXPECT_LT(rep.epochs.back().val_loss, 0.7 * rep.epochs.front().val_loss);
+  const std::string path = (std::filesystem::temp_directory_path() / "motiongen_dct_vel.gen").string();
+  m.save(path);
+  EXPECT_EQ(Model::load(path).settings().velocity_loss, 2.0);
+  std::filesystem::remove(path);
+  s.velocity_loss = -1;
+  EXPECT_THROW(s.validate(), Error);
+}
+
+// Short-context training: a model that saw windows cut short and
+// front-padded continues a 2-frame seed better than the same recipe trained
+// on whole windows only; the file keeps the setting.
+TEST(DctTraining, ShortContextTrainingServesShortSeeds) {
+  std::vector<TrainingSeries> series;
+  for (int id = 0; id < 6; ++id) {
+    std::vector<float> v;
+    for (int t = 0; t < 300; ++t)
+      for (int c = 0; c < 4; ++c) v.push_back(std::sin(0.06f * static_cast<float>(t * (c + 1) + id * 7)));
+    series.push_back({"s" + std::to_string(id), Clip(nullptr, feature_names(4), 25.0, v, AngleUnit::radians)});
+  }
+  Settings s = dct_settings(2, 10, 8);
+  s.epochs = 30;
+  s.threads = 1;
+  s.window_stride = 3;
+  const Model whole = train_series(series, "sine", s);
+  s.short_context = 1.0;
+  const Model cut = train_series(series, "sine", s);
+  const auto error = [](const Model& m) {
+    double e = 0;
+    for (int phase : {11, 230, 517}) {
+      std::vector<float> seed, truth;
+      for (int t = 0; t < 10; ++t)
+        for (int c = 0; c < 4; ++c)
+          (t < 2 ? seed : truth).push_back(std::sin(0.06f * static_cast<float>((t + phase) * (c + 1))));
+      const std::vector<float> pred = m.predict_series(seed.data(), 2, 8, std::numeric_limits<float>::infinity());
+      for (std::size_t k = 0; k < truth.size(); ++k) e += std::abs(pred[k] - truth[k]);
+    }
+    return e;
+  };
+  EXPECT_LT(error(cut), 0.8 * error(whole));
+  const std::string path = (std::filesystem::temp_directory_path() / "motiongen_dct_short.gen").string();
+  cut.save(path);
+  EXPECT_EQ(Model::load(path).settings().short_context, 1.0);
+  std::filesystem::remove(path);
+  s.short_context = 1.5;
+  EXPECT_THROW(s.validate(), Error);
 }
 
 TEST(DctSettings, AreValidatedAndNamed) {

@@ -2,7 +2,8 @@
 """Golden values for the DCT-domain predictor (Arch::dct): tiny networks with
 random weights (LayerNorm's included), run by PyTorch on fixed inputs. The
 reference pads the window with its last frame and takes the full DCT of the
-padded sequence, then keeps the horizon's frames of the inverse. Run with
+padded sequence (relative to its last frame, or as it is: "absolute"), then
+keeps the horizon's frames of the inverse. Run with
 Debian's python3 + python3-torch:
 
   /usr/bin/python3 tests/golden/make_dct_golden.py > tests/golden/dct_tiny.json
@@ -33,9 +34,9 @@ class Block(torch.nn.Module):
 
 
 class Net(torch.nn.Module):
-    def __init__(self, features, observed, horizon, blocks):
+    def __init__(self, features, observed, horizon, blocks, absolute):
         super().__init__()
-        self.observed, self.horizon = observed, horizon
+        self.observed, self.horizon, self.absolute = observed, horizon, absolute
         self.fc_in = torch.nn.Linear(features, features)
         self.blocks = torch.nn.ModuleList([Block(features, observed + horizon) for _ in range(blocks)])
         self.fc_out = torch.nn.Linear(features, features)
@@ -43,7 +44,9 @@ class Net(torch.nn.Module):
 
     def forward(self, x):  # [B, T, F] -> [B, H, F]
         last = x[:, -1:]
-        padded = torch.cat([x, last.expand(-1, self.horizon, -1)], 1) - last
+        padded = torch.cat([x, last.expand(-1, self.horizon, -1)], 1)
+        if not self.absolute:
+            padded = padded - last
         c = self.fc_in(self.basis @ padded)
         for b in self.blocks:
             c = b(c)
@@ -54,8 +57,9 @@ class Net(torch.nn.Module):
 def main():
     torch.manual_seed(4321)
     cases = []
-    for features, observed, horizon, blocks in ((5, 6, 4, 2), (3, 1, 2, 1), (4, 10, 25, 3)):
-        net = Net(features, observed, horizon, blocks).eval()
+    for features, observed, horizon, blocks, absolute in ((5, 6, 4, 2, False), (3, 1, 2, 1, False),
+                                                          (4, 10, 25, 3, False), (4, 10, 25, 3, True)):
+        net = Net(features, observed, horizon, blocks, absolute).eval()
         with torch.no_grad():
             for name, p in net.named_parameters():
                 p.copy_(torch.randn_like(p) * 0.3)
@@ -63,7 +67,7 @@ def main():
         with torch.no_grad():
             y = net(x)
         cases.append({
-            "features": features, "observed": observed, "horizon": horizon, "blocks": blocks,
+            "features": features, "observed": observed, "horizon": horizon, "blocks": blocks, "absolute": absolute,
             "input": x.flatten().tolist(), "output": y.flatten().tolist(),
             "tensors": {k: v.flatten().tolist() for k, v in net.named_parameters()},
         })

@@ -150,6 +150,21 @@ struct Settings {
   // decay warms up as (1 + t) / (10 + t) over the first steps t.
   double ema = 0;
   Loss loss = Loss::mse;
+  // Weight of a velocity term added to the loss: the mean squared error of
+  // the frame-to-frame changes over the predicted frames, the first change
+  // taken from the last observed frame (siMLPe); 0: off.
+  double velocity_loss = 0;
+  // Arch::dct: the blocks see the DCT coefficients of the observed window
+  // padded with its last frame as it is (LTD, siMLPe), so the pose itself
+  // informs the prediction; false, of the window relative to its last frame
+  // (shift-invariant). The output is the last frame plus the inverse DCT of
+  // the horizon either way.
+  bool dct_absolute = false;
+  // Probability that a training window's observed part is cut to a random
+  // length (1 .. the model window, uniform) and front-padded with its first
+  // kept frame, as a seed shorter than the window is at inference, so that
+  // the model also serves short seeds; 0: off.
+  double short_context = 0;
   std::string checkpoint;            // written (atomically) after every epoch; "" for none
   Distributed distributed;           // one process unless world_size > 1 (rank 0 writes `checkpoint`)
   void validate() const;             // throws Error
