@@ -215,8 +215,8 @@ void add_eval(CLI::App& app, Registry& registry) {
                      number_text(b->velocity_loss) + ")")
       ->check(CLI::Range(0.0, 1e6));
   cm->add_option("--dct-input", b->dct_input,
-                 "dct: relative (the window relative to its last frame) or absolute (the window as it is; default " +
-                     b->dct_input + ")")
+                 "dct: relative (the window relative to its last frame) or absolute (the window as it is); default " +
+                     b->dct_input)
       ->check(CLI::IsMember({"relative", "absolute"}));
   cm->add_option("--short-context", b->short_context,
                  "probability that a training window's observed part is cut to a random length and front-padded, as "

@@ -42,7 +42,6 @@ generator::Settings train_settings(const TrainArgs& a) {
   if (a.velocity_loss >= 0) s.velocity_loss = a.velocity_loss;
   if (!a.dct_input.empty()) s.dct_absolute = a.dct_input == "absolute";
   if (a.short_context >= 0) s.short_context = a.short_context;
-  if (s.dct_absolute && s.arch != generator::Arch::dct) throw Error("--dct-input absolute needs --arch dct");
   if (a.heading_seconds > 0 && s.root != generator::RootFrame::heading)
     throw Error("--heading-seconds needs --root-frame heading");
   if (!a.tempo.empty()) {

@@ -224,6 +224,11 @@ std::string selection_json(const BenchmarkSelection& sel) {
                      {"window", g.window},
                      {"lr", g.lr},
                      {"dropout", g.dropout},
+                     {"loss", generator::loss_name(g.loss)},
+                     {"velocity_loss", g.velocity_loss},
+                     {"dct_input", g.arch == generator::Arch::dct ? json(g.dct_absolute ? "absolute" : "relative")
+                                                                  : json(nullptr)},
+                     {"short_context", g.short_context},
                      {"budget_minutes", g.max_minutes},
                      {"train_seconds", c.train_seconds},
                      {"epochs", c.epochs},

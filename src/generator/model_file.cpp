@@ -16,7 +16,11 @@ namespace motiongen::generator {
 
 namespace {
 
-const ContainerKind kKind{"MOTIONGEN-GEN\n\0\0", 1, "generator model"};
+// Version 2: a model whose predictions need a reader that knows
+// Settings::dct_absolute (older readers would skip the key and predict
+// wrongly); every other model is still written as version 1, byte for byte.
+const ContainerKind kKind{"MOTIONGEN-GEN\n\0\0", 2, "generator model"};
+const ContainerKind kKindV1{"MOTIONGEN-GEN\n\0\0", 1, "generator model"};
 
 using nlohmann::json;
 
@@ -209,7 +213,7 @@ void write_model_file(const std::string& path, const ModelFile& f) {
   for (const ModelTensor& t : f.tensors) params.push_back({{"name", t.name}, {"shape", t.shape}, {"data", t.data}});
   j["parameters"] = params;
   const auto cbor = json::to_cbor(j);
-  write_container(path, kKind, std::string(cbor.begin(), cbor.end()));
+  write_container(path, f.settings.dct_absolute ? kKind : kKindV1, std::string(cbor.begin(), cbor.end()));
 }
 
 ModelFile read_model_file(const std::string& path) { return parse_model_file(read_file(path), path); }

@@ -56,6 +56,9 @@ void Settings::validate() const {
   if (!(ema >= 0 && ema < 1)) throw Error("weight-average decay must be in [0, 1)");
   if (!(velocity_loss >= 0 && velocity_loss <= 1e6)) throw Error("velocity loss weight must be in [0, 1e6]");
   if (!(short_context >= 0 && short_context <= 1)) throw Error("short-context probability must be in [0, 1]");
+  // (the GRU kinds run a short seed as it is, unpadded)
+  if (arch != Arch::dct && (dct_absolute || short_context > 0))
+    throw Error("absolute DCT inputs and short-context training are for the DCT predictor (arch dct) only");
   if (tempo.empty()) throw Error("at least one training tempo is needed (1 = as recorded)");
   if (tempo.size() > static_cast<std::size_t>(kMaxTempos))
     throw Error("at most " + std::to_string(kMaxTempos) + " training tempos");

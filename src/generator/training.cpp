@@ -264,7 +264,9 @@ std::string run_fingerprint(WindowChunks& tw, Net& net, const Settings& s) {
   for (const torch::Tensor& p : net->parameters()) params += p.numel();
   fp += "; parameters " + std::to_string(params) + "; arch " + arch_name(s.arch) + " batch " + std::to_string(s.batch) +
         " rollout " + std::to_string(s.rollout) + " window " + std::to_string(s.window) + " epochs " +
-        std::to_string(s.epochs) + " seed " + std::to_string(s.seed);
+        std::to_string(s.epochs) + " seed " + std::to_string(s.seed) + " loss " + loss_name(s.loss) + " velocity " +
+        std::to_string(s.velocity_loss) + " short context " + std::to_string(s.short_context) +
+        (s.dct_absolute ? " absolute" : "");
   return fp;
 }
 

@@ -189,6 +189,17 @@ TEST(DctAbsolute, InputsSeeThePoseAndTheFileKeepsThem) {
   const std::string path = (std::filesystem::temp_directory_path() / "motiongen_dct_abs.gen").string();
   m.save(path);
   const Model back = Model::load(path);
+  // Version 2 (older readers refuse it instead of predicting as if relative);
+  // a relative model stays version 1.
+  const auto version = [](const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    unsigned char v[20] = {};
+    in.read(reinterpret_cast<char*>(v), 20);
+    return static_cast<int>(v[16] | v[17] << 8 | v[18] << 16 | v[19] << 24);
+  };
+  EXPECT_EQ(version(path), 2);
+  rel.save(path);
+  EXPECT_EQ(version(path), 1);
   std::filesystem::remove(path);
   EXPECT_TRUE(back.settings().dct_absolute);
   EXPECT_EQ(back.next_frame(window, 6), m.next_frame(window, 6));
@@ -335,6 +346,13 @@ TEST(DctTraining, ShortContextTrainingServesShortSeeds) {
   std::filesystem::remove(path);
   s.short_context = 1.5;
   EXPECT_THROW(s.validate(), Error);
+  // The GRU kinds run a short seed unpadded: neither setting is theirs.
+  Settings gru;
+  gru.short_context = 0.5;
+  EXPECT_THROW(gru.validate(), Error);
+  gru.short_context = 0;
+  gru.dct_absolute = true;
+  EXPECT_THROW(gru.validate(), Error);
 }
 
 TEST(DctSettings, AreValidatedAndNamed) {

@@ -135,14 +135,14 @@ TEST(ModelFixtures, NewerVersionIsRefusedNamingTheFile) {
   // reads (CRC recomputed, so only the version is wrong).
   std::string bytes = read_file(models("gen_v1_57e4a95.gen"));
   ASSERT_GT(bytes.size(), 32u);
-  bytes = test::with_container_version(bytes, 2);
+  bytes = test::with_container_version(bytes, 3);
   test::TempDir dir;
   const std::string path = dir.write("future.gen", bytes);
   try {
     Model::load(path);
-    ADD_FAILURE() << "a version-2 file loaded";
+    ADD_FAILURE() << "a version-3 file loaded";
   } catch (const Error& e) {
-    EXPECT_NE(e.reason().find("version 2 is not supported"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("version 3 is not supported"), std::string::npos) << e.what();
     EXPECT_EQ(e.file(), path);
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
