@@ -215,13 +215,14 @@ void add_eval(CLI::App& app, Registry& registry) {
                      number_text(b->velocity_loss) + ")")
       ->check(CLI::Range(0.0, 1e6));
   cm->add_option("--dct-input", b->dct_input,
-                 "dct: relative (the window relative to its last frame) or absolute (the window as it is); default " +
-                     b->dct_input)
+                 std::string("dct: relative (the window relative to its last frame) or absolute (the window as it "
+                             "is); default ") +
+                     (dct.dct_absolute ? "absolute" : "relative"))
       ->check(CLI::IsMember({"relative", "absolute"}));
   cm->add_option("--short-context", b->short_context,
                  "probability that a training window's observed part is cut to a random length and front-padded, as "
                  "the 3D protocol's 10 observed frames are (default " +
-                     number_text(b->short_context) + ")")
+                     number_text(dct.short_context) + ")")
       ->check(CLI::Range(0.0, 1.0));
   cm->add_option("--norm", b->norm, "uniform (default: one scale for all values) or minmax (per value, to [0, 1])")
       ->check(CLI::IsMember({"minmax", "uniform"}));
@@ -242,9 +243,9 @@ void add_eval(CLI::App& app, Registry& registry) {
                    "choose the model on validation files carved from the train split (architecture, size, window, "
                    "learning rate, clamp margin; each candidate trained for --candidate-minutes), then train the "
                    "chosen one for --max-minutes on the whole train split and score the test split once");
-  for (const char* chosen : {"--arch", "--layers", "--hidden", "--window", "--lr", "--dropout", "--loss",
-                             "--velocity-loss", "--dct-input", "--short-context",
-                             "--clamp-margin", "--no-clamp", "--model"})
+  for (const char* chosen :
+       {"--arch", "--layers", "--hidden", "--window", "--lr", "--dropout", "--loss", "--velocity-loss", "--dct-input",
+        "--short-context", "--clamp-margin", "--no-clamp", "--model"})
     select->excludes(cm->get_option(chosen));
   cm->add_option("--candidate-minutes", b->candidate_minutes,
                  "with --select: training budget of each candidate (default " + number_text(b->candidate_minutes) + ")")

@@ -99,8 +99,8 @@ struct CmuBenchmarkArgs {
   bool select = false;
   std::string loss = generator::loss_name(recipe().generator.loss);
   double velocity_loss = recipe().generator.velocity_loss;
-  std::string dct_input = recipe().generator.dct_absolute ? "absolute" : "relative";
-  double short_context = recipe().generator.short_context;
+  std::string dct_input;      // "" : the arch's recipe value
+  double short_context = -1;  // -1: the arch's recipe value
   double candidate_minutes = eval::BenchmarkSelectionSettings{}.candidate_minutes;
   int val_stride = eval::BenchmarkSelectionSettings{}.window_stride;
   std::string curve;  // --curve: minutes of the learning curve's snapshots ("" : none)
@@ -123,8 +123,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrainArgs, manifest, style, out, root, subjec
                                    layers, hidden, window, epochs, batch, threads, dropout, lr, weight_decay,
                                    max_minutes, seed, rollout, rate_step, relative_mean, clip_grad, root_frame, tempo,
                                    mirror, heading_seconds, ema, loss, velocity_loss, dct_input, short_context,
-                                   max_memory,
-                                   distributed)
+                                   max_memory, distributed)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerateArgs, model, seed, asf, out, bank, styles, seed_frames, frames, json, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairArgs, model, in, out, asf, missing, frames, method, input)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CmuBenchmarkArgs, data, arch, out, model, seed, threads, layers, hidden, window,

@@ -38,8 +38,8 @@ eval::BenchmarkModelSettings benchmark_settings(const CmuBenchmarkArgs& a) {
   s.zero_init_output = a.zero_init;
   s.loss = generator::loss_from_name(a.loss);
   s.velocity_loss = a.velocity_loss;
-  s.dct_absolute = a.dct_input == "absolute";
-  s.short_context = a.short_context;
+  if (!a.dct_input.empty()) s.dct_absolute = a.dct_input == "absolute";
+  if (a.short_context >= 0) s.short_context = a.short_context;
   settings.velocity_inputs = a.velocity_inputs;
   settings.max_train_files = a.max_train_files;
   settings.clamp_margin = a.no_clamp ? std::numeric_limits<double>::infinity() : a.clamp_margin;

@@ -29,9 +29,10 @@ BenchmarkModelSettings benchmark_model_settings(const generator::Settings& prese
   if (s.arch == generator::Arch::dct) {
     // Chosen on validation files carved from the train split (eval benchmark
     // cmu-mocap --select, docs/results.md): 12 blocks over the 50 observed
-    // frames, the 25 predicted frames one block, no clamping; 200 epochs end
-    // training before the budget does.
+    // frames as they are (absolute inputs), the 25 predicted frames one
+    // block, no clamping; 200 epochs end training before the budget does.
     s.window = kObserved;
+    s.dct_absolute = true;
     s.rollout = kPredicted;
     s.layers = 12;
     s.dropout = 0;

@@ -217,25 +217,25 @@ std::string selection_json(const BenchmarkSelection& sel) {
     json errs = json::array();
     for (std::size_t k = 0; k < c.errors.size(); ++k)
       errs.push_back({{"clamp_margin", margin(sel.clamp_margins[k])}, {"val_euler", c.errors[k]}, {"mean", c.mean[k]}});
-    cands.push_back({{"name", c.name},
-                     {"arch", generator::arch_name(g.arch)},
-                     {"layers", g.layers},
-                     {"hidden", g.arch == generator::Arch::dct ? json(nullptr) : json(g.hidden)},
-                     {"window", g.window},
-                     {"lr", g.lr},
-                     {"dropout", g.dropout},
-                     {"loss", generator::loss_name(g.loss)},
-                     {"velocity_loss", g.velocity_loss},
-                     {"dct_input", g.arch == generator::Arch::dct ? json(g.dct_absolute ? "absolute" : "relative")
-                                                                  : json(nullptr)},
-                     {"short_context", g.short_context},
-                     {"budget_minutes", g.max_minutes},
-                     {"train_seconds", c.train_seconds},
-                     {"epochs", c.epochs},
-                     {"best_epoch", c.best_epoch},
-                     {"by_clamp_margin", errs},
-                     {"best_clamp_margin", margin(sel.clamp_margins[static_cast<std::size_t>(c.best_margin)])},
-                     {"val_mean", c.mean[static_cast<std::size_t>(c.best_margin)]}});
+    cands.push_back(
+        {{"name", c.name},
+         {"arch", generator::arch_name(g.arch)},
+         {"layers", g.layers},
+         {"hidden", g.arch == generator::Arch::dct ? json(nullptr) : json(g.hidden)},
+         {"window", g.window},
+         {"lr", g.lr},
+         {"dropout", g.dropout},
+         {"loss", generator::loss_name(g.loss)},
+         {"velocity_loss", g.velocity_loss},
+         {"dct_input", g.arch == generator::Arch::dct ? json(g.dct_absolute ? "absolute" : "relative") : json(nullptr)},
+         {"short_context", g.short_context},
+         {"budget_minutes", g.max_minutes},
+         {"train_seconds", c.train_seconds},
+         {"epochs", c.epochs},
+         {"best_epoch", c.best_epoch},
+         {"by_clamp_margin", errs},
+         {"best_clamp_margin", margin(sel.clamp_margins[static_cast<std::size_t>(c.best_margin)])},
+         {"val_mean", c.mean[static_cast<std::size_t>(c.best_margin)]}});
   }
   const CandidateScore& ch = sel.candidates.at(static_cast<std::size_t>(sel.chosen));
   return json{{"validation",

@@ -75,10 +75,9 @@ std::vector<int> context_cuts(std::size_t count, const Settings& s, std::mt19937
 // `last` [B, 1, F], the last observed frame, on.
 torch::Tensor frames_loss(const torch::Tensor& pred, const torch::Tensor& truth, const torch::Tensor& last,
                           const Settings& s) {
-  torch::Tensor l = s.loss == Loss::mse
-                        ? torch::mse_loss(pred, truth)
-                        // (the small constant keeps the gradient of the norm finite at zero error)
-                        : ((pred - truth).pow(2).sum(-1) + 1e-12).sqrt().mean();
+  torch::Tensor l = s.loss == Loss::mse ? torch::mse_loss(pred, truth)
+                                        // (the small constant keeps the gradient of the norm finite at zero error)
+                                        : ((pred - truth).pow(2).sum(-1) + 1e-12).sqrt().mean();
   if (s.velocity_loss > 0) {
     const auto changes = [&last](const torch::Tensor& frames) {
       return torch::diff(torch::cat({last, frames}, 1), 1, 1);
