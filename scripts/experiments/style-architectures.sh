@@ -1,21 +1,31 @@
 #!/usr/bin/env bash
-# The style generators on both architectures (GRU recipe and DCT-domain predictor), chosen honestly:
+# The style generators on the architectures (GRU recipe, DCT-domain predictor with relative and with
+# absolute inputs), chosen honestly:
 # for each style, every fourth training trial starting with the second is set aside as validation;
-# each architecture trains on the other trials and is scored on them (mean RMSE over the horizons);
-# the lower one is the choice. Then both train on all the style's training trials with two seeds and
-# are scored on the held-out clips, where the four baselines are measured in the same command.
+# each candidate trains on the other trials and is scored on them (mean RMSE over the horizons);
+# the lowest is the choice. Then every candidate trains on all the style's training trials with two
+# seeds and is scored on the held-out clips, where the four baselines are measured in the same command.
 #
 # usage: scripts/experiments/style-architectures.sh OUT [SPLIT_DATA]
 #   OUT         folder for models, logs and results (JSON per evaluation, summary.tsv)
 #   SPLIT_DATA  the data/ folder of a `motiongen reproduce` run (the long takes split in time); without
 #               it the slow walk is skipped
-# env: MOTIONGEN (binary, default build/motiongen), SHARED (default ../shared), MINUTES (per model, 5)
+# env: MOTIONGEN (binary, default build/motiongen), SHARED (default ../shared), MINUTES (per model, 5),
+#      ARCHS (candidates, default "residual dct dct-abs"), STYLES (default "walk run slow")
 set -euo pipefail
 out=${1:?usage: $0 OUT [SPLIT_DATA]}
 split=${2:-}
 mg=${MOTIONGEN:-build/motiongen}
 shared=${SHARED:-../shared}
 minutes=${MINUTES:-5}
+archs=${ARCHS:-residual dct dct-abs}
+styles=${STYLES:-walk run slow}
+for a in $archs; do
+  case $a in residual | dct | dct-abs) ;; *) echo "unknown candidate '$a' in ARCHS (residual, dct, dct-abs)" >&2; exit 2 ;; esac
+done
+for st in $styles; do
+  case $st in walk | run | slow) ;; *) echo "unknown style '$st' in STYLES (walk, run, slow)" >&2; exit 2 ;; esac
+done
 manifest=$shared/mocap/MANIFEST.tsv
 mkdir -p "$out"
 summary=$out/summary.tsv
@@ -29,6 +39,7 @@ arch_args() {  # arch extra...
   case $1 in
     residual) echo "--arch residual --layers 2 --hidden 240" ;;
     dct) echo "--arch dct" ;;
+    dct-abs) echo "--arch dct --dct-input absolute" ;;
   esac
 }
 
@@ -64,7 +75,7 @@ style_run() {  # key style manifest train_trials test_manifest test_trials test_
   val=$(carve "$train_trials")
   fit=$(rest "$train_trials")
   echo "$style: validation $val, candidates train on $fit"
-  for arch in residual dct; do
+  for arch in $archs; do
     train "$key-$arch-val" "$man" "$style" "$fit" "$arch" 1 "$extra"
     evaluate "$key-$arch-val" "$style" validation "$arch" 1 "$man" "$val" "$fit" "$sf" "$hz"
     err=$(mean_rmse "$out/$key-$arch-val.validation.json")
@@ -74,7 +85,7 @@ style_run() {  # key style manifest train_trials test_manifest test_trials test_
     fi
   done
   echo "$style: chosen $best" | tee -a "$out/choices.txt"
-  for arch in "$best" $([ "$best" = dct ] && echo residual || echo dct); do
+  for arch in "$best" $(for a in $archs; do [ "$a" = "$best" ] || echo "$a"; done); do
     for seed in 1 2; do
       train "$key-$arch-s$seed" "$man" "$style" "$train_trials" "$arch" "$seed" "$extra"
       evaluate "$key-$arch-s$seed" "$style" test "$arch" "$seed" "$test_man" "$test_trials" "$test_db" "$sf" "$hz"
@@ -84,9 +95,10 @@ style_run() {  # key style manifest train_trials test_manifest test_trials test_
 
 walk_train=35_04,35_05,35_06,35_07,35_08,35_09,35_10,35_11
 run_train=09_01,09_02,09_03,09_04,09_05,09_06,09_07
-style_run walk walk "$manifest" $walk_train "$manifest" 35_01,35_02,35_03,02_01,02_02 $walk_train 120 50,100,200 ""
-style_run run run "$manifest" $run_train "$manifest" 09_08,09_09 $run_train 60 25,50 ""
-if [ -n "$split" ]; then
+want() { case " $styles " in *" $1 "*) return 0 ;; esac; return 1; }
+want walk && style_run walk walk "$manifest" $walk_train "$manifest" 35_01,35_02,35_03,02_01,02_02 $walk_train 120 50,100,200 ""
+want run && style_run run run "$manifest" $run_train "$manifest" 09_08,09_09 $run_train 60 25,50 ""
+if [ -n "$split" ] && want slow; then
   # the slow-walk recipe: tempo and mirrored copies, a 120-frame window, lr 3e-4; held out: new subjects
   # (the test clips are in the shared manifest, the training parts in the split data's)
   style_run slow "slow walk" "$split/MANIFEST.tsv" 91_10-train,91_27-train,104_35-train \

@@ -74,6 +74,19 @@ std::vector<std::string> feature_names(int n) {
   return names;
 }
 
+// `count` series of `frames` x `channels` sines, channel c at `rate` x (c + 1)
+// radians per frame, series id shifted by id x `phase` frames.
+std::vector<TrainingSeries> sine_series(int count, int frames, int channels, float rate, int phase) {
+  std::vector<TrainingSeries> series;
+  for (int id = 0; id < count; ++id) {
+    std::vector<float> v;
+    for (int t = 0; t < frames; ++t)
+      for (int c = 0; c < channels; ++c) v.push_back(std::sin(rate * static_cast<float>(t * (c + 1) + id * phase)));
+    series.push_back({"s" + std::to_string(id), Clip(nullptr, feature_names(channels), 25.0, v, AngleUnit::radians)});
+  }
+  return series;
+}
+
 TEST(DctGolden, ForwardEqualsPyTorch) {
   std::ifstream in(std::string(MOTIONGEN_SOURCE_DIR) + "/tests/golden/dct_tiny.json");
   ASSERT_TRUE(in);
@@ -222,13 +235,7 @@ TEST(DctModelFile, SavesAndLoadsWithIdenticalPredictions) {
 // Sine waves of several periods: a DCT predictor learns to continue them far
 // better than the last frame repeated.
 TEST(DctTraining, LearnsSinesBetterThanZeroVelocity) {
-  std::vector<TrainingSeries> series;
-  for (int id = 0; id < 6; ++id) {
-    std::vector<float> v;
-    for (int t = 0; t < 300; ++t)
-      for (int c = 0; c < 6; ++c) v.push_back(std::sin(0.05f * static_cast<float>(t * (c + 1) + id * 7)));
-    series.push_back({"s" + std::to_string(id), Clip(nullptr, feature_names(6), 25.0, v, AngleUnit::radians)});
-  }
+  const std::vector<TrainingSeries> series = sine_series(6, 300, 6, 0.05f, 7);
   Settings s = dct_settings(2, 10, 10);
   s.epochs = 40;
   s.threads = 1;
@@ -254,13 +261,7 @@ TEST(DctTraining, LearnsSinesBetterThanZeroVelocity) {
 // The frame-L2 loss: the untrained (zero-velocity) model's validation loss is
 // the mean per-frame error norm, which training lowers; the file keeps it.
 TEST(DctTraining, TheFrameL2LossTrainsAndIsStored) {
-  std::vector<TrainingSeries> series;
-  for (int id = 0; id < 5; ++id) {
-    std::vector<float> v;
-    for (int t = 0; t < 200; ++t)
-      for (int c = 0; c < 4; ++c) v.push_back(std::sin(0.07f * static_cast<float>(t * (c + 1) + id * 5)));
-    series.push_back({"s" + std::to_string(id), Clip(nullptr, feature_names(4), 25.0, v, AngleUnit::radians)});
-  }
+  const std::vector<TrainingSeries> series = sine_series(5, 200, 4, 0.07f, 5);
   Settings s = dct_settings(2, 8, 6);
   s.loss = Loss::frame_l2;
   s.epochs = 10;
@@ -280,13 +281,7 @@ TEST(DctTraining, TheFrameL2LossTrainsAndIsStored) {
 // The velocity term: zero-velocity's loss grows by the weight times the
 // squared error of the changes, training lowers it, the file keeps it.
 TEST(DctTraining, TheVelocityLossTrainsAndIsStored) {
-  std::vector<TrainingSeries> series;
-  for (int id = 0; id < 5; ++id) {
-    std::vector<float> v;
-    for (int t = 0; t < 200; ++t)
-      for (int c = 0; c < 4; ++c) v.push_back(std::sin(0.07f * static_cast<float>(t * (c + 1) + id * 5)));
-    series.push_back({"s" + std::to_string(id), Clip(nullptr, feature_names(4), 25.0, v, AngleUnit::radians)});
-  }
+  const std::vector<TrainingSeries> series = sine_series(5, 200, 4, 0.07f, 5);
   Settings s = dct_settings(2, 8, 6);
   s.epochs = 1;
   s.lr = 1e-12;  // (one epoch that leaves the zero-velocity model as it is)
@@ -313,13 +308,7 @@ TEST(DctTraining, TheVelocityLossTrainsAndIsStored) {
 // front-padded continues a 2-frame seed better than the same recipe trained
 // on whole windows only; the file keeps the setting.
 TEST(DctTraining, ShortContextTrainingServesShortSeeds) {
-  std::vector<TrainingSeries> series;
-  for (int id = 0; id < 6; ++id) {
-    std::vector<float> v;
-    for (int t = 0; t < 300; ++t)
-      for (int c = 0; c < 4; ++c) v.push_back(std::sin(0.06f * static_cast<float>(t * (c + 1) + id * 7)));
-    series.push_back({"s" + std::to_string(id), Clip(nullptr, feature_names(4), 25.0, v, AngleUnit::radians)});
-  }
+  const std::vector<TrainingSeries> series = sine_series(6, 300, 4, 0.06f, 7);
   Settings s = dct_settings(2, 10, 8);
   s.epochs = 30;
   s.threads = 1;
