@@ -175,7 +175,8 @@ int run_learning_curve(const CmuBenchmarkArgs& a) {
   const generator::Settings& g = settings.generator;
   const std::string name = generator::arch_name(g.arch) + " " + std::to_string(g.layers) +
                            (g.arch == generator::Arch::dct ? " blocks" : "x" + std::to_string(g.hidden)) + ", window " +
-                           std::to_string(g.window);
+                           std::to_string(g.window) +
+                           (g.arch == generator::Arch::dct && g.dct_absolute ? ", absolute inputs" : "");
   const eval::LearningCurve curve =
       eval::benchmark_learning_curve(a.data, {name, settings}, minutes, sel, [&a](const eval::CurvePoint& p) {
         if (a.log || stderr_is_terminal())

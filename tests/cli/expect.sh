@@ -32,7 +32,8 @@ if [ "$rc" != 0 ]; then
 fi
 for p in "${absent[@]}"; do
   [ ! -e "$p" ] || fail "$p should not exist"
-  ls "$(dirname "$p")" | grep -q 'tmp-motiongen' && fail "a temporary file was left in $(dirname "$p")"
+  # (its own temporary, PATH.tmp-motiongen-PID: other tests write beside it at the same time)
+  ls "$(dirname "$p")" | grep -qF -- "$(basename "$p").tmp-motiongen" && fail "a temporary file of $p was left"
 done
 if [ -n "$keeps_path" ]; then
   [ "$(cat "$keeps_path")" = "$keeps_text" ] || fail "$keeps_path was changed"
