@@ -269,7 +269,7 @@ cli_test(benchmark_cmu_mocap_dct_absolute 0
          "model_info.:[{].*.dct_input.:.absolute.*.short_context.:0[.]3.*.velocity_loss.:0[.]5" EMPTY
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch dct --layers 1 --window 10 --dct-input absolute
          --velocity-loss 0.5 --short-context 0.3 --epochs 1 --window-stride 40 --max-train-files 1 --threads 1 --json)
-cli_test(benchmark_cmu_mocap_gru_short_context 2 - "error: .*short-context training are for the DCT predictor"
+cli_test(benchmark_cmu_mocap_dct_settings_refused_for_gru 2 - "error: .*short-context training are for the DCT predictor"
          -- ${MG} eval benchmark cmu-mocap --data ${CMU_MOCAP} --arch residual --short-context 0.5 --epochs 1
          --window-stride 40 --max-train-files 1 --threads 1 --json)
 cli_test(benchmark_cmu_mocap_select 0
