@@ -33,6 +33,7 @@ NetImpl::NetImpl(int features, const Settings& s)
     fc_out = register_module("fc_out", torch::nn::Linear(features, features));
     const std::vector<double> d = dct_matrix(n);
     basis = register_buffer("basis", torch::tensor(d, torch::kDouble).reshape({n, n}).to(torch::kFloat));
+    basis_row_sums = basis.sum(1).view({1, -1, 1});
     return;
   }
   gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(features, s.hidden)
@@ -59,7 +60,7 @@ torch::Tensor NetImpl::forward_block(const torch::Tensor& x) {
   // (zeros): only the observed columns of the basis meet non-zero frames.
   torch::Tensor c = torch::matmul(basis.slice(1, 0, observed), x - last);  // [B, N, F]
   // Absolute: the padded window itself, D (z + 1 last) = D z + (D 1) last.
-  if (absolute) c = c + basis.sum(1).view({1, -1, 1}) * last;
+  if (absolute) c = c + basis_row_sums * last;
   c = fc_in->forward(c);
   for (const auto& b : *blocks) c = b->as<DctBlock>()->forward(c);
   c = fc_out->forward(c);

@@ -43,7 +43,8 @@ struct NetImpl : torch::nn::Module {
   // Arch::dct
   torch::nn::Linear fc_in{nullptr}, fc_out{nullptr};
   torch::nn::ModuleList blocks{nullptr};
-  torch::Tensor basis;  // [N, N] DCT-II (a buffer, not a parameter)
+  torch::Tensor basis;           // [N, N] DCT-II (a buffer, not a parameter)
+  torch::Tensor basis_row_sums;  // [1, N, 1] D 1, for absolute inputs (derived from basis, not saved)
 };
 TORCH_MODULE(Net);
 

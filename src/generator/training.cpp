@@ -57,12 +57,13 @@ torch::Tensor batch_tensor(const Windows& w, const std::vector<int>& pick, int l
 }
 
 // Settings::short_context: the frames each window of a global batch of
-// `count` drops from its front (0: kept whole), drawn from `rng` (every rank
-// draws the same, so a rank's slice is the global batch's).
+// `count` drops from its front (0: kept whole; empty when the setting is
+// off), drawn from `rng` (every rank draws the same, so a rank's slice is
+// the global batch's).
 std::vector<int> context_cuts(std::size_t count, const Settings& s, std::mt19937& rng) {
-  std::vector<int> cuts(count, 0);
   const int window = s.model_window();
-  if (s.short_context <= 0 || window < 2) return cuts;
+  if (s.short_context <= 0 || window < 2) return {};  // none cut (no allocation per step)
+  std::vector<int> cuts(count, 0);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::uniform_int_distribution<int> kept(1, window);
   for (int& c : cuts)
@@ -163,7 +164,8 @@ double train_epoch(Net& net, torch::optim::Adam& opt, WindowChunks& chunks, int 
       opt.zero_grad();
       double loss = 0;
       if (!pick.empty()) {
-        torch::Tensor l = batch_loss(net, batch_tensor(tw, pick, len, features, cuts.data() + (lo - b)), s);
+        torch::Tensor l =
+            batch_loss(net, batch_tensor(tw, pick, len, features, cuts.empty() ? nullptr : cuts.data() + (lo - b)), s);
         l.backward();
         loss = l.item<double>();
       }
